@@ -1,0 +1,42 @@
+"""How a simulation ended: an enum whose values are the user messages.
+
+The jitted integrator loops return an integer code (``Outcome.code``); Python
+maps it back with :meth:`Outcome.from_code`.
+"""
+
+from __future__ import annotations
+
+from enum import Enum
+
+
+class Outcome(Enum):
+    finished = "Reached the end time."
+    stop_condition = "A stop condition was met; the run ended at its zero crossing."
+    max_steps_reached = "Reached max_steps before the end time; raise --max-steps or use an adaptive integrator."
+    non_finite_state = "The state became NaN or infinite; the model blew up (try a smaller step or check the model)."
+    step_size_underflow = "The adaptive step size fell below what floating point can resolve; the problem is stiff or singular here."
+    singular_mass_matrix = "The mass matrix stopped being positive definite; the coordinates are singular at this configuration."
+
+    @property
+    def code(self) -> int:
+        return _CODES[self]
+
+    @property
+    def ok(self) -> bool:
+        """True when the run ended as asked (end time or stop condition), not by a failure."""
+        return self in (Outcome.finished, Outcome.stop_condition)
+
+    @classmethod
+    def from_code(cls, code: int) -> "Outcome":
+        return _BY_CODE[int(code)]
+
+
+_CODES = {
+    Outcome.finished: 0,
+    Outcome.stop_condition: 1,
+    Outcome.max_steps_reached: 2,
+    Outcome.non_finite_state: 3,
+    Outcome.step_size_underflow: 4,
+    Outcome.singular_mass_matrix: 5,
+}
+_BY_CODE = {code: outcome for outcome, code in _CODES.items()}
