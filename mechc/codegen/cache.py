@@ -1,0 +1,47 @@
+"""Keys of the on-disk cache of generated modules.
+
+A key covers what changes the generated code: the mechc version, the
+code-generation format, the names and order of coordinates and parameters, and
+the text of every expression. Parameter values, initial conditions and
+simulation settings are runtime inputs, so changing them reuses the module.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import re
+
+from .. import __version__
+
+CODEGEN_FORMAT = 1
+
+
+def _text(expression) -> str | None:
+    return None if expression is None else expression.text
+
+
+def content_hash(model) -> str:
+    """SHA-256 of the canonical, code-relevant content of a validated model."""
+    canonical = {
+        "mechc": __version__,
+        "codegen_format": CODEGEN_FORMAT,
+        "parameters": list(model.parameters),
+        "coordinates": list(model.coordinates),
+        "definitions": {k: _text(v) for k, v in model.definitions.items()},
+        "inputs": {k: _text(v) for k, v in model.inputs.items()},
+        "kinetic": _text(model.kinetic),
+        "potential": _text(model.potential),
+        "lagrangian": _text(model.lagrangian),
+        "forces": {k: _text(v) for k, v in model.forces.items()},
+        "outputs": {k: _text(v) for k, v in model.outputs.items()},
+        "stop_conditions": [[s.name, _text(s.expression), s.direction] for s in model.stop_conditions],
+    }
+    blob = json.dumps(canonical, sort_keys=True, separators=(",", ":")).encode()
+    return hashlib.sha256(blob).hexdigest()
+
+
+def module_name_for(model, digest: str) -> str:
+    """A valid, unique module name: ``mechc_<model name>_<hash prefix>``."""
+    safe = re.sub(r"[^A-Za-z0-9_]", "_", model.name)[:40]
+    return f"mechc_{safe}_{digest[:20]}"

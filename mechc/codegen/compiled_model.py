@@ -1,0 +1,52 @@
+"""The static compiled model: kernels plus state and parameter layout and defaults.
+
+A ``CompiledModel`` never changes once built; the evolving state is a plain numpy
+array handed to its kernels (``rhs(t, x, p, dx)`` and the integrator loops).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from types import ModuleType
+from typing import Any
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class CompiledModel:
+    name: str
+    module: ModuleType
+    state_names: tuple[str, ...]
+    parameter_names: tuple[str, ...]
+    parameter_defaults: np.ndarray
+    initial_state: np.ndarray
+    observed_names: tuple[str, ...]
+    event_names: tuple[str, ...]
+    event_directions: np.ndarray
+    settings: Any
+    units: dict[str, str]
+    source_text: str
+    content_hash: str
+    model: Any = field(repr=False, default=None)
+    equations: Any = field(repr=False, default=None)
+
+    @property
+    def coordinate_names(self) -> tuple[str, ...]:
+        return self.state_names[: len(self.state_names) // 2]
+
+    def parameters(self, overrides: dict[str, float] | None = None) -> np.ndarray:
+        """The parameter vector with ``overrides`` applied (names checked by ``simulate``)."""
+        values = self.parameter_defaults.copy()
+        for name, value in (overrides or {}).items():
+            values[self.parameter_names.index(name)] = float(value)
+        return values
+
+    def mass_matrix_at(self, x: np.ndarray | None = None, p: np.ndarray | None = None, t: float = 0.0) -> np.ndarray:
+        """M(t, q, p) evaluated by the compiled kernel (initial state and defaults if omitted)."""
+        n = len(self.coordinate_names)
+        out = np.zeros((n, n))
+        x = self.initial_state if x is None else np.asarray(x, dtype=float)
+        p = self.parameter_defaults if p is None else np.asarray(p, dtype=float)
+        self.module.mass_matrix(float(t), x, p, out)
+        return out

@@ -1,0 +1,12 @@
+"""Choose the formulation for a system and derive its equations of motion."""
+
+from __future__ import annotations
+
+from ..system import MechanicalSystem
+from .equations_of_motion import EquationsOfMotion
+from .lagrange import derive_lagrange
+
+
+def derive(system: MechanicalSystem, *, location=None) -> EquationsOfMotion:
+    """Equations of motion of ``system``; ``location(loc)`` places errors in the model file."""
+    return derive_lagrange(system, location=location)

@@ -1,0 +1,91 @@
+"""Euler–Lagrange equations in mass-matrix form (notes eq. 4.79).
+
+For L(t, q, q̇) the equations d/dt ∂L/∂q̇ − ∂L/∂q = Q′ expand to
+
+    M(t, q) q̈ = Q′ + ∂L/∂q − (∂²L/∂q̇∂q) q̇ − ∂²L/∂q̇∂t,     M = ∂²L/∂q̇∂q̇,
+
+which holds when T is quadratic in the rates (M independent of q̇). The product
+(∂²L/∂q̇∂q) q̇ is the directional derivative of p = ∂L/∂q̇ along q̇, taken as one
+derivative d/dε p(q + ε q̇, q̇) at ε = 0 instead of n² partial derivatives.
+"""
+
+from __future__ import annotations
+
+import symengine as se
+
+from ..errors import Diagnostic, ModelError
+from ..system import MechanicalSystem
+from .equations_of_motion import EnergyBalance, EquationsOfMotion
+
+
+def derive_lagrange(system: MechanicalSystem, *, location=None) -> EquationsOfMotion:
+    """Derive M q̈ = f with p = ∂L/∂q̇ (4.142), H = pᵀq̇ − L (4.141) and the power balance (4.161)."""
+    q, qd, t, L = system.coordinates, system.rates, system.time, system.lagrangian
+    n = len(q)
+    momenta = [L.diff(rate) for rate in qd]
+    mass = [[None] * n for _ in range(n)]
+    for i in range(n):
+        for j in range(i, n):
+            mass[i][j] = mass[j][i] = momenta[i].diff(qd[j])
+    _require_rate_independent_mass(system, mass, location)
+
+    epsilon = se.Dummy("epsilon")
+    shift = {q[j]: q[j] + epsilon * qd[j] for j in range(n)}
+    forcing = []
+    for i in range(n):
+        along_rates = momenta[i].xreplace(shift).diff(epsilon).xreplace({epsilon: se.Integer(0)})
+        forcing.append(system.forces[i] + L.diff(q[i]) - along_rates - momenta[i].diff(t))
+
+    hamiltonian = sum((momenta[i] * qd[i] for i in range(n)), se.Integer(0)) - L
+    state = tuple(q) + tuple(qd)
+    balance = EnergyBalance(
+        supplied=sum((qd[i] * system.forces[i] for i in range(n)), se.Integer(0)),
+        explicit_time=-L.diff(t),
+        gradient=tuple(hamiltonian.diff(x) for x in state),
+        time_derivative=hamiltonian.diff(t),
+    )
+    return EquationsOfMotion(
+        formulation="lagrange",
+        name=system.name,
+        time=t,
+        state=state,
+        state_names=system.coordinate_names + system.rate_names,
+        coordinate_names=system.coordinate_names,
+        parameters=system.parameters,
+        parameter_names=system.parameter_names,
+        kinematic_rows=tuple(range(n)),
+        kinematic_rates=tuple(qd),
+        dynamic_rows=tuple(range(n, 2 * n)),
+        mass_matrix=tuple(tuple(row) for row in mass),
+        forcing=tuple(forcing),
+        kinetic=system.kinetic,
+        potential=system.potential,
+        hamiltonian=hamiltonian,
+        energy_balance=balance,
+        inputs=system.inputs,
+        outputs=system.outputs,
+        stop_conditions=system.stop_conditions,
+    )
+
+
+def _require_rate_independent_mass(system: MechanicalSystem, mass, location) -> None:
+    """The mass-matrix form needs T quadratic in the rates: M = ∂²L/∂q̇² free of q̇."""
+    rates = set(system.rates)
+    problems = []
+    for i, row in enumerate(mass):
+        for j, entry in enumerate(row[: i + 1]):
+            used = rates & set(entry.free_symbols)
+            if used:
+                names = ", ".join(sorted(f"`{r}`" for r in map(str, used)))
+                pair = system.coordinate_names[i], system.coordinate_names[j]
+                problems.append(
+                    Diagnostic(
+                        f"the kinetic energy is not quadratic in the rates: ∂²L/∂{pair[0]}_dot∂{pair[1]}_dot "
+                        f"depends on {names}",
+                        location(("lagrangian",)) if location else None,
+                        "the mass-matrix form M(q) q̈ = f needs T = ½ q̇ᵀ M(q) q̇ (+ terms linear in q̇)",
+                    )
+                )
+                break
+    if problems:
+        raise ModelError(problems).with_stage("deriving (lagrange)")

@@ -1,0 +1,57 @@
+"""The mechc pipeline, one stage per line (see docs/architecture.md).
+
+    source   -> load_source       YAML with line numbers            (mechc.source)
+    model    -> validate          pydantic + cross references        (mechc.schema)
+    system   -> build_system      the symbolic mechanical system     (mechc.system)
+    eom      -> derive            Lagrange -> EquationsOfMotion      (mechc.derive)
+    compiled -> generate          CSE -> Python -> numba, cached     (mechc.codegen)
+    run      -> simulate          integrators, events, outcomes      (mechc.simulate)
+    files    -> write_rrd/...     rerun, CSV, Parquet                (mechc.log)
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from .errors import ModelError
+from .schema import ValidModel, validate
+from .source import load_source
+
+
+def load_model(path: str | Path) -> ValidModel:
+    """Stages 1–2: read and validate a model file (no symbolic work, no heavy imports)."""
+    source = load_source(path)
+    return validate(source)
+
+
+def derive_model(model: ValidModel):
+    """Stages 3–4: the equations of motion of a validated model."""
+    from .derive import derive
+    from .system import build_system
+
+    system = build_system(model)
+    return derive(system, location=model.location)
+
+
+def compile_model(path_or_model, *, cache_dir: Path | None = None, use_cache: bool = True):
+    """Stages 1–5: a ``CompiledModel`` ready to simulate, from the cache when it is warm."""
+    from .codegen import generate, load_cached
+    from .derive.sanity import check_initial_state
+
+    model = path_or_model if isinstance(path_or_model, ValidModel) else load_model(path_or_model)
+    compiled = load_cached(model, cache_dir=cache_dir) if use_cache else None
+    if compiled is None:
+        eom = derive_model(model)
+        compiled = generate(eom, model, cache_dir=cache_dir)
+    check_initial_state(compiled, model)
+    return compiled
+
+
+def run_model(path: str | Path, *, cache_dir: Path | None = None, **overrides):
+    """Stages 1–6: compile and simulate with ``overrides`` (see ``mechc.simulate.simulate``)."""
+    from .simulate import simulate
+
+    return simulate(compile_model(path, cache_dir=cache_dir), **overrides)
+
+
+__all__ = ["load_model", "derive_model", "compile_model", "run_model", "ModelError"]

@@ -1,0 +1,5 @@
+"""Stage 3: the symbolic mechanical system."""
+
+from .build import build_system as build_system
+from .mechanical_system import MechanicalSystem as MechanicalSystem
+from .mechanical_system import StopExpression as StopExpression

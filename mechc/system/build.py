@@ -1,0 +1,79 @@
+"""Build the symbolic :class:`MechanicalSystem` from a validated model."""
+
+from __future__ import annotations
+
+import symengine as se
+
+from ..expr.symbolic import to_symengine
+from .mechanical_system import MechanicalSystem, StopExpression
+
+
+def build_system(model) -> MechanicalSystem:
+    """Symbols for t, q, q_dot and parameters; definitions and inputs substituted in place."""
+    time = se.Symbol("t")
+    coordinate_names = tuple(model.coordinates)
+    coordinates = tuple(se.Symbol(name) for name in coordinate_names)
+    rates = tuple(se.Symbol(f"{name}_dot") for name in coordinate_names)
+    parameter_names = tuple(model.parameters)
+    parameters = tuple(se.Symbol(name) for name in parameter_names)
+
+    symbols: dict[str, se.Basic] = {"t": time}
+    symbols.update(zip(coordinate_names, coordinates))
+    symbols.update((f"{n}_dot", r) for n, r in zip(coordinate_names, rates))
+    symbols.update(zip(parameter_names, parameters))
+    inputs = _resolve_named({**model.definitions, **model.inputs}, symbols)
+    named_inputs = {name: inputs[name] for name in model.inputs}
+
+    def build(expression):
+        return to_symengine(expression, symbols)
+
+    if model.lagrangian is not None:
+        lagrangian = build(model.lagrangian)
+        at_rest = {rate: se.Integer(0) for rate in rates}
+        potential = -lagrangian.xreplace(at_rest)
+        kinetic = lagrangian + potential
+    else:
+        kinetic = build(model.kinetic)
+        potential = build(model.potential) if model.potential is not None else se.Integer(0)
+        lagrangian = kinetic - potential
+
+    forces = tuple(
+        build(model.forces[name]) if name in model.forces else se.Integer(0) for name in coordinate_names
+    )
+    outputs = {name: build(expression) for name, expression in model.outputs.items()}
+    stops = tuple(
+        StopExpression(stop.name, build(stop.expression), stop.direction) for stop in model.stop_conditions
+    )
+    return MechanicalSystem(
+        name=model.name,
+        time=time,
+        coordinates=coordinates,
+        rates=rates,
+        coordinate_names=coordinate_names,
+        parameters=parameters,
+        parameter_names=parameter_names,
+        lagrangian=lagrangian,
+        kinetic=kinetic,
+        potential=potential,
+        forces=forces,
+        inputs=named_inputs,
+        outputs=outputs,
+        stop_conditions=stops,
+    )
+
+
+def _resolve_named(expressions: dict, symbols: dict) -> dict:
+    """Build definitions and inputs in dependency order, each inlined into ``symbols``.
+
+    Validation has already refused cycles, so every pass resolves at least one name.
+    """
+    pending = dict(expressions)
+    resolved: dict[str, se.Basic] = {}
+    while pending:
+        ready = [name for name, expr in pending.items() if all(n in symbols for n in expr.names)]
+        if not ready:  # pragma: no cover - validation refuses cycles
+            raise AssertionError(f"unresolvable definitions: {sorted(pending)}")
+        for name in ready:
+            resolved[name] = to_symengine(pending.pop(name), symbols)
+            symbols[name] = resolved[name]
+    return resolved

@@ -1,0 +1,50 @@
+"""The symbolic mechanical system: symbols, Lagrangian, forces and observed quantities.
+
+This is the validated model turned into symengine objects; it knows nothing of
+YAML and nothing of how equations are derived from it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+
+@dataclass(frozen=True)
+class StopExpression:
+    """A stop condition: the run ends where ``expression`` crosses zero in ``direction``."""
+
+    name: str
+    expression: Any
+    direction: int
+
+
+@dataclass(frozen=True)
+class MechanicalSystem:
+    """A holonomic system in generalised coordinates ``q`` with rates ``q_dot``.
+
+    ``lagrangian`` is L(t, q, q_dot) (notes eq. 4.78); ``kinetic`` and ``potential`` are
+    T and V when the model gives them (otherwise V = -L at rest and T = L + V);
+    ``forces`` are the non-conservative generalised forces Q' of eq. (4.79), one per
+    coordinate. Inputs and definitions are already substituted into every expression;
+    ``inputs`` keeps them by name so that they can be logged.
+    """
+
+    name: str
+    time: Any
+    coordinates: tuple[Any, ...]
+    rates: tuple[Any, ...]
+    coordinate_names: tuple[str, ...]
+    parameters: tuple[Any, ...]
+    parameter_names: tuple[str, ...]
+    lagrangian: Any
+    kinetic: Any
+    potential: Any
+    forces: tuple[Any, ...]
+    inputs: dict[str, Any]
+    outputs: dict[str, Any]
+    stop_conditions: tuple[StopExpression, ...]
+
+    @property
+    def rate_names(self) -> tuple[str, ...]:
+        return tuple(f"{name}_dot" for name in self.coordinate_names)

@@ -1,0 +1,31 @@
+# yaml-language-server: $schema=../schemas/mechc-model-v1.json
+mechc: 1
+name: cylinder_on_slope
+description: >
+  A cylinder rolling without slipping down a slope, notes Example 15, Solution I:
+  q = theta with x = r q (eq. 4.91), T = m r^2 q_dot^2 (eq. 4.93),
+  V = m g (ell - r q) sin(alpha) (eq. 4.94), so q_ddot = g sin(alpha) / (2 r) (eq. 4.99).
+  The model is valid only while 0 <= q <= ell/r: the run stops at the end of the slope.
+parameters:
+  m: {value: 2.0, unit: kg, description: mass of the cylinder}
+  r: {value: 0.1, unit: m, description: radius of the cylinder}
+  ell: {value: 3.0, unit: m, description: length of the slope}
+  alpha: {value: 0.3, unit: rad, description: angle of the slope from the horizontal}
+  g: {value: 9.81, unit: m/s^2, description: gravitational acceleration}
+coordinates:
+  q: {initial: 0.0, rate: 0.0, unit: rad, description: rolling angle of the cylinder}
+lagrangian:
+  kinetic: m*r**2*q_dot**2
+  potential: m*g*(ell - r*q)*sin(alpha)
+outputs:
+  x: r*q
+simulate:
+  duration: 10.0
+  dt: 0.01
+  integrator: dopri5
+  rtol: 1.0e-10
+  atol: 1.0e-12
+  stop_when:
+    - name: end_of_slope
+      expression: ell/r - q
+      direction: falling
