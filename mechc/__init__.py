@@ -4,7 +4,7 @@ The public Python API (see README, "Python API")::
 
     import mechc
     model = mechc.compile_model("models/pendulum.yaml")
-    run = mechc.simulate(model, parameters={"l": 2.0}, duration=5.0)
+    run = model.simulate(parameters={"l": 2.0}, duration=5.0)
     run.times, run.column("theta"), run.outcome
 
 Heavy libraries (sympy, symengine, numba, rerun) are imported only when a
@@ -15,7 +15,7 @@ from __future__ import annotations
 
 __version__ = "0.1.0"
 
-__all__ = ["__version__", "compile_model", "load_model", "simulate", "MechcError", "ModelError"]
+__all__ = ["__version__", "compile_model", "load_model", "run_model", "MechcError", "ModelError"]
 
 from .errors import MechcError as MechcError
 from .errors import ModelError as ModelError
@@ -35,8 +35,8 @@ def compile_model(path_or_model, **options):
     return _compile(path_or_model, **options)
 
 
-def simulate(compiled, **overrides):
-    """Simulate a ``CompiledModel``; returns a ``Trajectory``."""
-    from .simulate import simulate as _simulate
+def run_model(path, **overrides):
+    """Compile (or load from the cache) and simulate a model file; returns a ``Trajectory``."""
+    from .pipeline import run_model as _run
 
-    return _simulate(compiled, **overrides)
+    return _run(path, **overrides)

@@ -1,20 +1,36 @@
 """Keys of the on-disk cache of generated modules.
 
-A key covers what changes the generated code: the mechc version, the
-code-generation format, the names and order of coordinates and parameters, and
-the text of every expression. Parameter values, initial conditions and
+A key covers what changes the generated code: the mechc version and a digest of
+the source of the stages that shape generated code (so an upgrade, or a local
+edit, never reuses a stale module), the names and order of coordinates and
+parameters, and the text of every expression. Parameter values, initial conditions and
 simulation settings are runtime inputs, so changing them reuses the module.
 """
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import json
 import re
+from pathlib import Path
 
 from .. import __version__
 
 CODEGEN_FORMAT = 1
+_STAGES_THAT_SHAPE_CODE = ("expr", "system", "derive", "codegen", "simulate/integrators")
+
+
+@functools.lru_cache(maxsize=1)
+def _generator_digest() -> str:
+    """SHA-256 over the source files of the stages that shape generated code."""
+    root = Path(__file__).resolve().parent.parent
+    digest = hashlib.sha256()
+    for stage in _STAGES_THAT_SHAPE_CODE:
+        for path in sorted((root / stage).glob("*.py")):
+            digest.update(path.name.encode())
+            digest.update(path.read_bytes())
+    return digest.hexdigest()
 
 
 def _text(expression) -> str | None:
@@ -26,6 +42,7 @@ def content_hash(model) -> str:
     canonical = {
         "mechc": __version__,
         "codegen_format": CODEGEN_FORMAT,
+        "generator": _generator_digest(),
         "parameters": list(model.parameters),
         "coordinates": list(model.coordinates),
         "definitions": {k: _text(v) for k, v in model.definitions.items()},

@@ -42,6 +42,12 @@ class CompiledModel:
             values[self.parameter_names.index(name)] = float(value)
         return values
 
+    def simulate(self, **overrides):
+        """Simulate this model; keyword arguments as ``mechc.simulate.simulate`` (parameters, duration, ...)."""
+        from ..simulate import simulate
+
+        return simulate(self, **overrides)
+
     def mass_matrix_at(self, x: np.ndarray | None = None, p: np.ndarray | None = None, t: float = 0.0) -> np.ndarray:
         """M(t, q, p) evaluated by the compiled kernel (initial state and defaults if omitted)."""
         n = len(self.coordinate_names)

@@ -18,10 +18,10 @@ from .module_loader import GENERATED_HEADER, default_cache_dir, import_module_fi
 
 
 def _loop_sources() -> str:
-    from ..simulate.integrators import dopri5, rk4
-    from ..simulate.observe_source import OBSERVE_ALL_SOURCE
+    """The integrator loops; ``observe_all`` comes from the kernels (numpy over rows, no JIT)."""
+    from ..simulate.integrators import RK4, Dopri5
 
-    return "\n\n".join(s.strip("\n") for s in (rk4.LOOP_SOURCE, dopri5.LOOP_SOURCE, OBSERVE_ALL_SOURCE)) + "\n"
+    return "\n\n".join(s.LOOP_SOURCE.strip("\n") for s in (RK4, Dopri5)) + "\n"
 
 
 def module_source(eom, digest: str) -> str:

@@ -5,10 +5,11 @@ expressions after common-subexpression elimination, and writes its outputs. The
 right-hand side solves ``M a = f`` with an LDLᵀ factorisation (unrolled for small
 systems) and reports a mass matrix that is not positive definite with code 5.
 
-The kernels used inside the time loop (``rhs``, ``events``) and ``mass_matrix`` are
-numba-compiled. The observed quantities are evaluated once per stored row, after
-the loop, so ``observe_all`` is plain numpy over all rows at once: it costs no
-JIT time, which for large models is longer than the run (measured: 12 s at n=12).
+The kernels used inside the time loop (``rhs``, ``events``) are numba-compiled.
+The observed quantities are evaluated once per stored row, after the loop, so
+``observe_all`` is plain numpy over all rows at once, and ``mass_matrix`` (used
+for checks at the initial state) is plain numpy too: neither costs JIT time,
+which for large models is longer than the run (measured: 12 s at n=12).
 """
 
 from __future__ import annotations
@@ -67,17 +68,17 @@ def _solve_positive_definite(M, f):
 class _KernelWriter:
     """Renames user symbols to internal ones and writes kernel bodies with CSE."""
 
-    def __init__(self, eom: EquationsOfMotion, *, arrays: bool = False):
+    def __init__(self, eom: EquationsOfMotion, *, arrays: bool = False, rows: bool = False):
         self.eom = eom
         self.arrays = arrays
         self.rename = {}
         self.names = {}
         self.loads = {}
         for i, symbol in enumerate(eom.state):
-            self._declare(symbol, f"_x{i}", f"xs[:, {i}]" if arrays else f"x[{i}]")
+            self._declare(symbol, f"_x{i}", f"xs[:, {i}]" if rows else f"x[{i}]")
         for j, symbol in enumerate(eom.parameters):
             self._declare(symbol, f"_p{j}", f"p[{j}]")
-        self._declare(eom.time, "_t", "ts" if arrays else "t")
+        self._declare(eom.time, "_t", "ts" if rows else "t")
 
     def _declare(self, symbol, local: str, load: str) -> None:
         internal = se.Symbol(local)
@@ -109,8 +110,10 @@ def _basic(value):
 def kernel_sources(eom: EquationsOfMotion) -> str:
     """Source of ``rhs``, ``observe``, ``events`` and ``mass_matrix`` for ``eom``."""
     writer = _KernelWriter(eom)
-    parts = [HELPERS.strip("\n"), _rhs(eom, writer), _mass_matrix(eom, writer), _events(eom, writer)]
-    parts += [STATE_RATES_ALL.strip("\n"), _observe_all(eom, _KernelWriter(eom, arrays=True)), OBSERVE.strip("\n")]
+    numpy_writer = _KernelWriter(eom, arrays=True)
+    parts = [HELPERS.strip("\n"), _rhs(eom, writer), _events(eom, writer), _mass_matrix(eom, numpy_writer)]
+    parts += [STATE_RATES_ALL.strip("\n"), _observe_all(eom, _KernelWriter(eom, arrays=True, rows=True))]
+    parts.append(OBSERVE.strip("\n"))
     return "\n\n\n".join(parts) + "\n"
 
 
@@ -167,7 +170,8 @@ def _unrolled_solve(n: int) -> list[str]:
 def _mass_matrix(eom: EquationsOfMotion, writer: _KernelWriter) -> str:
     pairs = _lower_triangle(eom)
     lines, results = writer.body([eom.mass_matrix[i][j] for i, j in pairs])
-    out = [KERNEL_DECORATOR, "def mass_matrix(t, x, p, out):", *lines]
+    # Plain numpy, not jitted: it is called once per run, for the checks at the initial state.
+    out = ["def mass_matrix(t, x, p, out):", *lines]
     for (i, j), value in zip(pairs, results):
         out.append(f"    out[{i}, {j}] = {value}")
         if i != j:

@@ -1,0 +1,51 @@
+"""The ``mechc`` command line: thin commands over the Python API.
+
+Importing this package imports typer and rich only; each command imports the
+stages it needs when it runs, so ``mechc --help`` and ``mechc validate`` never
+load numba, sympy, symengine or rerun.
+"""
+
+from __future__ import annotations
+
+import typer
+
+from .. import __version__
+from . import check as _check
+from . import equations as _equations
+from . import schema as _schema
+from . import simulate as _simulate
+from . import validate as _validate
+
+app = typer.Typer(
+    name="mechc",
+    help="mechc: a declarative model compiler for mechanical systems (YAML model -> equations -> numba -> rerun).",
+    no_args_is_help=True,
+    add_completion=False,
+    pretty_exceptions_enable=False,
+    rich_markup_mode=None,
+)
+
+
+def _version(value: bool) -> None:
+    if value:
+        typer.echo(f"mechc {__version__}")
+        raise typer.Exit()
+
+
+@app.callback()
+def _main(
+    version: bool = typer.Option(False, "--version", callback=_version, is_eager=True, help="Print the version and exit."),
+) -> None:
+    """mechc: a declarative model compiler for mechanical systems."""
+
+
+app.command("validate")(_validate.validate)
+app.command("simulate")(_simulate.simulate)
+app.command("check")(_check.check)
+app.command("equations")(_equations.equations)
+app.command("schema")(_schema.schema)
+
+
+def main() -> None:
+    """Console-script entry point."""
+    app()

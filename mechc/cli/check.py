@@ -1,0 +1,44 @@
+"""``mechc check FILE...``: what CI runs — validate, derive, compile and simulate every model."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from ..errors import MechcError
+from ._report import EXIT_INVALID_MODEL, EXIT_RUN_FAILED
+
+
+def check(
+    files: Annotated[list[Path], typer.Argument(help="Model files to check.", show_default=False)],
+) -> None:
+    """Validate, derive, compile and simulate each model with its own settings.
+
+    Prints one line per model (outcome, energy drift, power-balance residual).
+    Exit 0 when every run ends as asked, 1 when a run ends early, 2 when a model is invalid.
+    """
+    import numpy as np
+
+    from ..pipeline import compile_model
+    from ..simulate import simulate
+
+    invalid = failed = 0
+    for path in files:
+        try:
+            run = simulate(compile_model(path))
+        except MechcError as error:
+            invalid += 1
+            typer.echo(error.format() if hasattr(error, "format") else str(error), err=True)
+            continue
+        H, residual = run.column("H"), run.column("power_residual")
+        drift = float(np.nanmax(np.abs(H - H[0]))) if len(H) else float("nan")
+        worst = float(np.nanmax(np.abs(residual))) if len(residual) else float("nan")
+        status = "ok" if run.outcome.ok else "FAILED"
+        failed += not run.outcome.ok
+        typer.echo(f"{path}: {status}: {run.message}; H drift {drift:.3g}, max |power residual| {worst:.3g}")
+    if invalid:
+        raise typer.Exit(EXIT_INVALID_MODEL)
+    if failed:
+        raise typer.Exit(EXIT_RUN_FAILED)

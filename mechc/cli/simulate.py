@@ -1,0 +1,124 @@
+"""``mechc simulate FILE``: derive, compile, simulate and record a model."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated, Optional
+
+import typer
+
+from ..errors import MechcError
+from ._report import EXIT_RUN_FAILED, StageTimer, console, fail
+
+
+def simulate(
+    file: Annotated[Path, typer.Argument(help="The model file.", show_default=False)],
+    set_: Annotated[
+        Optional[list[str]],
+        typer.Option("--set", help="Override a parameter, initial coordinate or rate: --set m=2 --set theta=0.1."),
+    ] = None,
+    duration: Annotated[Optional[float], typer.Option(help="Simulated time in seconds.")] = None,
+    dt: Annotated[Optional[float], typer.Option(help="Output interval in seconds.")] = None,
+    integrator: Annotated[Optional[str], typer.Option(help="rk4 (fixed step) or dopri5 (adaptive).")] = None,
+    step: Annotated[Optional[float], typer.Option(help="Step of fixed-step integrators (default: dt).")] = None,
+    rtol: Annotated[Optional[float], typer.Option(help="Relative tolerance of adaptive integrators.")] = None,
+    atol: Annotated[Optional[float], typer.Option(help="Absolute tolerance of adaptive integrators.")] = None,
+    max_steps: Annotated[Optional[int], typer.Option(help="Stop after this many steps.")] = None,
+    out: Annotated[Optional[Path], typer.Option(help="The .rrd file (default: <model name>.rrd).")] = None,
+    csv: Annotated[Optional[Path], typer.Option(help="Also write the table as CSV.")] = None,
+    parquet: Annotated[Optional[Path], typer.Option(help="Also write the table as Parquet.")] = None,
+    no_rrd: Annotated[bool, typer.Option("--no-rrd", help="Do not write the .rrd recording.")] = False,
+    quiet: Annotated[bool, typer.Option("--quiet", "-q", help="Print only the summary.")] = False,
+) -> None:
+    """Simulate a model and write a rerun recording (and optionally CSV/Parquet).
+
+    Exit code 0 when the run reached its end time or a stop condition, 1 when it
+    ended early (blow-up, singular mass matrix, max steps; the partial results are
+    still written), 2 when the model or an option is invalid.
+    """
+    out_console = console()
+    timer = StageTimer(out_console, quiet=quiet)
+    try:
+        compiled, run = _run(file, timer, set_ or [], duration, dt, integrator, step, rtol, atol, max_steps)
+        with timer.stage("write", "writing outputs"):
+            written = _write(compiled, run, out, csv, parquet, no_rrd)
+    except MechcError as error:
+        raise fail(error) from None
+    _summary(out_console, run, written)
+    if not run.outcome.ok:
+        raise typer.Exit(EXIT_RUN_FAILED)
+
+
+def _run(file, timer, assignments, duration, dt, integrator, step, rtol, atol, max_steps):
+    import numpy as np
+
+    from ..codegen import generate, load_cached
+    from ..derive.sanity import check_initial_state
+    from ..pipeline import derive_model, load_model
+    from ..simulate import simulate as run_simulation
+    from ..simulate.integrators import integrator_from_name, integrator_from_settings
+    from .overrides import parse_assignments, split_overrides
+
+    with timer.stage("load", "reading and validating the model"):
+        model = load_model(file)
+        values = parse_assignments(assignments)
+    with timer.stage("derive", "deriving the equations of motion"):
+        compiled = load_cached(model)
+        equations = derive_model(model) if compiled is None else None
+    with timer.stage("compile", "generating and compiling kernels" if compiled is None else "loading cached kernels"):
+        if compiled is None:
+            compiled = generate(equations, model)
+        check_initial_state(compiled, model)
+        parameters, initial = split_overrides(compiled, values)
+        chosen = integrator_from_settings(model.simulation, integrator)
+        settings = {"step": step} if chosen.name == "rk4" else {"rtol": rtol, "atol": atol}
+        if any(v is not None for v in settings.values()):
+            current = {k: getattr(chosen, k) for k in settings}
+            current.update({k: v for k, v in settings.items() if v is not None})
+            chosen = integrator_from_name(chosen.name, **current)
+        # Compile (or load from numba's cache) the chosen loop now, so "simulate" times only the run.
+        chosen.run(compiled.module, compiled.initial_state.copy(), compiled.parameters(), np.zeros(1), 1,
+                   np.asarray(compiled.event_directions, dtype=np.int64))
+    with timer.stage("simulate", f"simulating with {chosen.name}"):
+        run = run_simulation(
+            compiled,
+            parameters=parameters,
+            initial_state=initial or None,
+            duration=duration,
+            dt=dt,
+            integrator=chosen,
+            max_steps=max_steps,
+        )
+    return compiled, run
+
+
+def _write(compiled, run, out, csv, parquet, no_rrd) -> list[Path]:
+    from ..log import write_csv, write_parquet, write_rrd
+
+    written = []
+    if not no_rrd:
+        target = out if out is not None else Path(f"{run.model_name}.rrd")
+        inputs = {name: "inputs" for name in compiled.model.inputs}
+        written.append(write_rrd(run, target, groups=inputs or None))
+    if csv is not None:
+        written.append(write_csv(run, csv))
+    if parquet is not None:
+        written.append(write_parquet(run, parquet))
+    return written
+
+
+def _summary(out, run, written) -> None:
+    import numpy as np
+
+    H = run.column("H")
+    finite = H[np.isfinite(H)]
+    drift = float(np.max(np.abs(finite - finite[0]))) if finite.size else float("nan")
+    scale = max(float(np.max(np.abs(finite))) if finite.size else 0.0, 1e-300)
+    style = "green" if run.outcome.ok else "red"
+    out.print(f"[{style}]{run.message}[/{style}]")
+    out.print(
+        f"  {len(run.times)} rows, {run.steps} steps ({run.rejected_steps} rejected), "
+        f"simulated in {run.wall_time:.3f} s; energy H drift {drift:.3g} (relative {drift / scale:.2g})"
+    )
+    for path in written:
+        out.print(f"  wrote {path}")
