@@ -1,0 +1,29 @@
+"""Stage ``mechc.simulate``: integrators, stop conditions and outcomes -> :class:`Trajectory`.
+
+Nothing here imports numba: the jitted loops live in the generated module
+(``compiled.module``), whose source the integrators provide as text.
+"""
+
+from .integrators import AbstractIntegrator as AbstractIntegrator
+from .integrators import Dopri5 as Dopri5
+from .integrators import RK4 as RK4
+from .integrators import integrator_from_name as integrator_from_name
+from .generated_source import simulation_source as simulation_source
+from .observe_source import OBSERVE_ALL_SOURCE as OBSERVE_ALL_SOURCE
+from .outcome import Outcome as Outcome
+from .run import output_times as output_times
+from .run import simulate as simulate
+from .trajectory import Trajectory as Trajectory
+
+__all__ = [
+    "AbstractIntegrator",
+    "Dopri5",
+    "OBSERVE_ALL_SOURCE",
+    "Outcome",
+    "RK4",
+    "Trajectory",
+    "integrator_from_name",
+    "output_times",
+    "simulation_source",
+    "simulate",
+]

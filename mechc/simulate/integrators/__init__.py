@@ -1,0 +1,10 @@
+"""Time-stepping methods; each one's loop is source text pasted into generated modules."""
+
+from .base import AbstractIntegrator as AbstractIntegrator
+from ._buffers import LoopResult as LoopResult
+from .dopri5 import Dopri5 as Dopri5
+from .names import integrator_from_name as integrator_from_name
+from .names import integrator_from_settings as integrator_from_settings
+from .rk4 import RK4 as RK4
+
+__all__ = ["AbstractIntegrator", "Dopri5", "LoopResult", "RK4", "integrator_from_name", "integrator_from_settings"]

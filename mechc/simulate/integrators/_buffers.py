@@ -1,0 +1,56 @@
+"""Output buffers of the jitted loops and the result read back from them."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+# Layout of the loops' ``info`` array (float64[8]).
+INFO_FIELDS = ("status", "n_rows", "n_steps", "n_rejected", "event_index", "bad_variable_index", "t_stop", "last_step")
+
+
+@dataclass(frozen=True)
+class LoopResult:
+    """What one jitted loop produced: the stored rows and how the run ended."""
+
+    times: np.ndarray
+    states: np.ndarray
+    status: int
+    steps: int
+    rejected_steps: int
+    event_index: int
+    bad_variable_index: int
+    t_stop: float
+    last_step: float
+
+
+def allocate(t_out: np.ndarray, n_state: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``xs`` (len(t_out)+1, n_state), ``ts`` and ``info``: one row per output time plus a final row."""
+    rows = t_out.shape[0] + 1
+    return np.zeros((rows, n_state)), np.zeros(rows), np.zeros(len(INFO_FIELDS))
+
+
+def loop_arguments(x0, p, t_out, event_directions) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """The arrays in the dtypes the jitted loops are compiled for (one signature, one cache entry)."""
+    return (
+        np.ascontiguousarray(x0, dtype=np.float64),
+        np.ascontiguousarray(p, dtype=np.float64),
+        np.ascontiguousarray(t_out, dtype=np.float64),
+        np.ascontiguousarray(event_directions, dtype=np.int64),
+    )
+
+
+def read_result(xs: np.ndarray, ts: np.ndarray, info: np.ndarray) -> LoopResult:
+    rows = int(info[1])
+    return LoopResult(
+        times=ts[:rows].copy(),
+        states=xs[:rows].copy(),
+        status=int(info[0]),
+        steps=int(info[2]),
+        rejected_steps=int(info[3]),
+        event_index=int(info[4]),
+        bad_variable_index=int(info[5]),
+        t_stop=float(info[6]),
+        last_step=float(info[7]),
+    )

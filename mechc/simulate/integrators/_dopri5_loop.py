@@ -1,0 +1,282 @@
+"""The Dormand–Prince 5(4) loop, as real Python that is pasted into generated modules.
+
+Coefficients, error norm, PI step-size control, initial step and dense output
+follow Hairer–Nørsett–Wanner I (II.4, II.5, II.6, Table 5.2) and their code DOPRI5.
+``rhs``, ``events``, ``N_STATE`` and ``N_EVENT`` are the generated module's globals.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ..loop_source import N_EVENT, N_STATE, events, rhs
+from ._events import first_crossing as _dopri5_first_crossing
+from ._events import first_non_finite as _dopri5_first_non_finite
+from ._events import write_info as _dopri5_write_info
+from ._events import write_row as _dopri5_write_row
+
+
+def _dopri5_initial_step(t, x, p, f0, rtol, atol, h_max, x1, f1):
+    """Starting step from the sizes of x, f and an estimate of f' (HNW I, II.4, "Starting step size")."""
+    dnf = 0.0
+    dny = 0.0
+    for i in range(N_STATE):
+        sk = atol + rtol * abs(x[i])
+        dnf += (f0[i] / sk) ** 2
+        dny += (x[i] / sk) ** 2
+    h = 1e-6 if dnf <= 1e-10 or dny <= 1e-10 else 0.01 * math.sqrt(dny / dnf)
+    h = min(h, h_max)
+    for i in range(N_STATE):
+        x1[i] = x[i] + h * f0[i]
+    if rhs(t + h, x1, p, f1) != 0:
+        return h
+    der2 = 0.0
+    for i in range(N_STATE):
+        sk = atol + rtol * abs(x[i])
+        der2 += ((f1[i] - f0[i]) / sk) ** 2
+    der12 = max(math.sqrt(der2) / h, math.sqrt(dnf))
+    if not math.isfinite(der12):
+        return h
+    h1 = max(1e-6, h * 1e-3) if der12 <= 1e-15 else (0.01 / der12) ** 0.2
+    return min(100.0 * h, h1, h_max)
+
+
+def _dopri5_stages(t, x, p, h, k1, k2, k3, k4, k5, k6, k7, stage, x_new):
+    """Stages 2..7 from k1 = f(t, x); x_new is the 5th-order solution, k7 = f(t + h, x_new) (FSAL)."""
+    for i in range(N_STATE):
+        stage[i] = x[i] + h * (1.0 / 5.0) * k1[i]
+    code = rhs(t + h / 5.0, stage, p, k2)
+    if code != 0:
+        return code
+    for i in range(N_STATE):
+        stage[i] = x[i] + h * (3.0 / 40.0 * k1[i] + 9.0 / 40.0 * k2[i])
+    code = rhs(t + 3.0 * h / 10.0, stage, p, k3)
+    if code != 0:
+        return code
+    for i in range(N_STATE):
+        stage[i] = x[i] + h * (44.0 / 45.0 * k1[i] - 56.0 / 15.0 * k2[i] + 32.0 / 9.0 * k3[i])
+    code = rhs(t + 4.0 * h / 5.0, stage, p, k4)
+    if code != 0:
+        return code
+    for i in range(N_STATE):
+        stage[i] = x[i] + h * (
+            19372.0 / 6561.0 * k1[i] - 25360.0 / 2187.0 * k2[i] + 64448.0 / 6561.0 * k3[i] - 212.0 / 729.0 * k4[i]
+        )
+    code = rhs(t + 8.0 * h / 9.0, stage, p, k5)
+    if code != 0:
+        return code
+    for i in range(N_STATE):
+        stage[i] = x[i] + h * (
+            9017.0 / 3168.0 * k1[i]
+            - 355.0 / 33.0 * k2[i]
+            + 46732.0 / 5247.0 * k3[i]
+            + 49.0 / 176.0 * k4[i]
+            - 5103.0 / 18656.0 * k5[i]
+        )
+    code = rhs(t + h, stage, p, k6)
+    if code != 0:
+        return code
+    for i in range(N_STATE):
+        x_new[i] = x[i] + h * (
+            35.0 / 384.0 * k1[i]
+            + 500.0 / 1113.0 * k3[i]
+            + 125.0 / 192.0 * k4[i]
+            - 2187.0 / 6784.0 * k5[i]
+            + 11.0 / 84.0 * k6[i]
+        )
+    return rhs(t + h, x_new, p, k7)
+
+
+def _dopri5_error(h, x, x_new, k1, k3, k4, k5, k6, k7, rtol, atol):
+    """RMS of the embedded error estimate scaled by atol + rtol max(|x|, |x_new|) (HNW I, eq. 4.11)."""
+    total = 0.0
+    for i in range(N_STATE):
+        estimate = h * (
+            71.0 / 57600.0 * k1[i]
+            - 71.0 / 16695.0 * k3[i]
+            + 71.0 / 1920.0 * k4[i]
+            - 17253.0 / 339200.0 * k5[i]
+            + 22.0 / 525.0 * k6[i]
+            - 1.0 / 40.0 * k7[i]
+        )
+        sk = atol + rtol * max(abs(x[i]), abs(x_new[i]))
+        total += (estimate / sk) ** 2
+    return math.sqrt(total / max(N_STATE, 1))
+
+
+def _dopri5_dense_coefficients(h, x, x_new, k1, k3, k4, k5, k6, k7, rcont):
+    """Coefficients of the 4th-order continuous extension over the accepted step (HNW I, II.6)."""
+    for i in range(N_STATE):
+        difference = x_new[i] - x[i]
+        bspl = h * k1[i] - difference
+        rcont[0, i] = x[i]
+        rcont[1, i] = difference
+        rcont[2, i] = bspl
+        rcont[3, i] = difference - h * k7[i] - bspl
+        rcont[4, i] = h * (
+            -12715105075.0 / 11282082432.0 * k1[i]
+            + 87487479700.0 / 32700410799.0 * k3[i]
+            - 10690763975.0 / 1880347072.0 * k4[i]
+            + 701980252875.0 / 199316789632.0 * k5[i]
+            - 1453857185.0 / 822651844.0 * k6[i]
+            + 69997945.0 / 29380423.0 * k7[i]
+        )
+
+
+def _dopri5_dense(rcont, theta, out):
+    """The state at t + theta h, 0 <= theta <= 1, from the dense-output coefficients."""
+    theta1 = 1.0 - theta
+    for i in range(N_STATE):
+        out[i] = rcont[0, i] + theta * (
+            rcont[1, i] + theta1 * (rcont[2, i] + theta * (rcont[3, i] + theta1 * rcont[4, i]))
+        )
+
+
+def dopri5_loop(x0, p, t_out, rtol, atol, h0, max_steps, event_dir, xs, ts, info, controller):
+    """Adaptive Dormand–Prince from t_out[0] to t_out[-1]; rows at t_out from the dense output.
+
+    ``controller`` = [safety, min_factor, max_factor, max_step, beta]: the new step is
+    h err^-(0.2 - 0.75 beta) err_old^beta times the safety factor, kept within
+    [min_factor, max_factor] h (PI control, HNW II, IV.2; beta = 0 is the standard one).
+    """
+    safety = controller[0]
+    min_factor = controller[1]
+    max_factor = controller[2]
+    max_step = controller[3]
+    beta = controller[4]
+    n_out = t_out.shape[0]
+    t = t_out[0]
+    t_end = t_out[n_out - 1]
+    x = x0.copy()
+    x_new = np.empty(N_STATE)
+    x_dense = np.empty(N_STATE)
+    stage = np.empty(N_STATE)
+    k1 = np.empty(N_STATE)
+    k2 = np.empty(N_STATE)
+    k3 = np.empty(N_STATE)
+    k4 = np.empty(N_STATE)
+    k5 = np.empty(N_STATE)
+    k6 = np.empty(N_STATE)
+    k7 = np.empty(N_STATE)
+    rcont = np.empty((5, N_STATE))
+    g_old = np.empty(N_EVENT)
+    g_new = np.empty(N_EVENT)
+    g_try = np.empty(N_EVENT)
+    rows = _dopri5_write_row(ts, xs, 0, t, x)
+    status = 0
+    steps = 0
+    rejected = 0
+    event_index = -1
+    bad_variable = -1
+    trial_bad = -1
+    trial_failure = 0
+    h = 0.0
+    next_out = 1
+    if n_out > 1:
+        status = rhs(t, x, p, k1)
+        if status == 0:
+            bad_variable = _dopri5_first_non_finite(k1)
+            if bad_variable >= 0:
+                status = 3
+        if N_EVENT > 0:
+            events(t, x, p, g_old)
+        h = h0 if h0 > 0.0 else _dopri5_initial_step(t, x, p, k1, rtol, atol, max_step, stage, k2)
+        h = min(h, max_step)
+    expo1 = 0.2 - 0.75 * beta
+    facold = 1e-4
+    last_rejected = False
+    while n_out > 1 and status == 0:
+        if steps + rejected >= max_steps:
+            status = 2
+            break
+        if h < max(16.0 * 2.220446049250313e-16 * abs(t), 1e-300):
+            # Failed trials all the way down to no step at all: the failure is the solution's own.
+            status = trial_failure if trial_failure != 0 else 4
+            bad_variable = trial_bad
+            break
+        # Stretch the last step by up to 1% rather than leave a sliver before t_end (as DOPRI5).
+        last = t + 1.01 * h >= t_end
+        if last:
+            h = t_end - t
+        code = _dopri5_stages(t, x, p, h, k1, k2, k3, k4, k5, k6, k7, stage, x_new)
+        err = _dopri5_error(h, x, x_new, k1, k3, k4, k5, k6, k7, rtol, atol) if code == 0 else 0.0
+        if code != 0 or not math.isfinite(err):
+            # A trial stage can leave the region where M is positive definite, or overflow,
+            # while the solution does not: retry a fifth as long, whatever min_factor says.
+            trial_failure = code if code != 0 else 3
+            trial_bad = -1
+            if code == 0:
+                trial_bad = _dopri5_first_non_finite(x_new)
+                if trial_bad < 0:
+                    trial_bad = _dopri5_first_non_finite(k7)
+            rejected += 1
+            h *= 0.2
+            last_rejected = True
+            continue
+        trial_failure = 0
+        trial_bad = -1
+        fac11 = err**expo1
+        if err > 1.0:
+            rejected += 1
+            h = h / min(1.0 / min_factor, fac11 / safety)
+            last_rejected = True
+            continue
+        steps += 1
+        fac = min(1.0 / min_factor, max(1.0 / max_factor, fac11 / facold**beta / safety))
+        h_new = h / fac
+        facold = max(err, 1e-4)
+        t_new = t_end if last else t + h
+        _dopri5_dense_coefficients(h, x, x_new, k1, k3, k4, k5, k6, k7, rcont)
+        t_limit = t_new
+        theta_stop = 1.0
+        if N_EVENT > 0:
+            events(t_new, x_new, p, g_new)
+            event_index = _dopri5_first_crossing(g_old, g_new, event_dir)
+            if event_index >= 0:
+                # Bisection on the dense output down to ~1e-13 relative in t.
+                lo = 0.0
+                for _ in range(200):
+                    if (theta_stop - lo) * h <= 1e-13 * max(abs(t_new), h):
+                        break
+                    mid = 0.5 * (lo + theta_stop)
+                    _dopri5_dense(rcont, mid, x_dense)
+                    events(t + mid * h, x_dense, p, g_try)
+                    if _dopri5_first_crossing(g_old, g_try, event_dir) >= 0:
+                        theta_stop = mid
+                    else:
+                        lo = mid
+                t_limit = t + theta_stop * h if theta_stop < 1.0 else t_new
+        while next_out < n_out and (t_out[next_out] < t_limit or (event_index < 0 and t_out[next_out] == t_new)):
+            if t_out[next_out] == t_new:
+                rows = _dopri5_write_row(ts, xs, rows, t_new, x_new)
+            else:
+                _dopri5_dense(rcont, (t_out[next_out] - t) / h, x_dense)
+                rows = _dopri5_write_row(ts, xs, rows, t_out[next_out], x_dense)
+            next_out += 1
+        if event_index >= 0:
+            if theta_stop < 1.0:
+                _dopri5_dense(rcont, theta_stop, x_new)
+                events(t_limit, x_new, p, g_new)
+                event_index = max(_dopri5_first_crossing(g_old, g_new, event_dir), 0)
+            t = t_limit
+            x[:] = x_new
+            rows = _dopri5_write_row(ts, xs, rows, t, x)
+            status = 1
+            break
+        if last_rejected:
+            h_new = min(h_new, h)
+        last_rejected = False
+        k1[:] = k7
+        x[:] = x_new
+        t = t_new
+        if N_EVENT > 0:
+            g_old[:] = g_new
+        if last:
+            break
+        h = min(h_new, max_step)
+    if status != 0 and status != 1 and t > ts[rows - 1]:
+        # A failure keeps everything computed so far: the last good state ends the rows.
+        rows = _dopri5_write_row(ts, xs, rows, t, x)
+    _dopri5_write_info(info, status, rows, steps, rejected, event_index, bad_variable, t, h)

@@ -1,0 +1,64 @@
+"""Loop pieces shared by the integrators: stop-condition crossings and finiteness.
+
+These are pasted into each integrator's ``LOOP_SOURCE`` under a prefixed name
+(``_rk4_first_crossing``, ``_dopri5_first_crossing``, ...) so that the sources of
+several integrators can live in one generated module.
+"""
+
+from __future__ import annotations
+
+import math
+
+
+def first_crossing(g_old, g_new, event_dir):
+    """Index of the first stop condition whose value changed sign in its direction, or -1.
+
+    Rising (+1) means from below zero to zero or above, falling (-1) the reverse,
+    0 either. A value exactly zero before the step is not a crossing, so a run
+    that starts on a stop condition's zero does not end at once.
+    """
+    for k in range(g_old.shape[0]):
+        before = g_old[k]
+        after = g_new[k]
+        rising = before < 0.0 and after >= 0.0
+        falling = before > 0.0 and after <= 0.0
+        direction = event_dir[k]
+        if (rising and direction >= 0) or (falling and direction <= 0):
+            return k
+    return -1
+
+
+def first_non_finite(x):
+    """Index of the first NaN or infinite entry of ``x``, or -1 when all are finite."""
+    for i in range(x.shape[0]):
+        if not math.isfinite(x[i]):
+            return i
+    return -1
+
+
+def write_row(ts, xs, row, t, x):
+    """Store the state ``x`` at time ``t`` as row ``row``; returns the next row index."""
+    ts[row] = t
+    for i in range(x.shape[0]):
+        xs[row, i] = x[i]
+    return row + 1
+
+
+def write_info(info, status, rows, steps, rejected, event_index, bad_variable, t_stop, last_step):
+    """Fill ``info`` = [status, n_rows, n_steps, n_rejected, event_index, bad_variable_index, t_stop, last_step]."""
+    info[0] = status
+    info[1] = rows
+    info[2] = steps
+    info[3] = rejected
+    info[4] = event_index
+    info[5] = bad_variable
+    info[6] = t_stop
+    info[7] = last_step
+
+
+SHARED_HELPERS = (first_crossing, first_non_finite, write_row, write_info)
+
+
+def prefixed_names(prefix: str) -> dict[str, str]:
+    """The pasted name of each shared helper for one integrator: ``first_crossing`` -> ``_rk4_first_crossing``."""
+    return {helper.__name__: f"_{prefix}_{helper.__name__}" for helper in SHARED_HELPERS}

@@ -1,0 +1,62 @@
+"""How the integrator loops become source text for the generated module.
+
+numba caches a jitted loop on disk only when the loop calls the model's
+right-hand side as a module-level global (a kernel passed as an argument makes
+numba recompile in every process, about 2 s each time). So each loop is written
+here as real, importable Python that calls the globals of the generated module
+by name, and :func:`njit_source` turns it into text that the code generator
+pastes beside the model's kernels (docs/architecture.md, stage ``mechc.codegen``).
+
+Why ``inspect.getsource`` of real functions rather than a string literal: the
+loops are then ordinary Python that linters, editors and coverage see, and a
+typo is an import-time error here instead of a numba error in a generated file.
+
+The names below are stand-ins for the generated module's ABI so that the loop
+modules import cleanly; they are never called (the generated module defines
+the real ones, and the pasted loop text resolves its globals there).
+"""
+
+from __future__ import annotations
+
+import inspect
+import re
+import textwrap
+from collections.abc import Callable, Mapping
+
+N_STATE = 0  # generated: number of state variables, x = [q, q_dot]
+N_EVENT = 0  # generated: number of stop conditions
+N_OBSERVED = 0  # generated: number of observed quantities
+
+
+def rhs(t, x, p, dx):  # pragma: no cover - stand-in, see module docstring
+    """Generated: writes dx/dt into ``dx``; returns 0, or 5 for a singular mass matrix."""
+    raise NotImplementedError("rhs is defined by the generated module")
+
+
+def events(t, x, p, out):  # pragma: no cover - stand-in
+    """Generated: writes the N_EVENT stop-condition values into ``out``."""
+    raise NotImplementedError("events is defined by the generated module")
+
+
+def observe(t, x, p, out):  # pragma: no cover - stand-in
+    """Generated: writes the N_OBSERVED observed quantities into ``out``; returns 0 when fine."""
+    raise NotImplementedError("observe is defined by the generated module")
+
+
+def njit_source(*functions: Callable, rename: Mapping[str, str] | None = None) -> str:
+    """The source of ``functions``, each preceded by ``@njit(cache=True)``, ready to paste.
+
+    ``rename`` maps a function's name to the name it gets in the pasted text; shared
+    helpers get an integrator prefix there so that pasting several integrators'
+    sources into one module defines every helper once.
+    """
+    rename = dict(rename or {})
+    pieces = []
+    for function in functions:
+        text = textwrap.dedent(inspect.getsource(function))
+        if text.lstrip().startswith("@"):
+            raise ValueError(f"{function.__name__} must be a plain function; njit_source adds the decorator")
+        new_name = rename.get(function.__name__, function.__name__)
+        text = re.sub(rf"^def {function.__name__}\(", f"def {new_name}(", text, count=1)
+        pieces.append("@njit(cache=True)\n" + text)
+    return "\n\n".join(pieces) + "\n"
