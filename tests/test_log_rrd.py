@@ -9,7 +9,7 @@ import uuid
 import numpy as np
 import pyarrow as pa
 import pytest
-from test_log_trajectory import OBSERVED, SOURCE, harmonic_trajectory
+from .test_log_trajectory import OBSERVED, SOURCE, harmonic_trajectory
 
 from mechc.errors import OutputError
 from mechc.log import write_rrd

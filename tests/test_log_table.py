@@ -8,7 +8,7 @@ import json
 import numpy as np
 import pyarrow.parquet as pq
 import pytest
-from test_log_trajectory import harmonic_trajectory
+from .test_log_trajectory import harmonic_trajectory
 
 from mechc.errors import OutputError
 from mechc.log import write_csv, write_parquet

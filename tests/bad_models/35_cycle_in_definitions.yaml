@@ -1,0 +1,24 @@
+# expect: 13:27: definitions form a cycle: x_bob -> y_bob -> x_bob
+# hint: a definition cannot depend on itself, directly or through other definitions
+mechc: 1
+name: pendulum
+parameters:
+  m: 1.0
+  g: 9.81
+  l: {value: 1.0, unit: m}
+  c: 0.1
+coordinates:
+  theta: {initial: 0.5, rate: 0.0, unit: rad}
+definitions:
+  x_bob: l*sin(theta) + 0*y_bob
+  y_bob: -l*cos(theta) + 0*x_bob
+lagrangian:
+  kinetic: 0.5*m*l**2*theta_dot**2
+  potential: m*g*l*(1 - cos(theta))
+forces:
+  theta: -c*theta_dot
+outputs:
+  bob_x: l*sin(theta)
+simulate:
+  duration: 10.0
+  dt: 0.01

@@ -1,0 +1,30 @@
+"""Shared test setup: one cache of generated modules for the whole session."""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+MODELS = ROOT / "models"
+
+# Generated modules and numba's machine code are cached across test runs (and
+# keyed by content, so a stale entry is never reused); CI starts from an empty one.
+os.environ.setdefault("MECHC_CACHE_DIR", str(ROOT / ".mechc_cache"))
+
+
+@pytest.fixture(scope="session")
+def compiled_models():
+    """Compile each shipped model once per session: name -> CompiledModel."""
+    from mechc.pipeline import compile_model
+
+    cache: dict[str, object] = {}
+
+    def get(name: str):
+        if name not in cache:
+            cache[name] = compile_model(MODELS / f"{name}.yaml")
+        return cache[name]
+
+    return get

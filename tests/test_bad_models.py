@@ -1,0 +1,117 @@
+"""The catalogue of bad models: each file states the error it must produce.
+
+Every ``tests/bad_models/NN_name.yaml`` is a small model with one thing wrong
+and a header::
+
+    # expect: 14:27: unknown name `thta`
+    # hint: did you mean `theta`?          (optional)
+    # stage: validate                      (optional; the default)
+
+Files of a later stage (``# stage: derive``) are checked by that stage's tests.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+from pathlib import Path
+
+import pytest
+
+from mechc.errors import ModelError
+from mechc.schema import validate
+from mechc.source import load_source, load_source_text
+
+CATALOGUE = Path(__file__).parent / "bad_models"
+_EXPECT = re.compile(r"#\s*expect:\s*(\d+):(\d+):\s*(.+?)\s*$")
+_HINT = re.compile(r"#\s*hint:\s*(.+?)\s*$")
+_STAGE = re.compile(r"#\s*stage:\s*(\w+)\s*$")
+
+
+@dataclass(frozen=True)
+class Expectation:
+    line: int
+    column: int
+    message: str
+    hint: str | None
+    stage: str
+
+
+def read_expectation(path: Path) -> Expectation:
+    """The header comments of a catalogue file."""
+    found: dict = {"hint": None, "stage": "validate"}
+    for text in path.read_text(encoding="utf-8").splitlines():
+        if not text.startswith("#"):
+            break
+        if match := _EXPECT.match(text):
+            found.update(line=int(match[1]), column=int(match[2]), message=match[3])
+        elif match := _HINT.match(text):
+            found["hint"] = match[1]
+        elif match := _STAGE.match(text):
+            found["stage"] = match[1]
+    assert "line" in found, f"{path.name}: no `# expect: line:col: message` header"
+    return Expectation(**found)
+
+
+def catalogue(stage: str) -> list[Path]:
+    return [path for path in sorted(CATALOGUE.glob("*.yaml")) if read_expectation(path).stage == stage]
+
+
+def test_the_catalogue_is_large_and_well_named():
+    files = sorted(CATALOGUE.glob("*.yaml"))
+    assert len(files) >= 30
+    for path in files:
+        assert re.fullmatch(r"\d\d_[a-z0-9_]+\.yaml", path.name), path.name
+    numbers = [path.name[:2] for path in files]
+    assert len(numbers) == len(set(numbers)), "two catalogue files share a number"
+
+
+@pytest.mark.parametrize("path", catalogue("validate"), ids=lambda path: path.stem)
+def test_bad_model_is_reported_where_its_header_says(path: Path):
+    expected = read_expectation(path)
+    with pytest.raises(ModelError) as raised:
+        validate(load_source(path))
+    error = raised.value
+    where = [(d.span.line, d.span.column) if d.span else None for d in error.diagnostics]
+    matching = [
+        d
+        for d in error.diagnostics
+        if d.span and (d.span.line, d.span.column) == (expected.line, expected.column) and expected.message in d.message
+    ]
+    assert matching, f"expected {expected.line}:{expected.column}: {expected.message!r}; got\n{error.format()}\n{where}"
+    diagnostic = matching[0]
+    if expected.hint is not None:
+        assert diagnostic.hint and expected.hint in diagnostic.hint, f"hint {diagnostic.hint!r}"
+    text = diagnostic.format()
+    assert text.startswith(f"{path}:{expected.line}:{expected.column}: error:")
+    source_line, caret_line = text.splitlines()[1:3]
+    assert source_line.strip() and source_line.strip() in path.read_text(encoding="utf-8")
+    assert set(caret_line.strip()) == {"^"}
+    assert caret_line.index("^") == len("    ") + expected.column - 1
+
+
+def test_every_error_of_a_file_is_reported_in_file_order():
+    text = """\
+mechc: 1
+name: three_errors
+parameters:
+  m: 1.0
+  sin: 2.0
+coordinates:
+  x: {initial: 0.0}
+lagrangian:
+  kinetic: 0.5*m*x_dot**2
+  potential: 0.5*k*x**2
+simulate:
+  duration: 1.0
+  dt: 0.1
+  integrator: euler
+"""
+    with pytest.raises(ModelError) as raised:
+        validate(load_source_text(text, file="three.yaml"))
+    found = [(d.span.line, d.span.column, d.message) for d in raised.value.diagnostics]
+    assert [(line, column) for line, column, _ in found] == [(5, 3), (10, 18), (14, 15)]
+    assert "`sin` is the function" in found[0][2]
+    assert "unknown name `k`" in found[1][2]
+    assert "unknown integrator `euler`" in found[2][2]
+    assert raised.value.format().count(": error: ") == 3
