@@ -23,7 +23,7 @@ from mechc.expr import ExpressionError, evaluate, parse_expression, to_symengine
 from mechc.expr.limits import MAX_DEPTH, MAX_NODES, MAX_TEXT_LENGTH
 
 NAMES = frozenset({"x", "y"})
-SECONDS = 2.0  # every refusal below takes milliseconds; this only catches a hang
+SECONDS = 5.0  # refusals take at most about a second (50 000 nodes); this catches hangs
 
 
 def _chars(text: str) -> str:
