@@ -87,7 +87,9 @@ def _three_ways(text, values):
     return evaluate(expression, values), float(substituted)
 
 
-@pytest.mark.parametrize(("text", "reference", "xs", "ys", "zs"), CASES, ids=[case[0] for case in CASES])
+@pytest.mark.parametrize(
+    ("text", "reference", "xs", "ys", "zs"), CASES, ids=[case[0] for case in CASES]
+)
 @settings(max_examples=60, deadline=None)
 @given(data=st.data())
 def test_symengine_evaluate_and_math_agree(text, reference, xs, ys, zs, data):
@@ -98,34 +100,39 @@ def test_symengine_evaluate_and_math_agree(text, reference, xs, ys, zs, data):
     assert math.isclose(symbolic, expected, rel_tol=REL, abs_tol=ABS)
 
 
-def _leaf(name):
-    return st.just((name, lambda v: v[name]))
+# A random tree is a pair (text, reference) where reference maps values to a float.
+def _combine(template, function):
+    """Join child trees: ``template`` formats their texts, ``function`` their values."""
 
+    def join(children):
+        text = template.format(*(child[0] for child in children))
+        return text, lambda v: function(v, *(child[1](v) for child in children))
 
-def _binary(operator, function):
-    return lambda pair: (f"({pair[0][0]} {operator} {pair[1][0]})", lambda v: function(pair[0][1](v), pair[1][1](v)))
+    return join
 
 
 def _extend(trees):
+    pairs = st.tuples(trees, trees)
     unary = {"sin": math.sin, "cos": math.cos, "atan": math.atan, "tanh": math.tanh, "abs": abs}
+    calls = [
+        st.tuples(trees).map(_combine(name + "({})", lambda v, a, f=function: f(a)))
+        for name, function in unary.items()
+    ]
     return st.one_of(
-        st.tuples(trees, trees).map(_binary("+", lambda a, b: a + b)),
-        st.tuples(trees, trees).map(_binary("-", lambda a, b: a - b)),
-        st.tuples(trees, trees).map(_binary("*", lambda a, b: a * b)),
-        st.tuples(st.sampled_from(sorted(unary)), trees).map(
-            lambda p: (f"{p[0]}({p[1][0]})", lambda v: unary[p[0]](p[1][1](v)))
-        ),
-        st.tuples(trees, trees).map(lambda p: (f"min({p[0][0]}, {p[1][0]})", lambda v: min(p[0][1](v), p[1][1](v)))),
-        st.tuples(trees, trees).map(lambda p: (f"max({p[0][0]}, {p[1][0]})", lambda v: max(p[0][1](v), p[1][1](v)))),
-        # Conditions and sign compare leaves only: a tie decided by rounding would differ.
-        st.tuples(trees, trees).map(
-            lambda p: (f"where(x < y, {p[0][0]}, {p[1][0]})", lambda v: p[0][1](v) if v["x"] < v["y"] else p[1][1](v))
-        ),
-        trees.map(lambda p: (f"sign(y) * {p[0]}", lambda v: ((v["y"] > 0) - (v["y"] < 0)) * p[1](v))),
+        pairs.map(_combine("({} + {})", lambda v, a, b: a + b)),
+        pairs.map(_combine("({} - {})", lambda v, a, b: a - b)),
+        pairs.map(_combine("({} * {})", lambda v, a, b: a * b)),
+        pairs.map(_combine("min({}, {})", lambda v, a, b: min(a, b))),
+        pairs.map(_combine("max({}, {})", lambda v, a, b: max(a, b))),
+        # Conditions and sign look at leaves only: a tie decided by rounding would differ.
+        pairs.map(_combine("where(x < y, {}, {})", lambda v, a, b: a if v["x"] < v["y"] else b)),
+        st.tuples(trees).map(_combine("sign(y) * {}", lambda v, a: ((v["y"] > 0) - (v["y"] < 0)) * a)),
+        *calls,
     )
 
 
-TREES = st.recursive(st.one_of(_leaf("x"), _leaf("y"), st.just(("0.5", lambda v: 0.5))), _extend, max_leaves=10)
+_LEAVES = st.sampled_from([("x", lambda v: v["x"]), ("y", lambda v: v["y"]), ("0.5", lambda v: 0.5)])
+TREES = st.recursive(_LEAVES, _extend, max_leaves=10)
 
 
 @settings(max_examples=200, deadline=None)
@@ -191,5 +198,6 @@ def test_derivatives_of_piecewise_functions_leave_no_derivative(text):
     step = 1e-6
     for x, y in [(0.3, 0.7), (-1.7, 0.2), (2.5, -3.0)]:  # away from every kink
         at = {SYMBOLS["y"]: y}
-        difference = (float(built.subs({X: x + step, **at})) - float(built.subs({X: x - step, **at}))) / (2 * step)
+        above, below = (float(built.subs({X: x + h, **at})) for h in (step, -step))
+        difference = (above - below) / (2 * step)
         assert math.isclose(float(derivative.subs({X: x, **at})), difference, rel_tol=1e-6, abs_tol=1e-6)
