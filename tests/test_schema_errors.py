@@ -122,7 +122,11 @@ _LEAVES = st.one_of(
     st.none(), st.booleans(), st.integers(-3, 3), st.floats(allow_nan=True, allow_infinity=True),
     st.sampled_from(["x", "x_dot", "", "1 +", "sin(x)", "t", "k*", "a.b", "x > 0", "rk4", "any", "  "]),
 )  # fmt: skip
-_VALUES = st.recursive(_LEAVES, lambda inner: st.lists(inner, max_size=3) | st.dictionaries(st.text("xyz_kt", max_size=3), inner, max_size=3), max_leaves=6)  # noqa: E501
+_VALUES = st.recursive(
+    _LEAVES,
+    lambda inner: st.lists(inner, max_size=3) | st.dictionaries(st.text("xyz_kt", max_size=3), inner, max_size=3),
+    max_leaves=6,
+)
 
 
 def _paths(value, prefix=()):

@@ -136,6 +136,8 @@ def test_aliases_are_refused():
         ('a: "open\n', "invalid YAML"),
         ("a: \x07\n", "control character U+0007"),
         ("a: " + "[" * 5000 + "\n", "nested too deeply"),
+        ("a: " + "[" * 60 + "]" * 60 + "\n", "nested more than 50 levels deep"),
+        ("a: 1\n" * 500_000, "the limit is 2000000"),
     ],
 )
 def test_bad_yaml_is_a_model_error(text, message):

@@ -1,4 +1,5 @@
-# expect: 14:29: unknown name `thta`
+# expect: 15:29: unknown name `thta`
+# stage: validate
 # hint: did you mean `theta`?
 mechc: 1
 name: pendulum

@@ -1,4 +1,5 @@
-# expect: 17:21: strings are not allowed in expressions
+# expect: 18:21: strings are not allowed in expressions
+# hint: an expression is arithmetic on numbers and declared names
 mechc: 1
 name: pendulum
 parameters:

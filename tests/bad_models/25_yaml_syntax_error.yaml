@@ -1,4 +1,5 @@
-# expect: 8:4: invalid YAML
+# expect: 9:4: invalid YAML
+# hint: the `{` opened on line 8 is not closed
 mechc: 1
 name: pendulum
 parameters:

@@ -1,4 +1,5 @@
-# expect: 8:6: must be a finite number
+# expect: 9:6: must be a finite number
+# hint: use a finite value such as `1.0e300`
 mechc: 1
 name: pendulum
 parameters:

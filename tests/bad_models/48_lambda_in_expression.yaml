@@ -1,4 +1,5 @@
-# expect: 17:12: only the built-in functions can be called, by name
+# expect: 18:12: only the built-in functions can be called, by name
+# hint: e.g. `sin(x)`
 mechc: 1
 name: pendulum
 parameters:

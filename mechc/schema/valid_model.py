@@ -1,0 +1,106 @@
+"""A validated model: every name resolved, every expression parsed, nothing left to check.
+
+Later stages trust a ``ValidModel``; they use ``location`` only to place the
+errors that only they can find ("coordinate `theta` has no inertia").
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Literal
+
+from ..errors import SourceSpan
+from ..expr import Expression
+from ..source import SourceDocument
+from .model import ModelSpec
+from .names import NAMED_SECTIONS
+
+Direction = Literal[-1, 0, 1]
+DIRECTIONS: dict[str, Direction] = {"falling": -1, "any": 0, "rising": 1}
+
+
+@dataclass(frozen=True)
+class Parameter:
+    """A named constant with its default value."""
+
+    value: float
+    unit: str | None = None
+    description: str | None = None
+
+
+@dataclass(frozen=True)
+class Coordinate:
+    """A generalised coordinate with its initial value and initial rate."""
+
+    initial: float = 0.0
+    rate: float = 0.0
+    unit: str | None = None
+    description: str | None = None
+
+
+@dataclass(frozen=True)
+class StopCondition:
+    """The run ends when ``expression`` crosses zero in ``direction`` (-1 falling, 0 any, +1 rising)."""
+
+    name: str
+    expression: Expression
+    direction: Direction = 0
+
+
+@dataclass(frozen=True)
+class SimulationSettings:
+    """How to simulate; ``step`` is the fixed step of rk4 (``dt`` unless given)."""
+
+    duration: float
+    dt: float
+    integrator: Literal["rk4", "dopri5"] = "dopri5"
+    step: float | None = None
+    rtol: float = 1e-8
+    atol: float = 1e-10
+    max_steps: int = 10_000_000
+
+    def __post_init__(self) -> None:
+        if self.step is None:
+            object.__setattr__(self, "step", self.dt)
+
+
+@dataclass(frozen=True)
+class ValidModel:
+    """The output of ``validate``: see the contract table in docs/architecture.md."""
+
+    spec: ModelSpec
+    source: SourceDocument
+    name: str
+    description: str
+    parameters: dict[str, Parameter]
+    coordinates: dict[str, Coordinate]
+    definitions: dict[str, Expression]
+    inputs: dict[str, Expression]
+    kinetic: Expression | None
+    potential: Expression | None
+    lagrangian: Expression | None
+    forces: dict[str, Expression]
+    outputs: dict[str, Expression]
+    stop_conditions: tuple[StopCondition, ...]
+    simulation: SimulationSettings
+
+    def location(self, loc: tuple) -> SourceSpan:
+        """Where ``loc`` is in the model file.
+
+        A declared name (``("coordinates", "theta")``, ``("forces", "theta")``) and
+        a section (``("lagrangian",)``) give the span of their key; a scalar gives
+        the span of its value (``("lagrangian", "kinetic")``); a loc that is not in
+        the file gives its deepest existing parent.
+        """
+        loc = self.source.deepest(tuple(loc))
+        where = self.source.locations[loc]
+        if (len(loc) == 2 and loc[0] in (*NAMED_SECTIONS, "forces")) or not where.is_scalar:
+            return self.source.key_span(loc)
+        return self.source.span(loc)
+
+    def stop_location(self, name: str) -> SourceSpan:
+        """Where the stop condition ``name`` is written."""
+        for index, stop in enumerate(self.stop_conditions):
+            if stop.name == name:
+                return self.source.span(("simulate", "stop_when", index))
+        return self.source.span(("simulate", "stop_when"))

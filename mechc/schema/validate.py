@@ -1,0 +1,91 @@
+"""Stage 2: check a model file completely and return a ``ValidModel``.
+
+Pydantic checks the structure and the types; the cross-reference pass checks
+names, expressions and the relations between fields.  Both always run, so one
+``ModelError`` lists every problem of the file, in the order of the file.
+"""
+
+from __future__ import annotations
+
+from pydantic import ValidationError
+
+from ..errors import Diagnostic, ModelError
+from ..source import SourceDocument
+from .cross_reference import References, cross_reference
+from .model import FORMAT_VERSION, CoordinateSpec, ModelSpec, ParameterSpec
+from .pydantic_errors import diagnostics_from_validation_error
+from .valid_model import Coordinate, Parameter, SimulationSettings, ValidModel
+
+
+def validate(source: SourceDocument) -> ValidModel:
+    """The validated model of ``source``; ``ModelError`` with all diagnostics otherwise."""
+    _require_known_version(source)
+    diagnostics: list[Diagnostic] = []
+    spec: ModelSpec | None = None
+    try:
+        spec = ModelSpec.model_validate(source.data)
+    except ValidationError as error:
+        diagnostics.extend(diagnostics_from_validation_error(error, source))
+    references = cross_reference(source, diagnostics)
+    if diagnostics or spec is None:
+        raise ModelError(_in_file_order(diagnostics))
+    return _valid_model(spec, source, references)
+
+
+def _require_known_version(source: SourceDocument) -> None:
+    """A file of another format version is reported alone: its other fields mean other things."""
+    version = source.data.get("mechc")
+    if isinstance(version, int) and not isinstance(version, bool) and version != FORMAT_VERSION:
+        raise ModelError(
+            Diagnostic(
+                f"unsupported model format version {version}; this mechc reads version {FORMAT_VERSION}",
+                source.span(("mechc",)),
+                "write `mechc: 1`, or use the mechc release that writes this version",
+            )
+        )
+
+
+def _in_file_order(diagnostics: list[Diagnostic]) -> list[Diagnostic]:
+    unique = list(dict.fromkeys(diagnostics))
+    return sorted(unique, key=lambda d: (d.span.line, d.span.column) if d.span else (0, 0))
+
+
+def _valid_model(spec: ModelSpec, source: SourceDocument, references: References) -> ValidModel:
+    settings = spec.simulate
+    return ValidModel(
+        spec=spec,
+        source=source,
+        name=spec.name,
+        description=spec.description or "",
+        parameters={name: _parameter(value) for name, value in spec.parameters.items()},
+        coordinates={name: _coordinate(value) for name, value in spec.coordinates.items()},
+        definitions=references.definitions,
+        inputs=references.inputs,
+        kinetic=references.energies.get("kinetic"),
+        potential=references.energies.get("potential"),
+        lagrangian=references.energies.get("L"),
+        forces={name: references.forces[name] for name in spec.coordinates if name in references.forces},
+        outputs=references.outputs,
+        stop_conditions=tuple(references.stop_conditions),
+        simulation=SimulationSettings(
+            duration=float(settings.duration),
+            dt=float(settings.dt),
+            integrator=settings.integrator,
+            step=float(settings.step) if settings.step is not None else float(settings.dt),
+            rtol=float(settings.rtol),
+            atol=float(settings.atol),
+            max_steps=int(settings.max_steps),
+        ),
+    )
+
+
+def _parameter(value: float | ParameterSpec) -> Parameter:
+    if isinstance(value, ParameterSpec):
+        return Parameter(float(value.value), value.unit, value.description)
+    return Parameter(float(value))
+
+
+def _coordinate(value: float | CoordinateSpec) -> Coordinate:
+    if isinstance(value, CoordinateSpec):
+        return Coordinate(float(value.initial), float(value.rate), value.unit, value.description)
+    return Coordinate(float(value))

@@ -1,0 +1,207 @@
+"""Read YAML into plain Python while remembering where every value came from.
+
+The text is composed into a node graph with a ``yaml.SafeLoader`` subclass and
+converted to dicts, lists and scalars here, so that each value's position,
+its key's position and its scalar style are recorded under its loc path (the
+tuple of keys and indices that pydantic also uses).  Nothing user-controlled
+ever reaches a constructor that can build arbitrary objects.
+"""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import yaml
+from yaml.nodes import MappingNode, Node, ScalarNode, SequenceNode
+
+from ..errors import Diagnostic, ModelError, SourceSpan
+from .document import NodeLocation, SourceDocument, split_lines
+from .yaml_errors import diagnostic_from_yaml_error
+
+_TAG = "tag:yaml.org,2002:"
+_SCALAR_CONSTRUCTORS = {
+    _TAG + "str": "construct_yaml_str",
+    _TAG + "int": "construct_yaml_int",
+    _TAG + "float": "construct_yaml_float",
+    _TAG + "bool": "construct_yaml_bool",
+    _TAG + "null": "construct_yaml_null",
+}
+# Implicit resolvers dropped from YAML 1.1: dates and merge/value keys would
+# silently turn text into objects or splice mappings together.
+_DROPPED_TAGS = {_TAG + "timestamp", _TAG + "merge", _TAG + "value"}
+# YAML 1.1 floats need a dot and a signed exponent; YAML 1.2 (and every model
+# author) also write 1e-8 and 1E6.
+_FLOAT_WITH_EXPONENT = re.compile(r"^[-+]?(?:[0-9][0-9_]*(?:\.[0-9_]*)?|\.[0-9_]+)[eE][-+]?[0-9]+$")
+MAX_DEPTH = 50
+"""Nesting of mappings and lists; a model needs four levels."""
+MAX_CHARACTERS = 2_000_000
+"""Length of a model file: bounds parse time and memory (a large model is tens of kilobytes)."""
+
+
+class _AliasRefused(Exception):
+    def __init__(self, event: yaml.AliasEvent):
+        super().__init__(event.anchor)
+        self.event = event
+
+
+class ModelLoader(yaml.SafeLoader):
+    """Safe loader with YAML 1.2 floats, no timestamps or merge keys, and no aliases.
+
+    Aliases are refused outright: expanding them is the "billion laughs" attack
+    and a model never needs to share a subtree.
+    """
+
+    def compose_node(self, parent, index):
+        if self.check_event(yaml.AliasEvent):
+            raise _AliasRefused(self.peek_event())
+        return super().compose_node(parent, index)
+
+
+ModelLoader.yaml_implicit_resolvers = {
+    first: [(tag, regexp) for tag, regexp in resolvers if tag not in _DROPPED_TAGS]
+    for first, resolvers in yaml.SafeLoader.yaml_implicit_resolvers.items()
+}
+ModelLoader.add_implicit_resolver(_TAG + "float", _FLOAT_WITH_EXPONENT, list("-+0123456789."))
+
+
+def load_source(path: str | Path) -> SourceDocument:
+    """Read a model file; ``ModelError`` for unreadable, non-UTF-8 or invalid YAML."""
+    file = str(path)
+    try:
+        raw = Path(path).read_bytes()
+    except OSError as error:
+        raise ModelError(f"cannot read {file}: {error.strerror or error}") from None
+    try:
+        text = raw.decode("utf-8-sig")
+    except UnicodeDecodeError as error:
+        line = raw[: error.start].count(b"\n") + 1
+        raise ModelError(
+            Diagnostic(
+                f"the file is not valid UTF-8 (byte {error.start})",
+                SourceSpan(file, line, 1),
+                "save the model file as UTF-8",
+            )
+        ) from None
+    return load_source_text(text, file=file)
+
+
+def load_source_text(text: str, file: str = "<string>") -> SourceDocument:
+    """Parse model text; every value's position is kept for later error messages."""
+    if len(text) > MAX_CHARACTERS:
+        raise ModelError(
+            Diagnostic(
+                f"the model file is {len(text)} characters long; the limit is {MAX_CHARACTERS}",
+                SourceSpan(file, 1, 1),
+                "split repeated structure into definitions",
+            )
+        )
+    text = text.replace("\r\n", "\n").replace("\r", "\n")
+    lines = split_lines(text)
+    loader = None
+    try:
+        loader = ModelLoader(text)
+        root = loader.get_single_node()
+    except _AliasRefused as refused:
+        mark = refused.event.start_mark
+        raise ModelError(
+            Diagnostic(
+                f"YAML aliases are not allowed (`*{refused.event.anchor}`)",
+                _span(file, lines, mark.line, mark.column, len(refused.event.anchor) + 1),
+                "write the value out in full",
+            )
+        ) from None
+    except yaml.YAMLError as error:
+        raise ModelError(diagnostic_from_yaml_error(error, file, lines)) from None
+    except RecursionError:
+        raise ModelError(Diagnostic("the YAML is nested too deeply", SourceSpan(file, 1, 1))) from None
+    finally:
+        if loader is not None:
+            loader.dispose()
+    if root is None:
+        raise ModelError(
+            Diagnostic("the model file is empty", SourceSpan(file, 1, 1), "start with `mechc: 1`")
+        )
+    converter = _Converter(loader, file, lines)
+    if not isinstance(root, MappingNode):
+        converter.problem(root, "the top level of a model must be a mapping of fields", "start with `mechc: 1`")
+        raise ModelError(converter.problems)
+    data = converter.convert(root, (), None)
+    if converter.problems:
+        raise ModelError(converter.problems)
+    return SourceDocument(file=file, text=text, data=data, locations=converter.locations)
+
+
+class _Converter:
+    """Node graph -> plain Python, recording a ``NodeLocation`` per loc path."""
+
+    def __init__(self, loader: ModelLoader, file: str, lines: tuple[str, ...]):
+        self.loader = loader
+        self.file = file
+        self.lines = lines
+        self.locations: dict[tuple, NodeLocation] = {}
+        self.problems: list[Diagnostic] = []
+
+    def problem(self, node: Node, message: str, hint: str | None = None) -> None:
+        start, end = node.start_mark, node.end_mark
+        length = end.column - start.column if end.line == start.line else 1
+        span = _span(self.file, self.lines, start.line, start.column, length)
+        self.problems.append(Diagnostic(message, span, hint))
+
+    def convert(self, node: Node, loc: tuple, key: ScalarNode | None):
+        self.locations[loc] = NodeLocation.of(node, key)
+        if len(loc) > MAX_DEPTH:
+            self.problem(node, f"the YAML is nested more than {MAX_DEPTH} levels deep")
+            return None
+        if isinstance(node, MappingNode):
+            return self._mapping(node, loc)
+        if isinstance(node, SequenceNode):
+            if node.tag != _TAG + "seq":
+                self._refuse_tag(node)
+            return [self.convert(item, loc + (index,), None) for index, item in enumerate(node.value)]
+        return self._scalar(node)
+
+    def _mapping(self, node: MappingNode, loc: tuple) -> dict:
+        if node.tag != _TAG + "map":
+            self._refuse_tag(node)
+        result: dict = {}
+        first_line: dict[str, int] = {}
+        for key_node, value_node in node.value:
+            if not isinstance(key_node, ScalarNode):
+                kind = "a mapping" if isinstance(key_node, MappingNode) else "a list"
+                self.problem(key_node, f"a key must be a name, not {kind}")
+                continue
+            if key_node.tag not in _SCALAR_CONSTRUCTORS:
+                self._refuse_tag(key_node)
+            name = key_node.value
+            if name in first_line:
+                self.problem(
+                    key_node,
+                    f"duplicate key `{name}` (first defined on line {first_line[name] + 1})",
+                    "remove one of them or rename it",
+                )
+                continue
+            first_line[name] = key_node.start_mark.line
+            result[name] = self.convert(value_node, loc + (name,), key_node)
+        return result
+
+    def _scalar(self, node: ScalarNode):
+        method = _SCALAR_CONSTRUCTORS.get(node.tag)
+        if method is None:
+            self._refuse_tag(node)
+            return node.value
+        try:
+            return getattr(self.loader, method)(node)
+        except (ValueError, yaml.YAMLError):
+            tag = node.tag.removeprefix(_TAG)
+            self.problem(node, f"`{node.value}` is not a valid !!{tag}", "remove the tag")
+            return node.value
+
+    def _refuse_tag(self, node: Node) -> None:
+        tag = node.tag.replace(_TAG, "!!")
+        self.problem(node, f"the YAML tag `{tag}` is not allowed", "remove the tag; a model holds only plain values")
+
+
+def _span(file: str, lines: tuple[str, ...], line: int, column: int, length: int = 1) -> SourceSpan:
+    text = lines[line] if 0 <= line < len(lines) else ""
+    return SourceSpan(file, line + 1, column + 1, max(1, length), text)
