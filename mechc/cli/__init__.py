@@ -47,5 +47,23 @@ app.command("schema")(_schema.schema)
 
 
 def main() -> None:
-    """Console-script entry point."""
-    app()
+    """Console-script entry point.
+
+    After the command has finished (every output file is closed and renamed, the
+    rerun stream disconnected), exit handlers run and the process ends without
+    tearing down the interpreter: unloading numba's LLVM objects and rerun's native
+    threads adds 0.3-0.5 s to every run (measured) and does nothing for the user.
+    """
+    import atexit
+    import os
+    import sys
+
+    code = 0
+    try:
+        app()
+    except SystemExit as done:
+        code = done.code if isinstance(done.code, int) else (0 if done.code is None else 1)
+    atexit._run_exitfuncs()
+    sys.stdout.flush()
+    sys.stderr.flush()
+    os._exit(code)

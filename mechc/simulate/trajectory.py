@@ -59,5 +59,5 @@ class Trajectory:
     @property
     def message(self) -> str:
         """The outcome as one line for the user."""
-        detail = f" {self.outcome_detail}" if self.outcome_detail else ""
-        return f"{self.outcome.value}{detail} (t = {self.outcome_time:.6g})"
+        detail = f"; {self.outcome_detail}" if self.outcome_detail else ""
+        return f"{self.outcome.value} [t = {self.outcome_time:.6g}{detail}]"
