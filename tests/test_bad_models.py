@@ -7,7 +7,10 @@ and a header::
     # hint: did you mean `theta`?          (optional)
     # stage: validate                      (optional; the default)
 
-Files of a later stage (``# stage: derive``) are checked by that stage's tests.
+``validate`` files are checked by validation alone; ``derive`` files pass
+validation and are refused by the physical checks of derivation (mass matrix,
+kinetic energy), through ``compile_model``. Every file also exits with code 2,
+without a traceback, from the command line.
 """
 
 from __future__ import annotations
@@ -66,11 +69,23 @@ def test_the_catalogue_is_large_and_well_named():
     assert len(numbers) == len(set(numbers)), "two catalogue files share a number"
 
 
-@pytest.mark.parametrize("path", catalogue("validate"), ids=lambda path: path.stem)
+def _refuse(path: Path, stage: str) -> None:
+    if stage == "validate":
+        validate(load_source(path))
+    elif stage == "derive":
+        from mechc.pipeline import compile_model
+
+        validate(load_source(path))  # a derive-stage file must be valid for validation
+        compile_model(path)
+    else:  # pragma: no cover - a typo in a header
+        raise AssertionError(f"{path.name}: unknown stage {stage!r}")
+
+
+@pytest.mark.parametrize("path", sorted(CATALOGUE.glob("*.yaml")), ids=lambda path: path.stem)
 def test_bad_model_is_reported_where_its_header_says(path: Path):
     expected = read_expectation(path)
     with pytest.raises(ModelError) as raised:
-        validate(load_source(path))
+        _refuse(path, expected.stage)
     error = raised.value
     where = [(d.span.line, d.span.column) if d.span else None for d in error.diagnostics]
     matching = [
@@ -88,6 +103,15 @@ def test_bad_model_is_reported_where_its_header_says(path: Path):
     assert source_line.strip() and source_line.strip() in path.read_text(encoding="utf-8")
     assert set(caret_line.strip()) == {"^"}
     assert caret_line.index("^") == len("    ") + expected.column - 1
+
+    from typer.testing import CliRunner
+
+    from mechc.cli import app
+
+    command = "validate" if expected.stage == "validate" else "check"
+    result = CliRunner().invoke(app, [command, str(path)])
+    assert result.exit_code == 2, result.output
+    assert "Traceback" not in result.output and f"{path}:{expected.line}:{expected.column}:" in result.output
 
 
 def test_every_error_of_a_file_is_reported_in_file_order():

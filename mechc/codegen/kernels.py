@@ -171,13 +171,17 @@ def _mass_matrix(eom: EquationsOfMotion, writer: _KernelWriter) -> str:
     pairs = _lower_triangle(eom)
     lines, results = writer.body([eom.mass_matrix[i][j] for i, j in pairs])
     # Plain numpy, not jitted: it is called once per run, for the checks at the initial state.
-    out = ["def mass_matrix(t, x, p, out):", *lines]
+    body = list(lines)
     for (i, j), value in zip(pairs, results):
-        out.append(f"    out[{i}, {j}] = {value}")
+        body.append(f"    out[{i}, {j}] = {value}")
         if i != j:
-            out.append(f"    out[{j}, {i}] = out[{i}, {j}]")
-    out.append("    return None")
-    return "\n".join(out)
+            body.append(f"    out[{j}, {i}] = out[{i}, {j}]")
+    return "\n".join(["def mass_matrix(t, x, p, out):", *_quietly(body), "    return None"])
+
+
+def _quietly(body: list[str]) -> list[str]:
+    """Indent ``body`` under ``np.errstate``: inf and NaN are results here, reported by the caller."""
+    return ['    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):'] + ["    " + line for line in body]
 
 
 def observed_names(eom: EquationsOfMotion) -> tuple[str, ...]:
@@ -226,9 +230,7 @@ def _observe_all(eom: EquationsOfMotion, writer: _KernelWriter) -> str:
     gradient = results[7 : 7 + len(balance.gradient)]
     values = results[7 + len(balance.gradient) :]
     rate = " + ".join(f"{g}*dxs[:, {i}]" for i, g in enumerate(gradient)) or "0.0"
-    out = [
-        "def observe_all(ts, xs, p, out):",
-        '    """Observed quantities at every stored row, vectorised over rows with numpy."""',
+    body = [
         "    dxs = np.empty_like(xs)",
         "    status = state_rates_all(ts, xs, p, dxs)",
         *lines,
@@ -240,9 +242,9 @@ def _observe_all(eom: EquationsOfMotion, writer: _KernelWriter) -> str:
         "    # dH/dt along the motion minus the power it should equal (notes eq. 4.161)",
         f"    out[:, 5] = ({rate} + {dH_dt}) - ({supplied} + {explicit_time})",
     ]
-    out += [f"    out[:, {6 + k}] = {value}" for k, value in enumerate(values)]
-    out.append("    return status")
-    return "\n".join(out)
+    body += [f"    out[:, {6 + k}] = {value}" for k, value in enumerate(values)]
+    header = ["def observe_all(ts, xs, p, out):", '    """Observed quantities at every stored row, vectorised over rows with numpy."""']
+    return "\n".join(header + _quietly(body) + ["    return status"])
 
 
 def _events(eom: EquationsOfMotion, writer: _KernelWriter) -> str:

@@ -82,7 +82,7 @@ def _require_rate_independent_mass(system: MechanicalSystem, mass, location) -> 
                     Diagnostic(
                         f"the kinetic energy is not quadratic in the rates: ∂²L/∂{pair[0]}_dot∂{pair[1]}_dot "
                         f"depends on {names}",
-                        location(("lagrangian",)) if location else None,
+                        location(("lagrangian", system.energy_key)) if location else None,
                         "the mass-matrix form M(q) q̈ = f needs T = ½ q̇ᵀ M(q) q̇ (+ terms linear in q̇)",
                     )
                 )

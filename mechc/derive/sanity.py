@@ -22,7 +22,7 @@ def check_initial_state(compiled, model) -> None:
         raise ModelError(
             Diagnostic(
                 "the mass matrix is not finite at the initial state",
-                model.location(("lagrangian",)),
+                model.location(("lagrangian", "L" if model.lagrangian is not None else "kinetic")),
                 "check the initial values of the coordinates and the parameters",
             )
         ).with_stage("deriving (lagrange)")

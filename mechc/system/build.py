@@ -59,6 +59,7 @@ def build_system(model) -> MechanicalSystem:
         inputs=named_inputs,
         outputs=outputs,
         stop_conditions=stops,
+        energy_key="L" if model.lagrangian is not None else "kinetic",
     )
 
 

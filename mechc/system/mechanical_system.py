@@ -27,7 +27,8 @@ class MechanicalSystem:
     T and V when the model gives them (otherwise V = -L at rest and T = L + V);
     ``forces`` are the non-conservative generalised forces Q' of eq. (4.79), one per
     coordinate. Inputs and definitions are already substituted into every expression;
-    ``inputs`` keeps them by name so that they can be logged.
+    ``inputs`` keeps them by name so that they can be logged. ``energy_key`` names the
+    model's key that gave the energies (``kinetic`` or ``L``), for located errors.
     """
 
     name: str
@@ -44,6 +45,7 @@ class MechanicalSystem:
     inputs: dict[str, Any]
     outputs: dict[str, Any]
     stop_conditions: tuple[StopExpression, ...]
+    energy_key: str = "kinetic"
 
     @property
     def rate_names(self) -> tuple[str, ...]:
