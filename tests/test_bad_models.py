@@ -56,10 +56,6 @@ def read_expectation(path: Path) -> Expectation:
     return Expectation(**found)
 
 
-def catalogue(stage: str) -> list[Path]:
-    return [path for path in sorted(CATALOGUE.glob("*.yaml")) if read_expectation(path).stage == stage]
-
-
 def test_the_catalogue_is_large_and_well_named():
     files = sorted(CATALOGUE.glob("*.yaml"))
     assert len(files) >= 30

@@ -1,0 +1,79 @@
+"""The cache of generated modules: a warm start derives and compiles nothing.
+
+Each test runs fresh Python processes on a private cache directory, as a user's
+second ``mechc simulate`` would.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+
+from .conftest import MODELS
+
+PROBE = r"""
+import json, sys, numpy as np
+from mechc.pipeline import compile_model
+compiled = compile_model(sys.argv[1])
+overrides = json.loads(sys.argv[2])
+run = compiled.simulate(integrator="rk4", duration=0.5, parameters=overrides)
+loop = compiled.module.rk4_loop
+print(json.dumps({
+    "derived": compiled.equations is not None,
+    "module": compiled.module.__file__,
+    "cache_hits": sum(loop.stats.cache_hits.values()),
+    "cache_misses": sum(loop.stats.cache_misses.values()),
+    "theta_end": float(run.column(run.state_names[0])[-1]),
+}))
+"""
+
+
+def _probe(cache_dir, model, overrides=None):
+    env = {**os.environ, "MECHC_CACHE_DIR": str(cache_dir)}
+    done = subprocess.run(
+        [sys.executable, "-c", PROBE, str(model), json.dumps(overrides or {})],
+        env=env, capture_output=True, text=True, check=True,
+    )
+    return json.loads(done.stdout.strip().splitlines()[-1])
+
+
+def test_second_process_reuses_module_and_machine_code(tmp_path):
+    model = MODELS / "pendulum.yaml"
+    cold = _probe(tmp_path, model)
+    warm = _probe(tmp_path, model)
+    assert cold["derived"] and cold["cache_misses"] == 1
+    assert not warm["derived"], "a warm start must not derive the equations again"
+    assert warm["module"] == cold["module"]
+    assert warm["cache_hits"] == 1 and warm["cache_misses"] == 0
+    assert warm["theta_end"] == cold["theta_end"]
+
+
+def test_parameter_override_does_not_recompile(tmp_path):
+    model = MODELS / "pendulum.yaml"
+    first = _probe(tmp_path, model)
+    longer = _probe(tmp_path, model, {"l": 4.0})
+    assert not longer["derived"] and longer["cache_misses"] == 0
+    assert longer["module"] == first["module"]
+    assert longer["theta_end"] != first["theta_end"]  # the override reached the kernel
+    assert len(list(tmp_path.glob("mechc_*.py"))) == 1
+
+
+def test_changed_expression_gets_a_new_module(tmp_path):
+    model = MODELS / "pendulum.yaml"
+    changed = tmp_path / "pendulum_changed.yaml"
+    changed.write_text(model.read_text().replace("potential: m*g*l*(1 - cos(theta))", "potential: 2*m*g*l*(1 - cos(theta))"))
+    first = _probe(tmp_path / "cache", model)
+    second = _probe(tmp_path / "cache", changed)
+    assert second["derived"] and second["module"] != first["module"]
+    assert second["theta_end"] != first["theta_end"]
+
+
+def test_changed_initial_condition_reuses_the_module(tmp_path):
+    model = MODELS / "pendulum.yaml"
+    moved = tmp_path / "pendulum_moved.yaml"
+    moved.write_text(model.read_text().replace("initial: 0.5", "initial: 0.7"))
+    _probe(tmp_path / "cache", model)
+    warm = _probe(tmp_path / "cache", moved)
+    assert not warm["derived"] and warm["cache_misses"] == 0
