@@ -114,11 +114,13 @@ def _summary(out, run, written) -> None:
     finite = H[np.isfinite(H)]
     drift = float(np.max(np.abs(finite - finite[0]))) if finite.size else float("nan")
     scale = max(float(np.max(np.abs(finite))) if finite.size else 0.0, 1e-300)
+    from rich.markup import escape
+
     style = "green" if run.outcome.ok else "red"
-    out.print(f"[{style}]{run.message}[/{style}]")
+    out.print(f"[{style}]{escape(run.message)}[/{style}]")
     out.print(
         f"  {len(run.times)} rows, {run.steps} steps ({run.rejected_steps} rejected), "
         f"simulated in {run.wall_time:.3f} s; energy H drift {drift:.3g} (relative {drift / scale:.2g})"
     )
     for path in written:
-        out.print(f"  wrote {path}")
+        out.print(f"  wrote {escape(str(path))}")

@@ -33,7 +33,7 @@ class CompiledModel:
 
     @property
     def coordinate_names(self) -> tuple[str, ...]:
-        return self.state_names[: len(self.state_names) // 2]
+        return tuple(self.module.COORDINATE_NAMES)
 
     def parameters(self, overrides: dict[str, float] | None = None) -> np.ndarray:
         """The parameter vector with ``overrides`` applied (names checked by ``simulate``)."""
@@ -49,8 +49,11 @@ class CompiledModel:
         return simulate(self, **overrides)
 
     def mass_matrix_at(self, x: np.ndarray | None = None, p: np.ndarray | None = None, t: float = 0.0) -> np.ndarray:
-        """M(t, q, p) evaluated by the compiled kernel (initial state and defaults if omitted)."""
-        n = len(self.coordinate_names)
+        """The matrix of the model's linear solve (for Lagrange, M(t, q, p)) at a state.
+
+        Initial state and default parameters where omitted.
+        """
+        n = self.module.N_UNKNOWN
         out = np.zeros((n, n))
         x = self.initial_state if x is None else np.asarray(x, dtype=float)
         p = self.parameter_defaults if p is None else np.asarray(p, dtype=float)

@@ -20,6 +20,7 @@ from ..derive import EquationsOfMotion
 from .printer import PythonPrinter
 
 SINGULAR_MASS_MATRIX = 5
+SINGULAR_CONSTRAINTS = 6
 LARGEST_UNROLLED_SOLVE = 8
 # A pivot below this fraction of its diagonal entry means M is singular to working precision.
 PIVOT_TOLERANCE = 1e-13
@@ -62,6 +63,37 @@ def _solve_positive_definite(M, f):
         for k in range(i + 1, n):
             f[i] -= M[k, i] * f[k]
     return 0
+
+
+{KERNEL_DECORATOR}
+def _solve_general(A, b):
+    """Solve A v = b in place (v overwrites b) by LU with partial pivoting; 0, or {SINGULAR_CONSTRAINTS} if singular."""
+    n = b.shape[0]
+    scale = 0.0
+    for i in range(n):
+        for j in range(n):
+            scale = max(scale, abs(A[i, j]))
+    for j in range(n):
+        pivot = j
+        for i in range(j + 1, n):
+            if abs(A[i, j]) > abs(A[pivot, j]):
+                pivot = i
+        if not abs(A[pivot, j]) > {PIVOT_TOLERANCE!r} * scale:
+            return {SINGULAR_CONSTRAINTS}
+        if pivot != j:
+            for k in range(n):
+                A[j, k], A[pivot, k] = A[pivot, k], A[j, k]
+            b[j], b[pivot] = b[pivot], b[j]
+        for i in range(j + 1, n):
+            factor = A[i, j] / A[j, j]
+            for k in range(j, n):
+                A[i, k] -= factor * A[j, k]
+            b[i] -= factor * b[j]
+    for i in range(n - 1, -1, -1):
+        for k in range(i + 1, n):
+            b[i] -= A[i, k] * b[k]
+        b[i] /= A[i, i]
+    return 0
 '''
 
 
@@ -86,19 +118,25 @@ class _KernelWriter:
         self.names[internal] = local
         self.loads[internal] = f"    {local} = {load}"
 
-    def body(self, expressions) -> tuple[list[str], list[str]]:
-        """Lines computing ``expressions`` (loads + CSE) and the source of each result."""
+    def body(self, expressions, *, known=None, prefix="_c", loaded=None) -> tuple[list[str], list[str]]:
+        """Lines computing ``expressions`` (loads + CSE) and the source of each result.
+
+        ``known`` maps further symbols (the unknowns of a linear solve) to local names
+        already computed; ``loaded`` collects the loads already emitted in this kernel.
+        """
         renamed = [_basic(e).xreplace(self.rename) for e in expressions]
         replacements, reduced = se.cse(renamed) if renamed else ([], [])
-        names = dict(self.names)
+        names = {**self.names, **(known or {})}
         used = set()
         for expression in renamed:
             used |= expression.free_symbols
-        lines = [self.loads[s] for s in self.loads if s in used]
+        loaded = set() if loaded is None else loaded
+        lines = [self.loads[s] for s in self.loads if s in used and s not in loaded]
+        loaded |= used & set(self.loads)
         printer = PythonPrinter(names, arrays=self.arrays)
         for k, (symbol, expression) in enumerate(replacements):
-            names[symbol] = f"_c{k}"
-            lines.append(f"    _c{k} = {printer(expression)}")
+            names[symbol] = f"{prefix}{k}"
+            lines.append(f"    {prefix}{k} = {printer(expression)}")
         return lines, [printer(e) for e in reduced]
 
 
@@ -112,43 +150,60 @@ def kernel_sources(eom: EquationsOfMotion) -> str:
     writer = _KernelWriter(eom)
     numpy_writer = _KernelWriter(eom, arrays=True)
     parts = [HELPERS.strip("\n"), _rhs(eom, writer), _events(eom, writer), _mass_matrix(eom, numpy_writer)]
-    parts += [STATE_RATES_ALL.strip("\n"), _observe_all(eom, _KernelWriter(eom, arrays=True, rows=True))]
+    parts += [_state_rates_all(eom), _observe_all(eom, _KernelWriter(eom, arrays=True, rows=True))]
     parts.append(OBSERVE.strip("\n"))
     return "\n\n\n".join(parts) + "\n"
 
 
-def _lower_triangle(eom: EquationsOfMotion):
-    n = len(eom.dynamic_rows)
-    return [(i, j) for i in range(n) for j in range(i + 1)]
+def _matrix_entries(solve) -> list[tuple[int, int]]:
+    """The entries the kernel evaluates: the lower triangle of a symmetric A, else all of A."""
+    k = len(solve.unknowns)
+    if solve.positive_definite:
+        return [(i, j) for i in range(k) for j in range(i + 1)]
+    return [(i, j) for i in range(k) for j in range(k)]
+
+
+def _rhs_body(eom: EquationsOfMotion, writer: _KernelWriter) -> tuple[list[str], dict]:
+    """Lines that compute ``u_i`` (the solve's unknowns) and ``dx``; and the unknowns' local names."""
+    lines: list[str] = []
+    loaded: set = set()
+    unknowns: dict = {}
+    solve = eom.solve
+    if solve is not None:
+        k = len(solve.unknowns)
+        pairs = _matrix_entries(solve)
+        body, results = writer.body([solve.matrix[i][j] for i, j in pairs] + list(solve.rhs), loaded=loaded)
+        lines += body
+        matrix, rhs = dict(zip(pairs, results[: len(pairs)])), results[len(pairs) :]
+        if solve.positive_definite and k <= LARGEST_UNROLLED_SOLVE:
+            lines += [f"    m_{i}_{j} = {matrix[i, j]}" for i, j in pairs]
+            lines += [f"    f_{i} = {value}" for i, value in enumerate(rhs)]
+            lines += _unrolled_solve(k)
+        else:
+            solver = "_solve_positive_definite" if solve.positive_definite else "_solve_general"
+            lines += [f"    A = np.empty(({k}, {k}))", f"    b = np.empty({k})"]
+            lines += [f"    A[{i}, {j}] = {matrix[i, j]}" for i, j in pairs]
+            lines += [f"    b[{i}] = {value}" for i, value in enumerate(rhs)]
+            lines += [f"    status = {solver}(A, b)", "    if status != 0:", "        return status"]
+            lines += [f"    u_{i} = b[{i}]" for i in range(k)]
+        unknowns = {symbol: f"u_{i}" for i, symbol in enumerate(solve.unknowns)}
+    body, rates = writer.body(list(eom.rates), known=unknowns, prefix="_r", loaded=loaded)
+    lines += body
+    lines += [f"    dx[{i}] = {value}" for i, value in enumerate(rates)]
+    return lines, unknowns
 
 
 def _rhs(eom: EquationsOfMotion, writer: _KernelWriter) -> str:
-    n = len(eom.dynamic_rows)
-    pairs = _lower_triangle(eom)
-    expressions = list(eom.kinematic_rates) + [eom.mass_matrix[i][j] for i, j in pairs] + list(eom.forcing)
-    lines, results = writer.body(expressions)
-    kinematic = results[: len(eom.kinematic_rates)]
-    mass = dict(zip(pairs, results[len(kinematic) : len(kinematic) + len(pairs)]))
-    forcing = results[len(kinematic) + len(pairs) :]
-    out = [KERNEL_DECORATOR, "def rhs(t, x, p, dx):", *lines]
-    out += [f"    dx[{row}] = {value}" for row, value in zip(eom.kinematic_rows, kinematic)]
-    if n <= LARGEST_UNROLLED_SOLVE:
-        out += [f"    m_{i}_{j} = {mass[i, j]}" for i, j in pairs]
-        out += [f"    f_{i} = {value}" for i, value in enumerate(forcing)]
-        out += _unrolled_solve(n)
-        out += [f"    dx[{row}] = a_{i}" for i, row in enumerate(eom.dynamic_rows)]
-    else:
-        out += [f"    M = np.empty(({n}, {n}))", f"    f = np.empty({n})"]
-        out += [f"    M[{i}, {j}] = {mass[i, j]}" for i, j in pairs]
-        out += [f"    f[{i}] = {value}" for i, value in enumerate(forcing)]
-        out += ["    status = _solve_positive_definite(M, f)", "    if status != 0:", "        return status"]
-        out += [f"    dx[{row}] = f[{i}]" for i, row in enumerate(eom.dynamic_rows)]
-    out.append("    return 0")
-    return "\n".join(out)
+    lines, unknowns = _rhs_body(eom, writer)
+    kernels = [KERNEL_DECORATOR, "def rhs(t, x, p, dx):", *lines, "    return 0"]
+    if eom.uses_unknowns_after_solve:
+        stores = [f"    v[{i}] = {name}" for i, name in enumerate(unknowns.values())]
+        kernels += ["", "", KERNEL_DECORATOR, "def rhs_unknowns(t, x, p, dx, v):", *lines, *stores, "    return 0"]
+    return "\n".join(kernels)
 
 
 def _unrolled_solve(n: int) -> list[str]:
-    """LDLᵀ of the symmetric ``m_i_j`` (i ≥ j) and the solve for ``a``, as straight-line code."""
+    """LDLᵀ of the symmetric ``m_i_j`` (i ≥ j) and the solve for ``u``, as straight-line code."""
     lines = []
     for j in range(n):
         terms = "".join(f" - l_{j}_{k}*l_{j}_{k}*d_{k}" for k in range(j))
@@ -162,19 +217,20 @@ def _unrolled_solve(n: int) -> list[str]:
         terms = "".join(f" - l_{i}_{k}*y_{k}" for k in range(i))
         lines.append(f"    y_{i} = f_{i}{terms}")
     for i in reversed(range(n)):
-        terms = "".join(f" - l_{k}_{i}*a_{k}" for k in range(i + 1, n))
-        lines.append(f"    a_{i} = y_{i} / d_{i}{terms}")
+        terms = "".join(f" - l_{k}_{i}*u_{k}" for k in range(i + 1, n))
+        lines.append(f"    u_{i} = y_{i} / d_{i}{terms}")
     return lines
 
 
 def _mass_matrix(eom: EquationsOfMotion, writer: _KernelWriter) -> str:
-    pairs = _lower_triangle(eom)
+    """``mass_matrix(t, x, p, out)``: the matrix A of the linear solve (for Lagrange, M)."""
+    pairs = _matrix_entries(eom.solve) if eom.solve is not None else []
     lines, results = writer.body([eom.mass_matrix[i][j] for i, j in pairs])
     # Plain numpy, not jitted: it is called once per run, for the checks at the initial state.
     body = list(lines)
     for (i, j), value in zip(pairs, results):
         body.append(f"    out[{i}, {j}] = {value}")
-        if i != j:
+        if i != j and eom.solve.positive_definite:
             body.append(f"    out[{j}, {i}] = out[{i}, {j}]")
     return "\n".join(["def mass_matrix(t, x, p, out):", *_quietly(body), "    return None"])
 
@@ -185,21 +241,27 @@ def _quietly(body: list[str]) -> list[str]:
 
 
 def observed_names(eom: EquationsOfMotion) -> tuple[str, ...]:
-    return OBSERVED_ENERGY_NAMES + tuple(eom.inputs) + tuple(eom.outputs)
+    return OBSERVED_ENERGY_NAMES + tuple(eom.inputs) + tuple(eom.outputs) + tuple(eom.observed_extra)
 
 
 STATE_RATES_ALL = f'''
 {KERNEL_DECORATOR}
-def state_rates_all(ts, xs, p, out):
-    """ẋ at every stored row (NaN where the mass matrix is singular); the last failing status."""
+def state_rates_all(ts, xs, p, out, vs):
+    """ẋ (and the solve's unknowns v, when logged) at every stored row; NaN where singular."""
     status = 0
     for k in range(ts.shape[0]):
-        code = rhs(ts[k], xs[k], p, out[k])
+        code = RATES_CALL
         if code != 0:
             out[k, :] = np.nan
+            vs[k, :] = np.nan
             status = code
     return status
 '''
+
+
+def _state_rates_all(eom: EquationsOfMotion) -> str:
+    call = "rhs_unknowns(ts[k], xs[k], p, out[k], vs[k])" if eom.uses_unknowns_after_solve else "rhs(ts[k], xs[k], p, out[k])"
+    return STATE_RATES_ALL.strip("\n").replace("RATES_CALL", call)
 
 OBSERVE = '''
 def observe(t, x, p, out):
@@ -213,7 +275,13 @@ def observe(t, x, p, out):
 
 def _observe_all(eom: EquationsOfMotion, writer: _KernelWriter) -> str:
     balance = eom.energy_balance
-    named = list(eom.inputs.values()) + list(eom.outputs.values())
+    named = list(eom.inputs.values()) + list(eom.outputs.values()) + list(eom.observed_extra.values())
+    unknowns = {}
+    loads = []
+    if eom.uses_unknowns_after_solve:
+        for i, symbol in enumerate(eom.solve.unknowns):
+            unknowns[symbol] = f"_v{i}"
+            loads.append(f"    _v{i} = vs[:, {i}]")
     expressions = [
         eom.kinetic,
         eom.potential,
@@ -225,14 +293,17 @@ def _observe_all(eom: EquationsOfMotion, writer: _KernelWriter) -> str:
         *balance.gradient,
         *named,
     ]
-    lines, results = writer.body(expressions)
+    lines, results = writer.body(expressions, known=unknowns)
     T, V, E, H, supplied, explicit_time, dH_dt = results[:7]
     gradient = results[7 : 7 + len(balance.gradient)]
     values = results[7 + len(balance.gradient) :]
     rate = " + ".join(f"{g}*dxs[:, {i}]" for i, g in enumerate(gradient)) or "0.0"
+    n_unknowns = len(eom.solve.unknowns) if eom.uses_unknowns_after_solve else 0
     body = [
         "    dxs = np.empty_like(xs)",
-        "    status = state_rates_all(ts, xs, p, dxs)",
+        f"    vs = np.empty((xs.shape[0], {n_unknowns}))",
+        "    status = state_rates_all(ts, xs, p, dxs, vs)",
+        *loads,
         *lines,
         f"    out[:, 0] = {T}",
         f"    out[:, 1] = {V}",

@@ -1,19 +1,40 @@
-"""The one output type of every formulation: equations of motion in mass-matrix form.
+"""The one output type of every formulation: equations of motion with a linear solve.
 
 Lagrange, Hamilton, Newton–Euler and port-Hamiltonian derivations all produce an
 :class:`EquationsOfMotion`; code generation consumes only this type.
 
-The state ``x`` is split into rows given explicitly, ``ẋ_i = kinematic_rates[i]``
-(for Lagrange: ``q̇ = q_dot``), and rows given implicitly by a linear system
-``M(t, x, p) ẋ[dynamic_rows] = f(t, x, p)`` that the generated kernel solves at
-run time (for Lagrange: ``M q̈ = f``, notes eq. 4.79). Nothing is inverted
-symbolically.
+The state derivative is given in two steps, as the generated kernel computes it:
+
+1. an optional :class:`LinearSolve`, ``A(t, x, p) v = b(t, x, p)``, solved
+   numerically at run time for the unknowns ``v`` (for Lagrange: ``M q̈ = f``,
+   notes eq. 4.79, with ``v = q̈``; with constraints the augmented system of
+   eq. 4.87 with ``v = (q̈, λ)``; for a Legendre transform ``M q̇ = p``, eq. 4.149);
+2. ``rates``: ``ẋ_i`` as expressions of ``t, x, p`` and ``v``.
+
+Nothing is inverted symbolically.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
+
+
+@dataclass(frozen=True)
+class LinearSolve:
+    """``A v = b`` for the unknowns ``v``, solved in the kernel.
+
+    ``positive_definite``: A is symmetric positive definite (a mass matrix), solved by
+    LDLᵀ, and a pivot that is not positive is reported as a singular mass matrix
+    (code 5). Otherwise A is solved by LU with partial pivoting, and a zero pivot is
+    reported as singular constraints (code 6).
+    """
+
+    unknowns: tuple[Any, ...]
+    unknown_names: tuple[str, ...]
+    matrix: tuple[tuple[Any, ...], ...]
+    rhs: tuple[Any, ...]
+    positive_definite: bool = True
 
 
 @dataclass(frozen=True)
@@ -34,7 +55,11 @@ class EnergyBalance:
 
 @dataclass(frozen=True)
 class EquationsOfMotion:
-    """``ẋ[kinematic_rows] = kinematic_rates`` and ``M ẋ[dynamic_rows] = forcing``."""
+    """``A v = b`` (optional), then ``ẋ = rates(t, x, p, v)``; plus energies and observed quantities.
+
+    ``observed_extra`` holds further logged quantities that may use the unknowns
+    ``v`` (for example constraint forces λ), name -> expression.
+    """
 
     formulation: str
     name: str
@@ -44,11 +69,8 @@ class EquationsOfMotion:
     coordinate_names: tuple[str, ...]
     parameters: tuple[Any, ...]
     parameter_names: tuple[str, ...]
-    kinematic_rows: tuple[int, ...]
-    kinematic_rates: tuple[Any, ...]
-    dynamic_rows: tuple[int, ...]
-    mass_matrix: tuple[tuple[Any, ...], ...]
-    forcing: tuple[Any, ...]
+    solve: LinearSolve | None
+    rates: tuple[Any, ...]
     kinetic: Any
     potential: Any
     hamiltonian: Any
@@ -56,6 +78,7 @@ class EquationsOfMotion:
     inputs: dict[str, Any]
     outputs: dict[str, Any]
     stop_conditions: tuple[Any, ...]
+    observed_extra: dict[str, Any] = field(default_factory=dict)
 
     @property
     def energy(self) -> Any:
@@ -63,8 +86,22 @@ class EquationsOfMotion:
         return self.kinetic + self.potential
 
     @property
-    def degrees_of_freedom(self) -> int:
-        return len(self.dynamic_rows)
+    def mass_matrix(self) -> tuple[tuple[Any, ...], ...]:
+        """The matrix A of the linear solve (for Lagrange, M = ∂²L/∂q̇², eq. 4.79)."""
+        return self.solve.matrix if self.solve is not None else ()
+
+    @property
+    def forcing(self) -> tuple[Any, ...]:
+        """The right-hand side b of the linear solve (for Lagrange, f of M q̈ = f)."""
+        return self.solve.rhs if self.solve is not None else ()
+
+    @property
+    def uses_unknowns_after_solve(self) -> bool:
+        """True when something besides ẋ needs the unknowns v (then they are recomputed for logging)."""
+        if self.solve is None:
+            return False
+        unknowns = set(self.solve.unknowns)
+        return any(unknowns & set(e.free_symbols) for e in self.observed_extra.values())
 
     def observed(self) -> dict[str, Any]:
         """Every logged quantity but the power residual (which needs ẋ): name -> expression."""
@@ -77,4 +114,5 @@ class EquationsOfMotion:
         }
         quantities.update(self.inputs)
         quantities.update(self.outputs)
+        quantities.update(self.observed_extra)
         return quantities

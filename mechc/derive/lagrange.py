@@ -15,7 +15,7 @@ import symengine as se
 
 from ..errors import Diagnostic, ModelError
 from ..system import MechanicalSystem
-from .equations_of_motion import EnergyBalance, EquationsOfMotion
+from .equations_of_motion import EnergyBalance, EquationsOfMotion, LinearSolve
 
 
 def derive_lagrange(system: MechanicalSystem, *, location=None) -> EquationsOfMotion:
@@ -36,6 +36,8 @@ def derive_lagrange(system: MechanicalSystem, *, location=None) -> EquationsOfMo
         along_rates = momenta[i].xreplace(shift).diff(epsilon).xreplace({epsilon: se.Integer(0)})
         forcing.append(system.forces[i] + L.diff(q[i]) - along_rates - momenta[i].diff(t))
 
+    # Dummies: a user parameter may be called `theta_ddot`; these never collide with it.
+    accelerations = tuple(se.Dummy(f"{name}_ddot") for name in system.coordinate_names)
     hamiltonian = sum((momenta[i] * qd[i] for i in range(n)), se.Integer(0)) - L
     state = tuple(q) + tuple(qd)
     balance = EnergyBalance(
@@ -53,11 +55,14 @@ def derive_lagrange(system: MechanicalSystem, *, location=None) -> EquationsOfMo
         coordinate_names=system.coordinate_names,
         parameters=system.parameters,
         parameter_names=system.parameter_names,
-        kinematic_rows=tuple(range(n)),
-        kinematic_rates=tuple(qd),
-        dynamic_rows=tuple(range(n, 2 * n)),
-        mass_matrix=tuple(tuple(row) for row in mass),
-        forcing=tuple(forcing),
+        solve=LinearSolve(
+            unknowns=accelerations,
+            unknown_names=tuple(f"{name}_ddot" for name in system.coordinate_names),
+            matrix=tuple(tuple(row) for row in mass),
+            rhs=tuple(forcing),
+            positive_definite=True,
+        ),
+        rates=tuple(qd) + accelerations,
         kinetic=system.kinetic,
         potential=system.potential,
         hamiltonian=hamiltonian,

@@ -16,6 +16,7 @@ class Outcome(Enum):
     non_finite_state = "The state became NaN or infinite; the model blew up (try a smaller step or check the model)."
     step_size_underflow = "The adaptive step size fell below what floating point can resolve; the problem is stiff or singular here."
     singular_mass_matrix = "The mass matrix stopped being positive definite; the coordinates are singular at this configuration."
+    singular_constraints = "The constraint equations became singular (dependent rows of the augmented system) at this configuration."
 
     @property
     def code(self) -> int:
@@ -38,5 +39,6 @@ _CODES = {
     Outcome.non_finite_state: 3,
     Outcome.step_size_underflow: 4,
     Outcome.singular_mass_matrix: 5,
+    Outcome.singular_constraints: 6,
 }
 _BY_CODE = {code: outcome for outcome, code in _CODES.items()}
