@@ -33,6 +33,12 @@ def fail(error: MechcError) -> "typer.Exit":
     return typer.Exit(EXIT_INVALID_MODEL)
 
 
+def print_warnings(warnings) -> None:
+    """Warnings found while deriving, on stderr (they never change the exit code)."""
+    for text in warnings:
+        print(text, file=sys.stderr)
+
+
 class StageTimer:
     """Prints one line per pipeline stage with its wall time: ``✓ derive   0.12 s``."""
 

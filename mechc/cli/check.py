@@ -8,7 +8,7 @@ from typing import Annotated
 import typer
 
 from ..errors import MechcError
-from ._report import EXIT_INVALID_MODEL, EXIT_RUN_FAILED
+from ._report import EXIT_INVALID_MODEL, EXIT_RUN_FAILED, print_warnings
 
 
 def check(
@@ -27,7 +27,9 @@ def check(
     invalid = failed = 0
     for path in files:
         try:
-            run = simulate(compile_model(path))
+            compiled = compile_model(path)
+            print_warnings(compiled.warnings)
+            run = simulate(compiled)
         except MechcError as error:
             invalid += 1
             typer.echo(error.format() if hasattr(error, "format") else str(error), err=True)

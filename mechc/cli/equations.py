@@ -8,7 +8,7 @@ from typing import Annotated
 import typer
 
 from ..errors import MechcError
-from ._report import fail
+from ._report import fail, print_warnings
 
 
 def equations(
@@ -22,6 +22,7 @@ def equations(
         eom = derive_model(load_model(file))
     except MechcError as error:
         raise fail(error) from None
+    print_warnings(w.format() for w in eom.warnings)
     typer.echo(format_equations(eom, latex=latex))
 
 

@@ -8,7 +8,7 @@ from typing import Annotated, Optional
 import typer
 
 from ..errors import MechcError
-from ._report import EXIT_RUN_FAILED, StageTimer, console, fail
+from ._report import EXIT_RUN_FAILED, StageTimer, console, fail, print_warnings
 
 
 def simulate(
@@ -68,6 +68,7 @@ def _run(file, timer, assignments, duration, dt, integrator, step, rtol, atol, m
     with timer.stage("compile", "generating and compiling kernels" if compiled is None else "loading cached kernels"):
         if compiled is None:
             compiled = generate(equations, model)
+        print_warnings(compiled.warnings)
         check_initial_state(compiled, model)
         parameters, initial = split_overrides(compiled, values)
         chosen = integrator_from_settings(model.simulation, integrator)

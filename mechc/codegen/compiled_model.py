@@ -32,6 +32,11 @@ class CompiledModel:
     equations: Any = field(repr=False, default=None)
 
     @property
+    def warnings(self) -> tuple[str, ...]:
+        """Formatted warnings found while deriving (kept in the generated module for warm starts)."""
+        return tuple(getattr(self.module, "WARNINGS", ()))
+
+    @property
     def coordinate_names(self) -> tuple[str, ...]:
         return tuple(self.module.COORDINATE_NAMES)
 

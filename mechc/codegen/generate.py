@@ -37,6 +37,7 @@ def module_source(eom, digest: str) -> str:
         f"N_UNKNOWN = {len(eom.solve.unknowns) if eom.solve is not None else 0}",
         f"SOLVE_POSITIVE_DEFINITE = {bool(eom.solve is not None and eom.solve.positive_definite)!r}",
         f"COORDINATE_NAMES = {tuple(eom.coordinate_names)!r}",
+        f"WARNINGS = {tuple(w.format() for w in eom.warnings)!r}",
         f"N_PARAM = {len(eom.parameters)}",
         f"N_EVENT = {len(eom.stop_conditions)}",
         f"N_OBSERVED = {len(names)}",

@@ -58,7 +58,9 @@ class EquationsOfMotion:
     """``A v = b`` (optional), then ``ẋ = rates(t, x, p, v)``; plus energies and observed quantities.
 
     ``observed_extra`` holds further logged quantities that may use the unknowns
-    ``v`` (for example constraint forces λ), name -> expression.
+    ``v`` (for example constraint forces λ), name -> expression. ``warnings`` are
+    ``Diagnostic``s (severity "warning") found while deriving; they are stored in the
+    generated module so that a warm start still shows them.
     """
 
     formulation: str
@@ -79,6 +81,7 @@ class EquationsOfMotion:
     outputs: dict[str, Any]
     stop_conditions: tuple[Any, ...]
     observed_extra: dict[str, Any] = field(default_factory=dict)
+    warnings: tuple[Any, ...] = ()
 
     @property
     def energy(self) -> Any:

@@ -1,0 +1,5 @@
+"""``python -m mechc`` runs the command line, like the ``mechc`` script."""
+
+from .cli import main
+
+main()
