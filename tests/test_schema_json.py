@@ -24,10 +24,13 @@ def test_schema_is_json_with_the_model_fields():
     assert schema["$schema"] == "https://json-schema.org/draft/2020-12/schema"
     assert schema["$id"] and schema["title"]
     assert schema["additionalProperties"] is False
-    assert set(schema["required"]) == {"mechc", "name", "coordinates", "lagrangian", "simulate"}
+    # `coordinates` and `lagrangian` are checked by the cross-reference pass: a port-Hamiltonian
+    # model has states instead, and a Hamiltonian model gives `hamiltonian` instead of `lagrangian`.
+    assert set(schema["required"]) == {"mechc", "name", "simulate"}
     assert set(schema["properties"]) == {
         "mechc", "name", "description", "parameters", "coordinates", "definitions",
         "lagrangian", "forces", "inputs", "outputs", "simulate",
+        "formulation", "hamiltonian", "port_hamiltonian", "controller",
     }  # fmt: skip
     assert schema["properties"]["mechc"]["const"] == 1
 

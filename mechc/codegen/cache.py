@@ -54,6 +54,8 @@ def content_hash(model) -> str:
         "outputs": {k: _text(v) for k, v in model.outputs.items()},
         "stop_conditions": [[s.name, _text(s.expression), s.direction] for s in model.stop_conditions],
     }
+    if getattr(model, "hamiltonian_sections", None) is not None:
+        canonical["hamiltonian_sections"] = model.hamiltonian_sections.cache_key()
     blob = json.dumps(canonical, sort_keys=True, separators=(",", ":")).encode()
     return hashlib.sha256(blob).hexdigest()
 

@@ -16,6 +16,7 @@ from ..expr import Expression
 from ..source import SourceDocument
 from .dependencies import find_cycles, topological_order
 from .expressions import ExpressionReader
+from .hamiltonian_sections import HamiltonianSections, read_hamiltonian_sections, visible_names
 from .names import KIND, NAMED_SECTIONS, RATE_SUFFIX, article, did_you_mean, name_problem, rate_name
 from .stop_conditions import read_stop_conditions
 from .valid_model import StopCondition
@@ -31,6 +32,7 @@ class References:
     forces: dict[str, Expression] = field(default_factory=dict)
     outputs: dict[str, Expression] = field(default_factory=dict)
     stop_conditions: list[StopCondition] = field(default_factory=list)
+    hamiltonian_sections: HamiltonianSections | None = None
 
 
 def cross_reference(source: SourceDocument, diagnostics: list[Diagnostic]) -> References:
@@ -42,6 +44,7 @@ def cross_reference(source: SourceDocument, diagnostics: list[Diagnostic]) -> Re
         return References()  # the names are unknown: every expression would report them
     rates = {rate_name(q) for q in names["coordinates"]}
     signals = names["parameters"] | names["coordinates"] | rates | names["definitions"] | names["inputs"]
+    signals = visible_names(source.data, signals, rates)
 
     references = References()
     references.definitions = _read_definitions(reader, names, signals)
@@ -54,6 +57,7 @@ def cross_reference(source: SourceDocument, diagnostics: list[Diagnostic]) -> Re
     simulate = _section(source.data, "simulate")
     references.stop_conditions = read_stop_conditions(reader, simulate.get("stop_when"), signals)
     _check_simulation(source, simulate, diagnostics)
+    references.hamiltonian_sections = read_hamiltonian_sections(reader, names, signals)
     return references
 
 

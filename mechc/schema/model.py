@@ -118,8 +118,10 @@ class SimulateSpec(_Spec):
 
     duration: Positive = Field(description="Simulated time span, > 0.")
     dt: Positive = Field(description="Interval between logged samples, > 0 and <= `duration`.")
-    integrator: Literal["rk4", "dopri5"] = Field(
-        "dopri5", description="`rk4` (fixed step) or `dopri5` (adaptive Dormand-Prince 5(4))."
+    integrator: Literal["rk4", "dopri5", "implicit_midpoint", "stormer_verlet", "discrete_gradient"] = Field(
+        "dopri5",
+        description="`rk4` (fixed step) or `dopri5` (adaptive Dormand-Prince 5(4)); for Hamiltonian models also "
+        "`implicit_midpoint`, `stormer_verlet` (separable H) and `discrete_gradient` (port-Hamiltonian), fixed step.",
     )
     step: Positive | None = Field(None, description="Fixed step of `rk4`, > 0 and <= `dt` (default `dt`).")
     rtol: Annotated[float, Field(strict=True, gt=0, lt=1)] = Field(
@@ -143,6 +145,59 @@ class SimulateSpec(_Spec):
         return value
 
 
+Matrix = Annotated[
+    list[list[Expression]],
+    Field(description="A matrix as a list of rows, each a list of expressions."),
+]
+
+
+class HamiltonianSpec(_Spec):
+    """A model given by its Hamiltonian H(t, q, p) in the coordinates and their momenta `p_<q>` (eqs. 4.147-4.148)."""
+
+    H: Expression = Field(
+        description="The Hamiltonian H(t, q, p); the momentum of coordinate `q` is written `p_q`. Names: parameters, "
+        "coordinates, momenta `p_<q>`, definitions, inputs, `t`, `pi`, `e`."
+    )
+    momenta: dict[str, Number] = Field(
+        default_factory=dict, description="Initial momenta: coordinate name -> p(0) (default 0)."
+    )
+    D: Matrix | None = Field(
+        None, description="Damping matrix D(q, p), n x n, symmetric >= 0: p_dot gets -D dH/dp (eq. 4.177)."
+    )
+
+
+class PortHamiltonianSpec(_Spec):
+    """x_dot = (J(x) - R(x)) dH/dx + g(x) u, y = g(x)^T dH/dx (eqs. 4.172-4.173)."""
+
+    states: dict[str, Number] = Field(description="State variables x: name -> initial value.")
+    H: Expression = Field(description="The stored energy H(x). Names: parameters, states, definitions, inputs, `t`.")
+    J: Matrix = Field(description="Interconnection matrix J(x), square, skew-symmetric.")
+    R: Matrix | None = Field(None, description="Dissipation matrix R(x), square, symmetric >= 0 (default 0).")
+    g: Matrix | None = Field(None, description="Input matrix g(x): one row per state, one column per input.")
+    inputs: list[str] = Field(
+        default_factory=list, description="Names of the inputs u (entries of the `inputs:` section), one per column of g."
+    )
+
+
+class IdaPbcSpec(_Spec):
+    """Energy shaping and damping injection for the mechanical form (eqs. 4.190-4.196, 4.208-4.209)."""
+
+    G: Matrix = Field(description="Input matrix G(q, p): one row per coordinate, one column per control.")
+    controls: list[str] = Field(description="Names of the control forces, one per column of G (logged).")
+    V_d: Expression | None = Field(None, description="Desired potential energy V_d(q); H_d = T + V_d (eq. 4.193).")
+    H_d: Expression | None = Field(None, description="Desired Hamiltonian H_d(q, p), instead of `V_d`.")
+    D_d: Matrix | None = Field(None, description="Desired damping D_d, n x n (default: the plant's damping D).")
+    equilibrium: dict[str, Expression] = Field(
+        description="The desired equilibrium q*: coordinate name -> expression of the parameters."
+    )
+
+
+class ControllerSpec(_Spec):
+    """A controller synthesised by mechc."""
+
+    ida_pbc: IdaPbcSpec = Field(description="Interconnection and damping assignment passivity-based control.")
+
+
 class ModelSpec(_Spec):
     """A mechc model: a mechanical system in generalised coordinates, and how to simulate it."""
 
@@ -160,6 +215,7 @@ class ModelSpec(_Spec):
         description="Named constants: name -> number, or name -> {value, unit, description}.",
     )
     coordinates: dict[str, CoordinateForm] = Field(
+        default_factory=dict,
         description="Generalised coordinates q: name -> {initial, rate, unit, description}, or name -> initial "
         "value (rate 0). The rate of `q` is written `q_dot` in expressions."
     )
@@ -168,7 +224,9 @@ class ModelSpec(_Spec):
         description="Named intermediate expressions; may use other definitions (no cycles), not inputs. "
         + _NAMES_IN_EXPRESSIONS,
     )
-    lagrangian: LagrangianSpec = Field(description="The energies: `kinetic` (+ `potential`), or `L`.")
+    lagrangian: LagrangianSpec | None = Field(
+        None, description="The energies: `kinetic` (+ `potential`), or `L` (or give `hamiltonian` or `port_hamiltonian`)."
+    )
     forces: dict[str, Expression] = Field(
         default_factory=dict,
         description="Non-conservative generalised forces Q'_i: coordinate name -> expression. "
@@ -184,6 +242,12 @@ class ModelSpec(_Spec):
         description="Named expressions logged beside the state; may not use other outputs. " + _NAMES_IN_EXPRESSIONS,
     )
     simulate: SimulateSpec = Field(description="Duration, output interval, integrator and stop conditions.")
+    formulation: Literal["lagrange", "hamiltonian"] = Field(
+        "lagrange", description="`hamiltonian`: simulate a Lagrangian model in (q, p) after a Legendre transform."
+    )
+    hamiltonian: HamiltonianSpec | None = Field(None, description="The model as a Hamiltonian H(t, q, p).")
+    port_hamiltonian: PortHamiltonianSpec | None = Field(None, description="The model as a port-Hamiltonian system.")
+    controller: ControllerSpec | None = Field(None, description="A controller synthesised from a desired energy.")
 
     _empty_sections = field_validator(
         "parameters", "coordinates", "definitions", "forces", "inputs", "outputs", mode="before"

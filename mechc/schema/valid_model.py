@@ -13,6 +13,7 @@ from ..errors import SourceSpan
 from ..expr import Expression
 from ..source import SourceDocument
 from .model import ModelSpec
+from .hamiltonian_sections import HamiltonianSections
 from .names import NAMED_SECTIONS
 
 Direction = Literal[-1, 0, 1]
@@ -83,6 +84,7 @@ class ValidModel:
     outputs: dict[str, Expression]
     stop_conditions: tuple[StopCondition, ...]
     simulation: SimulationSettings
+    hamiltonian_sections: HamiltonianSections | None = None
 
     def location(self, loc: tuple) -> SourceSpan:
         """Where ``loc`` is in the model file.

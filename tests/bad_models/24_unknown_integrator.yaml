@@ -1,5 +1,5 @@
 # expect: 22:15: unknown integrator `rk45`
-# hint: did you mean `rk4`? (choose one of: rk4, dopri5)
+# hint: did you mean `rk4`? (choose one of: rk4, dopri5, implicit_midpoint, stormer_verlet, discrete_gradient)
 mechc: 1
 name: pendulum
 parameters:
