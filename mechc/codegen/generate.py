@@ -14,6 +14,7 @@ import numpy as np
 from .. import __version__
 from .cache import content_hash, module_name_for
 from .compiled_model import CompiledModel
+from .initial_state import hamiltonian_initial_state
 from .module_loader import GENERATED_HEADER, default_cache_dir, import_module_file, load_generated_module, module_path
 
 
@@ -27,6 +28,7 @@ def _loop_sources() -> str:
 def module_source(eom, digest: str) -> str:
     """The whole generated module for ``eom``: layout constants, kernels, loops."""
     from .kernels import kernel_sources, observed_names  # symengine: only on a cache miss
+    from .structure_kernels import structure_constants, structure_kernel_sources
 
     names = observed_names(eom)
     constants = [
@@ -46,8 +48,10 @@ def module_source(eom, digest: str) -> str:
         f"OBSERVED_NAMES = {tuple(names)!r}",
         f"EVENT_NAMES = {tuple(s.name for s in eom.stop_conditions)!r}",
         f"EVENT_DIRECTIONS = {tuple(int(s.direction) for s in eom.stop_conditions)!r}",
+        *structure_constants(eom),
     ]
-    return GENERATED_HEADER + "\n".join(constants) + "\n\n\n" + kernel_sources(eom) + "\n\n" + _loop_sources()
+    kernels = kernel_sources(eom) + "\n\n" + structure_kernel_sources(eom)
+    return GENERATED_HEADER + "\n".join(constants) + "\n\n\n" + kernels + "\n\n" + _loop_sources()
 
 
 def generate(eom, model, *, cache_dir: Path | None = None) -> CompiledModel:
@@ -73,10 +77,12 @@ def load_cached(model, *, cache_dir: Path | None = None) -> CompiledModel | None
 
 def _compiled(module, model, digest: str, eom) -> CompiledModel:
     coordinates = model.coordinates
-    initial = [c.initial for c in coordinates.values()] + [c.rate for c in coordinates.values()]
     units = {name: p.unit for name, p in model.parameters.items() if p.unit}
     units.update({name: c.unit for name, c in coordinates.items() if c.unit})
     defaults = np.array([p.value for p in model.parameters.values()], dtype=np.float64)
+    initial = hamiltonian_initial_state(model, module, defaults)
+    if initial is None:
+        initial = [c.initial for c in coordinates.values()] + [c.rate for c in coordinates.values()]
     directions = np.array(module.EVENT_DIRECTIONS, dtype=np.int64)
     defaults.setflags(write=False)
     state = np.array(initial, dtype=np.float64)

@@ -237,7 +237,7 @@ def _mass_matrix(eom: EquationsOfMotion, writer: _KernelWriter) -> str:
 
 def _quietly(body: list[str]) -> list[str]:
     """Indent ``body`` under ``np.errstate``: inf and NaN are results here, reported by the caller."""
-    return ['    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):'] + ["    " + line for line in body]
+    return ['    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):'] + ["    " + line for line in body or ["    pass"]]
 
 
 def observed_names(eom: EquationsOfMotion) -> tuple[str, ...]:

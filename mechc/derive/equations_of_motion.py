@@ -54,6 +54,23 @@ class EnergyBalance:
 
 
 @dataclass(frozen=True)
+class HamiltonianStructure:
+    """ẋ = S(t, x) ∇H(x) + f(t, x) with S = J − R: what the structure-preserving integrators need.
+
+    ``gradient`` is ∂H/∂x (explicit in x); ``structure`` the matrix S = J − R (eq. 4.172);
+    ``forcing`` f = g u + (0, Q) (eqs. 4.148, 4.172). ``separable``: x = (q, p) with
+    q̇ free of q and ṗ free of p (H = T(p) + V(q), Störmer–Verlet applies);
+    ``n_coordinates`` is n of x = (q, p), 0 for a general port-Hamiltonian state.
+    """
+
+    gradient: tuple[Any, ...]
+    structure: tuple[tuple[Any, ...], ...]
+    forcing: tuple[Any, ...]
+    separable: bool
+    n_coordinates: int
+
+
+@dataclass(frozen=True)
 class EquationsOfMotion:
     """``A v = b`` (optional), then ``ẋ = rates(t, x, p, v)``; plus energies and observed quantities.
 
@@ -82,6 +99,8 @@ class EquationsOfMotion:
     stop_conditions: tuple[Any, ...]
     observed_extra: dict[str, Any] = field(default_factory=dict)
     warnings: tuple[Any, ...] = ()
+    structure: HamiltonianStructure | None = None
+    initial_momenta: tuple[Any, ...] = ()  # Legendre transform: p(q, q̇) for the initial state (eq. 4.142)
 
     @property
     def energy(self) -> Any:

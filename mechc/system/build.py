@@ -6,10 +6,14 @@ import symengine as se
 
 from ..expr.symbolic import to_symengine
 from .mechanical_system import MechanicalSystem, StopExpression
+from .port_hamiltonian_system import build_ida_pbc_target, build_port_hamiltonian_system
 
 
 def build_system(model) -> MechanicalSystem:
     """Symbols for t, q, q_dot and parameters; definitions and inputs substituted in place."""
+    sections = getattr(model, "hamiltonian_sections", None)
+    if sections is not None and (sections.hamiltonian is not None or sections.port_hamiltonian is not None):
+        return build_port_hamiltonian_system(model, _resolve_named)
     time = se.Symbol("t")
     coordinate_names = tuple(model.coordinates)
     coordinates = tuple(se.Symbol(name) for name in coordinate_names)
@@ -60,6 +64,8 @@ def build_system(model) -> MechanicalSystem:
         outputs=outputs,
         stop_conditions=stops,
         energy_key="L" if model.lagrangian is not None else "kinetic",
+        formulation=sections.formulation if sections is not None else "lagrange",
+        controller=build_ida_pbc_target(sections.ida_pbc, build, symbols, model) if sections and sections.ida_pbc else None,
     )
 
 

@@ -46,6 +46,8 @@ class MechanicalSystem:
     outputs: dict[str, Any]
     stop_conditions: tuple[StopExpression, ...]
     energy_key: str = "kinetic"
+    formulation: str = "lagrange"  # "hamiltonian": derive in (q, p) by a Legendre transform (eq. 4.149)
+    controller: Any = None  # an IdaPbcTarget: synthesise IDA-PBC forces (eq. 4.196)
 
     @property
     def rate_names(self) -> tuple[str, ...]:

@@ -1,0 +1,112 @@
+"""The Legendre transform of a Lagrangian model: simulate in (q, p) (notes eqs. 4.135–4.149).
+
+    p = ∂L/∂q̇ = M(q) q̇ + p₀(q)        (4.142; p₀ = ∂L/∂q̇ at q̇ = 0)
+    q̇ = ∂H/∂p,   ṗ = −∂H/∂q + Q′ = ∂L/∂q |_(q, q̇) + Q′        (4.144–4.148)
+
+M is not inverted symbolically: the kernel solves M(q) q̇ = p − p₀(q) for q̇ (a
+``LinearSolve`` with the mass matrix, LDLᵀ) and evaluates ∂L/∂q at that q̇, which is
+−∂H/∂q by eq. (4.144). H = pᵀq̇ − L (4.141) is logged, with q̇ as ``<q>_dot``.
+
+A controller on a Lagrangian plant (IDA-PBC, eq. 4.196) adds its forces to Q′ first;
+then the model is derived in the formulation it asks for.
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import symengine as se
+
+from ..errors import Diagnostic, ModelError
+from ..system import MechanicalSystem
+from .equations_of_motion import EnergyBalance, EquationsOfMotion, LinearSolve
+from .ida_pbc import lagrangian_plant_law
+from .lagrange import _require_rate_independent_mass, derive_lagrange
+
+
+def derive_controlled_or_legendre(system: MechanicalSystem, *, location=None) -> EquationsOfMotion:
+    """IDA-PBC forces (if any) added to Q′, then Lagrange or Legendre as the model asks."""
+    observed = {}
+    if system.controller is not None:
+        law = lagrangian_plant_law(
+            system.controller,
+            kinetic=system.kinetic,
+            potential=system.potential,
+            coordinates=system.coordinates,
+            rates=system.rates,
+            coordinate_names=system.coordinate_names,
+            location=location,
+        )
+        forces = tuple(f + extra for f, extra in zip(system.forces, law.forces))
+        system = replace(system, forces=forces)
+        observed = {"H_d": law.desired_energy, **law.controls}
+    if system.formulation == "hamiltonian":
+        return derive_legendre(system, location=location, extra_observed=observed)
+    eom = derive_lagrange(system, location=location)
+    return replace(eom, observed_extra={**eom.observed_extra, **observed})
+
+
+def derive_legendre(system: MechanicalSystem, *, location=None, extra_observed=None) -> EquationsOfMotion:
+    """State (q, p); solve M(q) q̇ = p − p₀(q), then ṗ = ∂L/∂q(q, q̇) + Q′ (4.144–4.148)."""
+    q, qd, t, L = system.coordinates, system.rates, system.time, system.lagrangian
+    n = len(q)
+    zero = se.Integer(0)
+    momentum_expressions = [L.diff(rate) for rate in qd]
+    mass = [[momentum_expressions[i].diff(qd[j]) for j in range(n)] for i in range(n)]
+    _require_rate_independent_mass(system, mass, location)
+    at_rest = {rate: zero for rate in qd}
+    p0 = [e.xreplace(at_rest) for e in momentum_expressions]
+    momentum_names = tuple(f"p_{name}" for name in system.coordinate_names)
+    taken = set(system.parameter_names) | set(system.coordinate_names) | set(system.inputs) | set(system.outputs)
+    for name in momentum_names:
+        if name in taken:
+            raise ModelError(Diagnostic(
+                f"`{name}` is the momentum of coordinate `{name[2:]}` in `formulation: hamiltonian` and cannot be declared",
+                location(("formulation",)) if location else None, f"rename `{name}`",
+            )).with_stage("deriving (legendre)")  # fmt: skip
+    momenta = tuple(se.Symbol(name) for name in momentum_names)
+    velocities = tuple(se.Dummy(f"{name}_dot") for name in system.coordinate_names)
+    to_solved = dict(zip(qd, velocities))
+
+    def at_solved(expression):
+        return expression.xreplace(to_solved)
+
+    forces = [at_solved(f) for f in system.forces]
+    momentum_rates = [at_solved(L.diff(q[i])) + forces[i] for i in range(n)]
+    lagrangian = at_solved(L)
+    hamiltonian = sum((momenta[i] * velocities[i] for i in range(n)), zero) - lagrangian
+    gradient = tuple(-at_solved(L.diff(q[i])) for i in range(n)) + velocities  # ∂H/∂q = −∂L/∂q (4.144), ∂H/∂p = q̇
+    observed = {f"{name}_dot": v for name, v in zip(system.coordinate_names, velocities)}
+    observed.update({k: at_solved(v) for k, v in (extra_observed or {}).items()})
+    return EquationsOfMotion(
+        formulation="legendre",
+        name=system.name,
+        time=t,
+        state=tuple(q) + momenta,
+        state_names=system.coordinate_names + momentum_names,
+        coordinate_names=system.coordinate_names,
+        parameters=system.parameters,
+        parameter_names=system.parameter_names,
+        solve=LinearSolve(
+            unknowns=velocities,
+            unknown_names=tuple(f"{name}_dot" for name in system.coordinate_names),
+            matrix=tuple(tuple(row) for row in mass),
+            rhs=tuple(momenta[i] - p0[i] for i in range(n)),
+            positive_definite=True,
+        ),
+        rates=velocities + tuple(momentum_rates),
+        kinetic=at_solved(system.kinetic),
+        potential=system.potential,
+        hamiltonian=hamiltonian,
+        energy_balance=EnergyBalance(
+            supplied=sum((velocities[i] * forces[i] for i in range(n)), zero),
+            explicit_time=-L.diff(t).xreplace(to_solved),
+            gradient=gradient,
+            time_derivative=-L.diff(t).xreplace(to_solved),
+        ),
+        inputs={k: at_solved(v) for k, v in system.inputs.items()},
+        outputs={k: at_solved(v) for k, v in system.outputs.items()},
+        stop_conditions=tuple(replace(s, expression=at_solved(s.expression)) for s in system.stop_conditions),
+        observed_extra=observed,
+        initial_momenta=tuple(momentum_expressions),
+    )
