@@ -20,9 +20,10 @@ from .module_loader import GENERATED_HEADER, default_cache_dir, import_module_fi
 
 def _loop_sources() -> str:
     """The integrator loops; ``observe_all`` comes from the kernels (numpy over rows, no JIT)."""
-    from ..simulate.integrators import RK4, Dopri5
+    from ..simulate.integrators import RK4, DiscreteGradient, Dopri5, ImplicitMidpoint, StormerVerlet
 
-    return "\n\n".join(s.LOOP_SOURCE.strip("\n") for s in (RK4, Dopri5)) + "\n"
+    loops = (RK4, Dopri5, ImplicitMidpoint, StormerVerlet, DiscreteGradient)
+    return "\n\n".join(s.LOOP_SOURCE.strip("\n") for s in loops) + "\n"
 
 
 def module_source(eom, digest: str) -> str:

@@ -5,7 +5,10 @@ Nothing here imports numba: the jitted loops live in the generated module
 """
 
 from .integrators import AbstractIntegrator as AbstractIntegrator
+from .integrators import DiscreteGradient as DiscreteGradient
 from .integrators import Dopri5 as Dopri5
+from .integrators import ImplicitMidpoint as ImplicitMidpoint
+from .integrators import StormerVerlet as StormerVerlet
 from .integrators import RK4 as RK4
 from .integrators import integrator_from_name as integrator_from_name
 from .generated_source import simulation_source as simulation_source
@@ -17,7 +20,10 @@ from .trajectory import Trajectory as Trajectory
 
 __all__ = [
     "AbstractIntegrator",
+    "DiscreteGradient",
     "Dopri5",
+    "ImplicitMidpoint",
+    "StormerVerlet",
     "OBSERVE_ALL_SOURCE",
     "Outcome",
     "RK4",

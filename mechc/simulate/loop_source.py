@@ -43,6 +43,24 @@ def observe(t, x, p, out):  # pragma: no cover - stand-in
     raise NotImplementedError("observe is defined by the generated module")
 
 
+N_COORDINATE = 0  # generated: n of a canonical state x = (q, p)
+
+
+def _solve_general(A, b):  # pragma: no cover - stand-in
+    """Generated: solves A v = b in place by LU; returns 0, or 6 when A is singular."""
+    raise NotImplementedError("_solve_general is defined by the generated module")
+
+
+def hamiltonian_gradient(t, x, p, out):  # pragma: no cover - stand-in
+    """Generated: writes ∂H/∂x into ``out``; returns 0, or 7 when the model has no Hamiltonian structure."""
+    raise NotImplementedError("hamiltonian_gradient is defined by the generated module")
+
+
+def structure(t, x, p, S, f):  # pragma: no cover - stand-in
+    """Generated: writes S = J − R and f = g u + (0, Q) at (t, x); returns 0, or 7 without structure."""
+    raise NotImplementedError("structure is defined by the generated module")
+
+
 def njit_source(*functions: Callable, rename: Mapping[str, str] | None = None) -> str:
     """The source of ``functions``, each preceded by ``@njit(cache=True)``, ready to paste.
 

@@ -17,6 +17,8 @@ class Outcome(Enum):
     step_size_underflow = "The adaptive step size fell below what floating point can resolve; the problem is stiff or singular here."
     singular_mass_matrix = "The mass matrix stopped being positive definite; the coordinates are singular at this configuration."
     singular_constraints = "The constraint equations became singular (dependent rows of the augmented system) at this configuration."
+    no_hamiltonian_structure = "This integrator needs a Hamiltonian structure that the model does not have."
+    newton_not_converged = "The implicit step's Newton iteration did not converge; use a smaller step."
 
     @property
     def code(self) -> int:
@@ -40,5 +42,7 @@ _CODES = {
     Outcome.step_size_underflow: 4,
     Outcome.singular_mass_matrix: 5,
     Outcome.singular_constraints: 6,
+    Outcome.no_hamiltonian_structure: 7,
+    Outcome.newton_not_converged: 8,
 }
 _BY_CODE = {code: outcome for outcome, code in _CODES.items()}

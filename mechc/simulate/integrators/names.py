@@ -9,9 +9,13 @@ from typing import Any
 from ...errors import SimulationError
 from .base import AbstractIntegrator
 from .dopri5 import Dopri5
+from .discrete_gradient import DiscreteGradient
+from .implicit_midpoint import ImplicitMidpoint
 from .rk4 import RK4
+from .stormer_verlet import StormerVerlet
 
 _BY_NAME: dict[str, type[AbstractIntegrator]] = {RK4.name: RK4, Dopri5.name: Dopri5}
+_BY_NAME.update({cls.name: cls for cls in (ImplicitMidpoint, StormerVerlet, DiscreteGradient)})
 
 
 def integrator_from_name(name: str, **settings: Any) -> AbstractIntegrator:

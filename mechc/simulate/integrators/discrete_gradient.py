@@ -1,0 +1,53 @@
+"""The average-vector-field discrete gradient method for port-Hamiltonian systems.
+
+    x' = x + h [S(x̄) ḡ + f(t + h/2, x̄)],   ḡ = ∫₀¹ ∇H(x + s(x' − x)) ds,   x̄ = (x + x')/2
+
+(McLachlan, Quispel & Robidoux 1999; Celledoni et al. 2012). Since ḡ·(x' − x) =
+H(x') − H(x), the discrete power balance H(x') − H(x) = h (ḡᵀf − ḡᵀRḡ) holds to the
+Newton tolerance whenever the quadrature is exact: 3-point Gauss–Legendre, exact for H
+polynomial of degree <= 6 along the step (otherwise its error is O(h⁶) per step). Order 2.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from types import ModuleType
+from typing import ClassVar, final
+
+import numpy as np
+
+from ...errors import SimulationError
+from ._buffers import LoopResult
+from ._fixed_step_loop import fixed_step_loop_source, run_fixed_step
+from ._structure_steps import discrete_gradient_step
+from ._validate import require_positive, require_range
+from .base import AbstractIntegrator
+
+LOOP_SOURCE = fixed_step_loop_source("discrete_gradient", discrete_gradient_step)
+
+
+@final
+@dataclass(frozen=True, kw_only=True)
+class DiscreteGradient(AbstractIntegrator):
+    """AVF discrete gradient with step ``step`` (``None``: the output interval); Newton to ``tolerance``."""
+
+    step: float | None = None
+    tolerance: float = 1e-13
+
+    name: ClassVar[str] = "discrete_gradient"
+    LOOP_SOURCE: ClassVar[str] = LOOP_SOURCE
+
+    def __post_init__(self) -> None:
+        require_positive("DiscreteGradient", "step", self.step, example="0.001", optional=True)
+        require_range("DiscreteGradient", "tolerance", self.tolerance, low=1e-16, high=1e-3,
+                      rule="between 1e-16 and 1e-3", example="1e-12")  # fmt: skip
+
+    def run(self, module: ModuleType, x0: np.ndarray, p: np.ndarray, t_out: np.ndarray, max_steps: int,
+            event_directions: np.ndarray) -> LoopResult:  # fmt: skip
+        if not getattr(module, "HAS_STRUCTURE", False):
+            raise SimulationError(
+                "discrete_gradient needs an explicit Hamiltonian structure (a `hamiltonian:` or `port_hamiltonian:` "
+                "model); this model has none. Use --integrator implicit_midpoint."
+            )
+        return run_fixed_step(module, "discrete_gradient_loop", self.step, self.tolerance, x0, p, t_out, max_steps,
+                              event_directions)  # fmt: skip

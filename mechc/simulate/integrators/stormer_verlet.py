@@ -1,0 +1,48 @@
+"""Störmer–Verlet (leapfrog) for a separable H = T(p) + V(q): explicit, symplectic, order 2 (GNI I.1.4).
+
+    p½ = p + h/2 ṗ(q),   q' = q + h q̇(p½),   p' = p½ + h/2 ṗ(q')
+
+Uses only ``rhs``: for a separable H, q̇ depends on p alone and ṗ on q alone, which
+the derivation records as ``SEPARABLE``; other models are refused.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from types import ModuleType
+from typing import ClassVar, final
+
+import numpy as np
+
+from ...errors import SimulationError
+from ._buffers import LoopResult
+from ._fixed_step_loop import fixed_step_loop_source, run_fixed_step
+from ._structure_steps import stormer_verlet_step
+from ._validate import require_positive
+from .base import AbstractIntegrator
+
+LOOP_SOURCE = fixed_step_loop_source("stormer_verlet", stormer_verlet_step)
+
+
+@final
+@dataclass(frozen=True, kw_only=True)
+class StormerVerlet(AbstractIntegrator):
+    """Störmer–Verlet with step ``step`` (``None``: the output interval)."""
+
+    step: float | None = None
+
+    name: ClassVar[str] = "stormer_verlet"
+    LOOP_SOURCE: ClassVar[str] = LOOP_SOURCE
+
+    def __post_init__(self) -> None:
+        require_positive("StormerVerlet", "step", self.step, example="0.001", optional=True)
+
+    def run(self, module: ModuleType, x0: np.ndarray, p: np.ndarray, t_out: np.ndarray, max_steps: int,
+            event_directions: np.ndarray) -> LoopResult:  # fmt: skip
+        if not getattr(module, "SEPARABLE", False):
+            raise SimulationError(
+                "stormer_verlet needs a Hamiltonian model with separable H = T(p) + V(q) (q_dot free of q, p_dot free "
+                "of p); this model is not. Use --integrator implicit_midpoint."
+            )
+        return run_fixed_step(module, "stormer_verlet_loop", self.step, 0.0, x0, p, t_out, max_steps,
+                              event_directions)  # fmt: skip
