@@ -60,8 +60,8 @@ def test_the_catalogue_is_large_and_well_named():
     files = sorted(CATALOGUE.glob("*.yaml"))
     assert len(files) >= 30
     for path in files:
-        assert re.fullmatch(r"\d\d_[a-z0-9_]+\.yaml", path.name), path.name
-    numbers = [path.name[:2] for path in files]
+        assert re.fullmatch(r"\d{2,3}_[a-z0-9_]+\.yaml", path.name), path.name
+    numbers = [path.name.split("_", 1)[0] for path in files]
     assert len(numbers) == len(set(numbers)), "two catalogue files share a number"
 
 

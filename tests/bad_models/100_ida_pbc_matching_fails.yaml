@@ -1,0 +1,32 @@
+# expect: 26:10: the matching equation (4.208) is not satisfied in the ṗ row of `q2`
+# hint: in the span of G's columns
+# stage: derive
+mechc: 1
+name: unmatchable_underactuated
+parameters:
+  m1: 1.0
+  m2: 2.0
+  K: 10.0
+  l0: 1.0
+  d1: 0.2
+  d2: 0.1
+  d12: 0.3
+  K1: 4.0
+  q1s: 0.5
+coordinates:
+  q1: 0.0
+  q2: 1.5
+hamiltonian:
+  H: p_q1**2/(2*m1) + p_q2**2/(2*m2) + K/2*(q2 - q1 - l0)**2
+  D: [[d1 + d12, -d12], [-d12, d2 + d12]]
+controller:
+  ida_pbc:
+    G: [[1], [0]]
+    controls: [F1]
+    V_d: K1/2*(q1 - q1s)**2 + K1/2*(q2 - q1s - l0)**2
+    equilibrium: {q1: q1s, q2: q1s + l0}
+simulate:
+  duration: 60.0
+  dt: 0.01
+  integrator: discrete_gradient
+  step: 0.01

@@ -1,0 +1,11 @@
+# expect: 9:1: give one energy source: `lagrangian` or `hamiltonian`, not both
+# hint: exactly one of `lagrangian`, `hamiltonian` and `port_hamiltonian`
+mechc: 1
+name: two_energies
+coordinates:
+  theta: 0.5
+lagrangian:
+  L: theta_dot**2/2 + cos(theta)
+hamiltonian:
+  H: p_theta**2/2 - cos(theta)
+simulate: {duration: 1.0, dt: 0.1}
