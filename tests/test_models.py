@@ -35,6 +35,12 @@ TESTED_MODELS = {
     "double_pendulum": "test_models",
     "mass_spring_2dof": "test_models",
     "cylinder_on_slope": "test_models",
+    "pendulum_hamiltonian": "test_hamiltonian",
+    "mass_spring_2dof_hamiltonian": "test_hamiltonian",
+    "mass_spring_2dof_phs": "test_hamiltonian",
+    "energy_shaping_full": "test_hamiltonian",
+    "energy_shaping_underactuated": "test_hamiltonian",
+    "double_pendulum_ida_pbc": "test_hamiltonian",
 }
 
 
