@@ -9,4 +9,8 @@ from .lagrange import derive_lagrange
 
 def derive(system: MechanicalSystem, *, location=None) -> EquationsOfMotion:
     """Equations of motion of ``system``; ``location(loc)`` places errors in the model file."""
+    if system.constraints:
+        from .constrained_lagrange import derive_constrained_lagrange
+
+        return derive_constrained_lagrange(system, location=location)
     return derive_lagrange(system, location=location)

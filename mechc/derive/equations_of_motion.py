@@ -82,6 +82,7 @@ class EquationsOfMotion:
     stop_conditions: tuple[Any, ...]
     observed_extra: dict[str, Any] = field(default_factory=dict)
     warnings: tuple[Any, ...] = ()
+    constraints: Any = None  # ConstraintRows (mechc.derive.constrained_lagrange) when constrained
 
     @property
     def energy(self) -> Any:

@@ -17,8 +17,9 @@ from ..source import SourceDocument
 from .dependencies import find_cycles, topological_order
 from .expressions import ExpressionReader
 from .names import KIND, NAMED_SECTIONS, RATE_SUFFIX, article, did_you_mean, name_problem, rate_name
+from .constraints import read_constraints
 from .stop_conditions import read_stop_conditions
-from .valid_model import StopCondition
+from .valid_model import Constraint, StopCondition
 
 
 @dataclass
@@ -31,6 +32,7 @@ class References:
     forces: dict[str, Expression] = field(default_factory=dict)
     outputs: dict[str, Expression] = field(default_factory=dict)
     stop_conditions: list[StopCondition] = field(default_factory=list)
+    constraints: list[Constraint] = field(default_factory=list)
 
 
 def cross_reference(source: SourceDocument, diagnostics: list[Diagnostic]) -> References:
@@ -54,6 +56,7 @@ def cross_reference(source: SourceDocument, diagnostics: list[Diagnostic]) -> Re
     simulate = _section(source.data, "simulate")
     references.stop_conditions = read_stop_conditions(reader, simulate.get("stop_when"), signals)
     _check_simulation(source, simulate, diagnostics)
+    references.constraints = read_constraints(reader, names, signals, rate_use=_rates_used(references, rates))
     return references
 
 

@@ -133,6 +133,18 @@ class SimulateSpec(_Spec):
         default_factory=list,
         description="Events that end the run: an expression, or {name, expression, direction}.",
     )
+    constraint_projection: bool = Field(
+        False, description="Project q and q_dot back onto the constraints after every step (default false)."
+    )
+    project_initial: bool = Field(
+        False, description="Project an initial state that violates the constraints onto them (default false)."
+    )
+    constraint_tolerance: Positive = Field(
+        1e-8, description="Largest constraint residual allowed at the initial state, > 0 (default 1e-8)."
+    )
+    baumgarte: BaumgarteSpec | None = Field(
+        None, description="Default Baumgarte gains {alpha, beta} of every constraint (default 10, 10 per second)."
+    )
 
     @field_validator("max_steps", mode="before")
     @classmethod
@@ -141,6 +153,33 @@ class SimulateSpec(_Spec):
         if isinstance(value, float) and value.is_integer():
             return int(value)
         return value
+
+
+class BaumgarteSpec(_Spec):
+    """Baumgarte stabilisation gains of the acceleration-level constraint equation, in 1/s."""
+
+    alpha: Annotated[float, Field(strict=True, allow_inf_nan=False, ge=0)] = Field(
+        10.0, description="Damping gain alpha >= 0 (1/s): g_ddot + 2 alpha g_dot + beta^2 g = 0; default 10."
+    )
+    beta: Annotated[float, Field(strict=True, allow_inf_nan=False, ge=0)] = Field(
+        10.0, description="Stiffness gain beta >= 0 (1/s), holonomic constraints only; default 10."
+    )
+
+
+class ConstraintSpec(_Spec):
+    """A named constraint: `holonomic: f(t, q)` (= 0) or `nonholonomic: G(q, t) q_dot + G_t` (= 0)."""
+
+    name: str = Field(description="Name of the constraint; its force (multiplier) is logged under this name.")
+    holonomic: Expression | None = Field(
+        None, description="f(t, q) = 0 (notes eq. 4.2); no rates. " + _NAMES_IN_EXPRESSIONS
+    )
+    nonholonomic: Expression | None = Field(
+        None,
+        description="Pfaffian constraint G(q, t) q_dot + G_t(q, t) = 0 (notes eq. 4.4), affine in the rates. "
+        + _NAMES_IN_EXPRESSIONS,
+    )
+    baumgarte: BaumgarteSpec | None = Field(None, description="Stabilisation gains (default `simulate.baumgarte`).")
+    description: Description = None
 
 
 class ModelSpec(_Spec):
@@ -184,6 +223,11 @@ class ModelSpec(_Spec):
         description="Named expressions logged beside the state; may not use other outputs. " + _NAMES_IN_EXPRESSIONS,
     )
     simulate: SimulateSpec = Field(description="Duration, output interval, integrator and stop conditions.")
+    constraints: list[ConstraintSpec] = Field(
+        default_factory=list,
+        description="Holonomic f(t, q) = 0 or nonholonomic (Pfaffian) constraints, each with a `name`; "
+        "solved with Lagrange multipliers (notes eq. 4.87).",
+    )
 
     _empty_sections = field_validator(
         "parameters", "coordinates", "definitions", "forces", "inputs", "outputs", mode="before"

@@ -48,6 +48,22 @@ class StopCondition:
 
 
 @dataclass(frozen=True)
+class Constraint:
+    """A named constraint: ``kind`` "holonomic" (f(t, q) = 0) or "nonholonomic" (G q̇ + G_t = 0).
+
+    ``alpha`` and ``beta`` are its Baumgarte gains in 1/s (see ``mechc.derive.constrained_lagrange``);
+    ``index`` is its position in the file's ``constraints:`` list.
+    """
+
+    name: str
+    kind: Literal["holonomic", "nonholonomic"]
+    expression: Expression
+    index: int
+    alpha: float = 10.0
+    beta: float = 10.0
+
+
+@dataclass(frozen=True)
 class SimulationSettings:
     """How to simulate; ``step`` is the fixed step of rk4 (``dt`` unless given)."""
 
@@ -58,6 +74,9 @@ class SimulationSettings:
     rtol: float = 1e-8
     atol: float = 1e-10
     max_steps: int = 10_000_000
+    constraint_projection: bool = False
+    project_initial: bool = False
+    constraint_tolerance: float = 1e-8
 
     def __post_init__(self) -> None:
         if self.step is None:
@@ -83,6 +102,7 @@ class ValidModel:
     outputs: dict[str, Expression]
     stop_conditions: tuple[StopCondition, ...]
     simulation: SimulationSettings
+    constraints: tuple[Constraint, ...] = ()
 
     def location(self, loc: tuple) -> SourceSpan:
         """Where ``loc`` is in the model file.
@@ -104,3 +124,10 @@ class ValidModel:
             if stop.name == name:
                 return self.source.span(("simulate", "stop_when", index))
         return self.source.span(("simulate", "stop_when"))
+
+    def constraint_location(self, name: str) -> SourceSpan:
+        """Where the expression of the constraint ``name`` is written."""
+        for constraint in self.constraints:
+            if constraint.name == name:
+                return self.source.span(("constraints", constraint.index, constraint.kind))
+        return self.source.span(("constraints",))

@@ -75,7 +75,11 @@ def _valid_model(spec: ModelSpec, source: SourceDocument, references: References
             rtol=float(settings.rtol),
             atol=float(settings.atol),
             max_steps=int(settings.max_steps),
+            constraint_projection=bool(settings.constraint_projection),
+            project_initial=bool(settings.project_initial),
+            constraint_tolerance=float(settings.constraint_tolerance),
         ),
+        constraints=tuple(references.constraints),
     )
 
 

@@ -3,3 +3,4 @@
 from .build import build_system as build_system
 from .mechanical_system import MechanicalSystem as MechanicalSystem
 from .mechanical_system import StopExpression as StopExpression
+from .mechanical_system import ConstraintExpression as ConstraintExpression

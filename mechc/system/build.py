@@ -5,7 +5,7 @@ from __future__ import annotations
 import symengine as se
 
 from ..expr.symbolic import to_symengine
-from .mechanical_system import MechanicalSystem, StopExpression
+from .mechanical_system import ConstraintExpression, MechanicalSystem, StopExpression
 
 
 def build_system(model) -> MechanicalSystem:
@@ -60,6 +60,10 @@ def build_system(model) -> MechanicalSystem:
         outputs=outputs,
         stop_conditions=stops,
         energy_key="L" if model.lagrangian is not None else "kinetic",
+        constraints=tuple(
+            ConstraintExpression(c.name, c.kind, build(c.expression), c.alpha, c.beta, c.index)
+            for c in getattr(model, "constraints", ())
+        ),
     )
 
 

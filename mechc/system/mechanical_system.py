@@ -20,6 +20,21 @@ class StopExpression:
 
 
 @dataclass(frozen=True)
+class ConstraintExpression:
+    """A constraint ``expression`` = 0: "holonomic" f(t, q) (eq. 4.2) or "nonholonomic" (eq. 4.4).
+
+    ``alpha`` and ``beta`` are its Baumgarte gains (1/s).
+    """
+
+    name: str
+    kind: str
+    expression: Any
+    alpha: float
+    beta: float
+    index: int = 0
+
+
+@dataclass(frozen=True)
 class MechanicalSystem:
     """A holonomic system in generalised coordinates ``q`` with rates ``q_dot``.
 
@@ -46,6 +61,7 @@ class MechanicalSystem:
     outputs: dict[str, Any]
     stop_conditions: tuple[StopExpression, ...]
     energy_key: str = "kinetic"
+    constraints: tuple[ConstraintExpression, ...] = ()
 
     @property
     def rate_names(self) -> tuple[str, ...]:

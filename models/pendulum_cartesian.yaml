@@ -1,0 +1,30 @@
+# yaml-language-server: $schema=../schemas/mechc-model-v1.json
+mechc: 1
+name: pendulum_cartesian
+description: >
+  Fixed pendulum, notes Example 1, Method 2: the bob's Cartesian coordinates
+  q1 = x, q2 = y (y downwards) with the rod constraint f = sqrt(x^2 + y^2) - l = 0
+  (eq. 1.12) and L = 1/2 m (x_dot^2 + y_dot^2) + m g y (eq. 1.13). The multiplier
+  `rod` is the lambda of eqs. 1.14-1.18, lambda = -(m/l)(x_dot^2 + y_dot^2 + g y).
+  The initial state is that of pendulum.yaml: theta = 0.5 rad at rest.
+parameters:
+  m: {value: 1.0, unit: kg, description: mass of the bob}
+  l: {value: 1.0, unit: m, description: length of the rod}
+  g: {value: 9.81, unit: m/s^2, description: gravitational acceleration}
+coordinates:
+  x: {initial: 0.479425538604203, rate: 0.0, unit: m, description: horizontal position of the bob}
+  y: {initial: 0.8775825618903728, rate: 0.0, unit: m, description: depth of the bob below the pivot}
+lagrangian:
+  kinetic: 0.5*m*(x_dot**2 + y_dot**2)
+  potential: -m*g*y
+constraints:
+  - name: rod
+    holonomic: sqrt(x**2 + y**2) - l
+outputs:
+  theta: atan2(x, y)
+simulate:
+  duration: 10.0
+  dt: 0.01
+  integrator: dopri5
+  rtol: 1.0e-10
+  atol: 1.0e-12
