@@ -53,6 +53,8 @@ def content_hash(model) -> str:
         "forces": {k: _text(v) for k, v in model.forces.items()},
         "outputs": {k: _text(v) for k, v in model.outputs.items()},
         "stop_conditions": [[s.name, _text(s.expression), s.direction] for s in model.stop_conditions],
+        "constraints": [[c.name, c.kind, _text(c.expression), c.alpha, c.beta]
+                        for c in getattr(model, "constraints", ())],  # fmt: skip
     }
     blob = json.dumps(canonical, sort_keys=True, separators=(",", ":")).encode()
     return hashlib.sha256(blob).hexdigest()

@@ -47,7 +47,10 @@ def module_source(eom, digest: str) -> str:
         f"EVENT_NAMES = {tuple(s.name for s in eom.stop_conditions)!r}",
         f"EVENT_DIRECTIONS = {tuple(int(s.direction) for s in eom.stop_conditions)!r}",
     ]
-    return GENERATED_HEADER + "\n".join(constants) + "\n\n\n" + kernel_sources(eom) + "\n\n" + _loop_sources()
+    from .constraint_kernels import constraint_sources
+
+    kernels = kernel_sources(eom) + "\n\n" + constraint_sources(eom)
+    return GENERATED_HEADER + "\n".join(constants) + "\n\n\n" + kernels + "\n\n" + _loop_sources()
 
 
 def generate(eom, model, *, cache_dir: Path | None = None) -> CompiledModel:

@@ -38,6 +38,11 @@ def events(t, x, p, out):  # pragma: no cover - stand-in
     raise NotImplementedError("events is defined by the generated module")
 
 
+def project(t, x, p):  # pragma: no cover - stand-in
+    """Generated: moves x onto the constraints in place; returns 0, or 6 when they are singular."""
+    raise NotImplementedError("project is defined by the generated module")
+
+
 def observe(t, x, p, out):  # pragma: no cover - stand-in
     """Generated: writes the N_OBSERVED observed quantities into ``out``; returns 0 when fine."""
     raise NotImplementedError("observe is defined by the generated module")

@@ -12,6 +12,7 @@ import numpy as np
 
 from .. import __version__
 from ..errors import SimulationError
+from .initial_constraints import constrained_initial_state
 from .integrators import AbstractIntegrator, LoopResult, integrator_from_settings
 from .outcome import Outcome
 from .trajectory import Trajectory
@@ -29,10 +30,15 @@ def simulate(
     integrator: AbstractIntegrator | str | None = None,
     max_steps: int | None = None,
     initial_state: Mapping[str, float] | Sequence[float] | None = None,
+    constraint_projection: bool | None = None,
+    project_initial: bool | None = None,
 ) -> Trajectory:
     """Integrate ``compiled`` from t = 0; arguments left as ``None`` come from the model's settings.
 
     Changing ``parameters`` never recompiles: they are the array ``p`` of the kernels.
+    ``constraint_projection`` moves the state back onto the constraints after every step;
+    ``project_initial`` projects an initial state that violates them (else it is an error).
+    Neither recompiles: both are arguments of the compiled loops.
     """
     settings = compiled.settings
     duration = _positive("duration", duration if duration is not None else getattr(settings, "duration", None))
@@ -45,11 +51,15 @@ def simulate(
     values = _parameter_values(compiled, parameters or {})
     p = np.array(list(values.values()), dtype=np.float64)
     x0 = _initial_state(compiled, initial_state)
+    projection = bool(constraint_projection if constraint_projection is not None
+                      else getattr(settings, "constraint_projection", False))  # fmt: skip
+    project_initial = bool(project_initial if project_initial is not None else getattr(settings, "project_initial", False))
+    x0, notes = constrained_initial_state(compiled, x0, p, project=project_initial)
     t_out = output_times(duration, dt)
     directions = np.asarray(tuple(compiled.event_directions), dtype=np.int64)
 
     started = time.perf_counter()
-    result = integrator.run(compiled.module, x0, p, t_out, int(max_steps), directions)
+    result = integrator.run(compiled.module, x0, p, t_out, int(max_steps), directions, projection=projection)
     observed = np.full((result.times.shape[0], len(compiled.observed_names)), np.nan)
     compiled.module.observe_all(result.times, result.states, p, observed)
     wall_time = time.perf_counter() - started
@@ -73,6 +83,7 @@ def simulate(
         units=dict(compiled.units or {}),
         source_text=compiled.source_text or "",
         mechc_version=__version__,
+        notes=notes,
     )
 
 

@@ -35,6 +35,7 @@ class Trajectory:
     units: dict[str, str] = field(default_factory=dict)
     source_text: str = ""
     mechc_version: str = ""
+    notes: tuple[str, ...] = ()  # what mechc changed before the run (e.g. a projected initial state)
 
     @property
     def names(self) -> tuple[str, ...]:

@@ -11,7 +11,7 @@ import math
 
 import numpy as np
 
-from ..loop_source import N_EVENT, N_STATE, events, rhs
+from ..loop_source import N_EVENT, N_STATE, events, project, rhs
 from ._events import first_crossing as _dopri5_first_crossing
 from ._events import first_non_finite as _dopri5_first_non_finite
 from ._events import write_info as _dopri5_write_info
@@ -134,12 +134,14 @@ def _dopri5_dense(rcont, theta, out):
         )
 
 
-def dopri5_loop(x0, p, t_out, rtol, atol, h0, max_steps, event_dir, xs, ts, info, controller):
+def dopri5_loop(x0, p, t_out, rtol, atol, h0, max_steps, event_dir, xs, ts, info, controller, projection):
     """Adaptive Dormand–Prince from t_out[0] to t_out[-1]; rows at t_out from the dense output.
 
     ``controller`` = [safety, min_factor, max_factor, max_step, beta]: the new step is
     h err^-(0.2 - 0.75 beta) err_old^beta times the safety factor, kept within
     [min_factor, max_factor] h (PI control, HNW II, IV.2; beta = 0 is the standard one).
+    ``projection`` != 0 moves every accepted step's end, and every row from the dense output,
+    back onto the constraints (``project``); the next step then starts from f(t, x) anew.
     """
     safety = controller[0]
     min_factor = controller[1]
@@ -229,6 +231,13 @@ def dopri5_loop(x0, p, t_out, rtol, atol, h0, max_steps, event_dir, xs, ts, info
         facold = max(err, 1e-4)
         t_new = t_end if last else t + h
         _dopri5_dense_coefficients(h, x, x_new, k1, k3, k4, k5, k6, k7, rcont)
+        if projection != 0:
+            code = project(t_new, x_new, p)
+            if code == 0:
+                code = rhs(t_new, x_new, p, k7)
+            if code != 0:
+                status = code
+                break
         t_limit = t_new
         theta_stop = 1.0
         if N_EVENT > 0:
@@ -253,6 +262,8 @@ def dopri5_loop(x0, p, t_out, rtol, atol, h0, max_steps, event_dir, xs, ts, info
                 rows = _dopri5_write_row(ts, xs, rows, t_new, x_new)
             else:
                 _dopri5_dense(rcont, (t_out[next_out] - t) / h, x_dense)
+                if projection != 0:
+                    project(t_out[next_out], x_dense, p)
                 rows = _dopri5_write_row(ts, xs, rows, t_out[next_out], x_dense)
             next_out += 1
         if event_index >= 0:

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..loop_source import N_EVENT, N_STATE, events, rhs
+from ..loop_source import N_EVENT, N_STATE, events, project, rhs
 from ._events import first_crossing as _rk4_first_crossing
 from ._events import first_non_finite as _rk4_first_non_finite
 from ._events import write_info as _rk4_write_info
@@ -41,8 +41,11 @@ def _rk4_step(t, x, p, h, k1, k2, k3, k4, stage, x_new):
     return 0
 
 
-def rk4_loop(x0, p, t_out, h, max_steps, event_dir, xs, ts, info):
-    """Fixed-step RK4 from t_out[0] to t_out[-1], landing exactly on every output time."""
+def rk4_loop(x0, p, t_out, h, max_steps, event_dir, xs, ts, info, projection):
+    """Fixed-step RK4 from t_out[0] to t_out[-1], landing exactly on every output time.
+
+    ``projection`` != 0 moves every step's end back onto the constraints (``project``).
+    """
     n_out = t_out.shape[0]
     x = x0.copy()
     x_new = np.empty(N_STATE)
@@ -86,6 +89,11 @@ def rk4_loop(x0, p, t_out, h, max_steps, event_dir, xs, ts, info):
             status = 3
             break
         t_new = target if landing else t + step
+        if projection != 0:
+            code = project(t_new, x_new, p)
+            if code != 0:
+                status = code
+                break
         if N_EVENT > 0:
             events(t_new, x_new, p, g_new)
             event_index = _rk4_first_crossing(g_old, g_new, event_dir)

@@ -31,5 +31,10 @@ class AbstractIntegrator(ABC):
         t_out: np.ndarray,
         max_steps: int,
         event_directions: np.ndarray,
+        *,
+        projection: bool = False,
     ) -> LoopResult:
-        """Integrate from ``t_out[0]`` with state ``x0``; rows at ``t_out`` plus a final row if ended early."""
+        """Integrate from ``t_out[0]`` with state ``x0``; rows at ``t_out`` plus a final row if ended early.
+
+        ``projection``: move the state back onto the model's constraints after every step.
+        """

@@ -81,12 +81,14 @@ class Dopri5(AbstractIntegrator):
         t_out: np.ndarray,
         max_steps: int,
         event_directions: np.ndarray,
+        *,
+        projection: bool = False,
     ) -> LoopResult:
         x0, p, t_out, event_dir = loop_arguments(x0, p, t_out, event_directions)
         xs, ts, info = allocate(t_out, x0.shape[0])
         h0 = float(self.first_step) if self.first_step is not None else 0.0
         module.dopri5_loop(
             x0, p, t_out, float(self.rtol), float(self.atol), h0, int(max_steps), event_dir, xs, ts, info,
-            self.controller(t_out),
+            self.controller(t_out), int(projection),
         )
         return read_result(xs, ts, info)

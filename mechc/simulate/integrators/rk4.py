@@ -56,8 +56,10 @@ class RK4(AbstractIntegrator):
         t_out: np.ndarray,
         max_steps: int,
         event_directions: np.ndarray,
+        *,
+        projection: bool = False,
     ) -> LoopResult:
         x0, p, t_out, event_dir = loop_arguments(x0, p, t_out, event_directions)
         xs, ts, info = allocate(t_out, x0.shape[0])
-        module.rk4_loop(x0, p, t_out, self.step_for(t_out), int(max_steps), event_dir, xs, ts, info)
+        module.rk4_loop(x0, p, t_out, self.step_for(t_out), int(max_steps), event_dir, xs, ts, info, int(projection))
         return read_result(xs, ts, info)
