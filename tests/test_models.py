@@ -35,6 +35,11 @@ TESTED_MODELS = {
     "double_pendulum": "test_models",
     "mass_spring_2dof": "test_models",
     "cylinder_on_slope": "test_models",
+    "pendulum_cartesian": "test_constraints",
+    "cylinder_on_slope_dependent": "test_constraints",
+    "rolling_disk": "test_constraints",
+    "unicycle": "test_constraints",
+    "two_particles_rigid": "test_constraints",
 }
 
 
