@@ -27,7 +27,7 @@ def test_schema_is_json_with_the_model_fields():
     assert set(schema["required"]) == {"mechc", "name", "coordinates", "lagrangian", "simulate"}
     assert set(schema["properties"]) == {
         "mechc", "name", "description", "parameters", "coordinates", "definitions",
-        "lagrangian", "forces", "inputs", "outputs", "simulate",
+        "lagrangian", "forces", "inputs", "outputs", "simulate", "constraints",
     }  # fmt: skip
     assert schema["properties"]["mechc"]["const"] == 1
 
