@@ -29,6 +29,13 @@ def simulate(
     parquet: Annotated[Optional[Path], typer.Option(help="Also write the table as Parquet.")] = None,
     no_rrd: Annotated[bool, typer.Option("--no-rrd", help="Do not write the .rrd recording.")] = False,
     quiet: Annotated[bool, typer.Option("--quiet", "-q", help="Print only the summary.")] = False,
+    project: Annotated[
+        Optional[bool],
+        typer.Option("--project/--no-project", help="Project the state onto the constraints after every step."),
+    ] = None,
+    project_initial: Annotated[
+        bool, typer.Option("--project-initial", help="Project an initial state that violates the constraints.")
+    ] = False,
 ) -> None:
     """Simulate a model and write a rerun recording (and optionally CSV/Parquet).
 
@@ -39,7 +46,9 @@ def simulate(
     out_console = console()
     timer = StageTimer(out_console, quiet=quiet)
     try:
-        compiled, run = _run(file, timer, set_ or [], duration, dt, integrator, step, rtol, atol, max_steps)
+        constraints = {"constraint_projection": project, "project_initial": project_initial or None}
+        compiled, run = _run(file, timer, set_ or [], duration, dt, integrator, step, rtol, atol, max_steps,
+                             constraints)  # fmt: skip
         with timer.stage("write", "writing outputs"):
             written = _write(compiled, run, out, csv, parquet, no_rrd)
     except MechcError as error:
@@ -49,7 +58,7 @@ def simulate(
         raise typer.Exit(EXIT_RUN_FAILED)
 
 
-def _run(file, timer, assignments, duration, dt, integrator, step, rtol, atol, max_steps):
+def _run(file, timer, assignments, duration, dt, integrator, step, rtol, atol, max_steps, constraints=None):
     import numpy as np
 
     from ..codegen import generate, load_cached
@@ -69,7 +78,7 @@ def _run(file, timer, assignments, duration, dt, integrator, step, rtol, atol, m
         if compiled is None:
             compiled = generate(equations, model)
         print_warnings(compiled.warnings)
-        check_initial_state(compiled, model)
+        check_initial_state(compiled, model, project_initial=bool((constraints or {}).get("project_initial")))
         parameters, initial = split_overrides(compiled, values)
         chosen = integrator_from_settings(model.simulation, integrator)
         settings = {"step": step} if chosen.name == "rk4" else {"rtol": rtol, "atol": atol}
@@ -89,7 +98,10 @@ def _run(file, timer, assignments, duration, dt, integrator, step, rtol, atol, m
             dt=dt,
             integrator=chosen,
             max_steps=max_steps,
+            **(constraints or {}),
         )
+    for note in run.notes:
+        print_warnings((note,))
     return compiled, run
 
 

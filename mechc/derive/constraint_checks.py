@@ -20,11 +20,15 @@ STAGE = "deriving (constrained lagrange)"
 RANK_TOLERANCE = 1e-10
 
 
-def check_constraints(compiled, model) -> None:
-    """Raise a located ``ModelError`` for redundant constraints, or a violated initial state."""
+def check_constraints(compiled, model, *, project_initial: bool = False) -> None:
+    """Raise a located ``ModelError`` for redundant constraints, or a violated initial state.
+
+    The residuals are not checked when the initial state is to be projected (``project_initial``
+    here or in the model's settings): ``mechc.simulate`` projects and then checks them.
+    """
     x0, p = compiled.initial_state, compiled.parameter_defaults
     _require_independent_rows(compiled, model, x0, p)
-    if not model.simulation.project_initial:
+    if not (project_initial or model.simulation.project_initial):
         problems = residual_problems(compiled, x0, p, model.simulation.constraint_tolerance)
         if problems:
             raise ModelError(problems).with_stage(STAGE)

@@ -14,12 +14,12 @@ from ..errors import Diagnostic, ModelError
 SINGULAR_RELATIVE_EIGENVALUE = 1e-12
 
 
-def check_initial_state(compiled, model) -> None:
+def check_initial_state(compiled, model, *, project_initial: bool = False) -> None:
     """Raise a located ``ModelError`` unless M(q0) is symmetric positive definite and finite."""
     if getattr(compiled.module, "N_CONSTRAINT", 0):
         from .constraint_checks import check_constraints
 
-        check_constraints(compiled, model)
+        check_constraints(compiled, model, project_initial=project_initial)
     if not compiled.module.SOLVE_POSITIVE_DEFINITE:
         return  # no mass-matrix solve (e.g. an explicit Hamiltonian), or a formulation with its own checks
     mass = compiled.mass_matrix_at()
