@@ -251,3 +251,24 @@ def test_unconstrained_modules_project_nothing(compiled_models):
     x = np.array([0.5, 0.1])
     assert compiled.module.project(0.0, x, compiled.parameter_defaults) == 0
     assert list(x) == [0.5, 0.1]
+
+
+def test_cli_refuses_a_violated_initial_state_and_projects_it_on_request(tmp_path):
+    from typer.testing import CliRunner
+
+    from mechc.cli import app
+
+    model = tmp_path / "offset.yaml"
+    model.write_text((MODELS / "pendulum_cartesian.yaml").read_text().replace("0.479425538604203", "0.5"))
+    runner = CliRunner()
+    refused = runner.invoke(app, ["simulate", str(model), "--no-rrd", "--duration", "0.1"], catch_exceptions=False)
+    assert refused.exit_code == 2
+    assert "violates the constraint `rod`" in refused.output and "Traceback" not in refused.output
+    csv = tmp_path / "run.csv"
+    projected = runner.invoke(app, ["simulate", str(model), "--no-rrd", "--duration", "0.1", "--project-initial",
+                                    "--project", "--csv", str(csv)], catch_exceptions=False)  # fmt: skip
+    assert projected.exit_code == 0, projected.output
+    assert "projected the initial state onto the constraints: x: 0.5 ->" in projected.output
+    header, *rows = csv.read_text().splitlines()
+    residual = header.split(",").index("rod_position_residual")
+    assert max(abs(float(row.split(",")[residual])) for row in rows) < PROJECTED_DRIFT_100S

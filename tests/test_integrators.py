@@ -42,6 +42,11 @@ def events(t, x, p, out):
 @njit(cache=True)
 def observe(t, x, p, out):
     return 0
+
+
+@njit(cache=True)
+def project(t, x, p):
+    return 0
 """
 
 FALLING_BODY = """
@@ -64,6 +69,11 @@ def events(t, x, p, out):
 
 @njit(cache=True)
 def observe(t, x, p, out):
+    return 0
+
+
+@njit(cache=True)
+def project(t, x, p):
     return 0
 """
 

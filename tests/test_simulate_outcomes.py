@@ -47,6 +47,11 @@ def events(t, x, p, out):
 def observe(t, x, p, out):
     out[0] = 0.5 * x[1] * x[1] + 0.5 * p[0] * p[0] * x[0] * x[0]
     return 0
+
+
+@njit(cache=True)
+def project(t, x, p):
+    return 0
 """
 
 

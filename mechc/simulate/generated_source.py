@@ -10,6 +10,7 @@ def simulation_source() -> str:
     """Every integrator's loop (``rk4_loop``, ``dopri5_loop``) and ``observe_all``, as one text.
 
     Paste it after the model's globals ``N_STATE``, ``N_EVENT``, ``N_OBSERVED``,
-    ``rhs``, ``events`` and ``observe``; each function is ``@njit(cache=True)``.
+    ``rhs``, ``events``, ``observe`` and ``project`` (constraints; a no-op returning 0
+    without them); each function is ``@njit(cache=True)``.
     """
     return "\n\n".join((RK4.LOOP_SOURCE, Dopri5.LOOP_SOURCE, OBSERVE_ALL_SOURCE))
