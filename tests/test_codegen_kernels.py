@@ -112,3 +112,25 @@ def test_events_equal_stop_expressions():
     compiled.module.events(0.0, x, compiled.parameter_defaults, out)
     values = dict(zip(compiled.parameter_names, compiled.parameter_defaults))
     assert out[0] == pytest.approx(values["ell"] / values["r"] - 12.5, rel=1e-15)
+
+
+@pytest.mark.parametrize("name", ["pendulum_cartesian", "rolling_disk", "two_particles_rigid"])
+def test_schur_complement_solve_equals_general_lu(name, tmp_path):
+    """The straight-line Schur-complement solve of [[M, −Gᵀ], [G, 0]] (eq. 4.87) equals LU with pivoting."""
+    from dataclasses import replace
+
+    from mechc.codegen.generate import module_source
+    from mechc.codegen.module_loader import load_generated_module
+
+    model = load_model(MODELS / f"{name}.yaml")
+    eom = derive_model(model)
+    assert eom.solve.saddle_point > 0
+    schur = generate(eom, model)
+    general = replace(eom, solve=replace(eom.solve, saddle_point=0))
+    lu = load_generated_module(module_source(general, "0" * 64), cache_dir=tmp_path, module_name=f"lu_{name}")
+    rng = np.random.default_rng(5)
+    for t, x, p in _random_states(schur, rng):
+        fast, oracle = np.empty_like(x), np.empty_like(x)
+        assert schur.module.rhs(t, x, p, fast) == 0
+        assert lu.rhs(t, x, p, oracle) == 0
+        np.testing.assert_allclose(fast, oracle, rtol=KERNEL_RTOL, atol=KERNEL_ATOL)

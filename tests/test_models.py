@@ -41,6 +41,11 @@ TESTED_MODELS = {
     "energy_shaping_full": "test_hamiltonian",
     "energy_shaping_underactuated": "test_hamiltonian",
     "double_pendulum_ida_pbc": "test_hamiltonian",
+    "pendulum_cartesian": "test_constraints",
+    "cylinder_on_slope_dependent": "test_constraints",
+    "rolling_disk": "test_constraints",
+    "unicycle": "test_constraints",
+    "two_particles_rigid": "test_constraints",
 }
 
 

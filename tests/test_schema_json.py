@@ -30,7 +30,7 @@ def test_schema_is_json_with_the_model_fields():
     assert set(schema["properties"]) == {
         "mechc", "name", "description", "parameters", "coordinates", "definitions",
         "lagrangian", "forces", "inputs", "outputs", "simulate",
-        "formulation", "hamiltonian", "port_hamiltonian", "controller",
+        "formulation", "hamiltonian", "port_hamiltonian", "controller", "constraints",
     }  # fmt: skip
     assert schema["properties"]["mechc"]["const"] == 1
 

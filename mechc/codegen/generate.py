@@ -51,7 +51,9 @@ def module_source(eom, digest: str) -> str:
         f"EVENT_DIRECTIONS = {tuple(int(s.direction) for s in eom.stop_conditions)!r}",
         *structure_constants(eom),
     ]
-    kernels = kernel_sources(eom) + "\n\n" + structure_kernel_sources(eom)
+    from .constraint_kernels import constraint_sources
+
+    kernels = "\n\n".join([kernel_sources(eom), structure_kernel_sources(eom), constraint_sources(eom)])
     return GENERATED_HEADER + "\n".join(constants) + "\n\n\n" + kernels + "\n\n" + _loop_sources()
 
 

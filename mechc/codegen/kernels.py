@@ -175,7 +175,15 @@ def _rhs_body(eom: EquationsOfMotion, writer: _KernelWriter) -> tuple[list[str],
         body, results = writer.body([solve.matrix[i][j] for i, j in pairs] + list(solve.rhs), loaded=loaded)
         lines += body
         matrix, rhs = dict(zip(pairs, results[: len(pairs)])), results[len(pairs) :]
-        if solve.positive_definite and k <= LARGEST_UNROLLED_SOLVE:
+        n_free = k - solve.saddle_point
+        if solve.saddle_point and n_free <= LARGEST_UNROLLED_SOLVE and solve.saddle_point <= LARGEST_UNROLLED_SOLVE:
+            m = solve.saddle_point
+            lines += [f"    m_{i}_{j} = {matrix[i, j]}" for i, j in pairs if i < n_free and j <= i]
+            lines += [f"    g_{r}_{i} = {matrix[n_free + r, i]}" for r in range(m) for i in range(n_free)]
+            lines += [f"    f_{i} = {value}" for i, value in enumerate(rhs[:n_free])]
+            lines += [f"    c_{r} = {value}" for r, value in enumerate(rhs[n_free:])]
+            lines += _unrolled_saddle_solve(n_free, m)
+        elif solve.positive_definite and k <= LARGEST_UNROLLED_SOLVE:
             lines += [f"    m_{i}_{j} = {matrix[i, j]}" for i, j in pairs]
             lines += [f"    f_{i} = {value}" for i, value in enumerate(rhs)]
             lines += _unrolled_solve(k)
@@ -203,22 +211,54 @@ def _rhs(eom: EquationsOfMotion, writer: _KernelWriter) -> str:
 
 
 def _unrolled_solve(n: int) -> list[str]:
-    """LDLᵀ of the symmetric ``m_i_j`` (i ≥ j) and the solve for ``u``, as straight-line code."""
+    """LDLᵀ of the symmetric ``m_i_j`` (i ≥ j) and the solve of ``M u = f``, as straight-line code."""
+    return _ldl("m", "l", "d", n, SINGULAR_MASS_MATRIX) + _ldl_solve("l", "d", n, lambda i: f"f_{i}", lambda i: f"u_{i}", "y")
+
+
+def _ldl(prefix_matrix: str, prefix_l: str, prefix_d: str, n: int, code: int) -> list[str]:
+    """Straight-line LDLᵀ of the symmetric n×n ``<prefix_matrix>_i_j`` (i ≥ j); ``code`` on a bad pivot."""
     lines = []
     for j in range(n):
-        terms = "".join(f" - l_{j}_{k}*l_{j}_{k}*d_{k}" for k in range(j))
-        lines.append(f"    d_{j} = m_{j}_{j}{terms}")
-        lines.append(f"    if not d_{j} > {PIVOT_TOLERANCE!r} * abs(m_{j}_{j}):")
-        lines.append(f"        return {SINGULAR_MASS_MATRIX}")
+        terms = "".join(f" - {prefix_l}_{j}_{k}*{prefix_l}_{j}_{k}*{prefix_d}_{k}" for k in range(j))
+        lines.append(f"    {prefix_d}_{j} = {prefix_matrix}_{j}_{j}{terms}")
+        lines.append(f"    if not {prefix_d}_{j} > {PIVOT_TOLERANCE!r} * abs({prefix_matrix}_{j}_{j}):")
+        lines.append(f"        return {code}")
         for i in range(j + 1, n):
-            terms = "".join(f" - l_{i}_{k}*l_{j}_{k}*d_{k}" for k in range(j))
-            lines.append(f"    l_{i}_{j} = (m_{i}_{j}{terms}) / d_{j}")
+            terms = "".join(f" - {prefix_l}_{i}_{k}*{prefix_l}_{j}_{k}*{prefix_d}_{k}" for k in range(j))
+            lines.append(f"    {prefix_l}_{i}_{j} = ({prefix_matrix}_{i}_{j}{terms}) / {prefix_d}_{j}")
+    return lines
+
+
+def _ldl_solve(prefix_l: str, prefix_d: str, n: int, rhs, result, temporary: str) -> list[str]:
+    """Straight-line solve with an LDLᵀ factor: ``result(i)`` = (L D Lᵀ)⁻¹ ``rhs(i)``."""
+    lines = []
     for i in range(n):
-        terms = "".join(f" - l_{i}_{k}*y_{k}" for k in range(i))
-        lines.append(f"    y_{i} = f_{i}{terms}")
+        terms = "".join(f" - {prefix_l}_{i}_{k}*{temporary}_{k}" for k in range(i))
+        lines.append(f"    {temporary}_{i} = {rhs(i)}{terms}")
     for i in reversed(range(n)):
-        terms = "".join(f" - l_{k}_{i}*u_{k}" for k in range(i + 1, n))
-        lines.append(f"    u_{i} = y_{i} / d_{i}{terms}")
+        terms = "".join(f" - {prefix_l}_{k}_{i}*{result(k)}" for k in range(i + 1, n))
+        lines.append(f"    {result(i)} = {temporary}_{i} / {prefix_d}_{i}{terms}")
+    return lines
+
+
+def _unrolled_saddle_solve(n: int, m: int) -> list[str]:
+    """[[M, −Gᵀ], [G, 0]] [q̈; λ] = [f; c] by the Schur complement, as straight-line code.
+
+    M q̈ = f + Gᵀλ and G q̈ = c give S λ = c − G M⁻¹f with S = G M⁻¹ Gᵀ, then
+    q̈ = M⁻¹f + (M⁻¹Gᵀ) λ. Unknowns: ``u_0..u_{n-1}`` = q̈, ``u_n..`` = λ.
+    """
+    lines = _ldl("m", "l", "d", n, SINGULAR_MASS_MATRIX)
+    lines += _ldl_solve("l", "d", n, lambda i: f"f_{i}", lambda i: f"xf_{i}", "yf")
+    for r in range(m):
+        lines += _ldl_solve("l", "d", n, lambda i, r=r: f"g_{r}_{i}", lambda i, r=r: f"xg{r}_{i}", f"yg{r}")
+    for r in range(m):
+        for s in range(r + 1):
+            lines.append(f"    s_{r}_{s} = " + " + ".join(f"g_{r}_{i}*xg{s}_{i}" for i in range(n)))
+        lines.append(f"    e_{r} = c_{r} - (" + " + ".join(f"g_{r}_{i}*xf_{i}" for i in range(n)) + ")")
+    lines += _ldl("s", "ls", "ds", m, SINGULAR_CONSTRAINTS)
+    lines += _ldl_solve("ls", "ds", m, lambda r: f"e_{r}", lambda r: f"u_{n + r}", "ye")
+    for i in range(n):
+        lines.append(f"    u_{i} = xf_{i} + " + " + ".join(f"xg{r}_{i}*u_{n + r}" for r in range(m)))
     return lines
 
 

@@ -19,4 +19,8 @@ def derive(system: MechanicalSystem | PortHamiltonianSystem, *, location=None) -
         from .legendre import derive_controlled_or_legendre
 
         return derive_controlled_or_legendre(system, location=location)
+    if system.constraints:
+        from .constrained_lagrange import derive_constrained_lagrange
+
+        return derive_constrained_lagrange(system, location=location)
     return derive_lagrange(system, location=location)

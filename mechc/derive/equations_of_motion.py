@@ -28,6 +28,11 @@ class LinearSolve:
     LDLᵀ, and a pivot that is not positive is reported as a singular mass matrix
     (code 5). Otherwise A is solved by LU with partial pivoting, and a zero pivot is
     reported as singular constraints (code 6).
+
+    ``saddle_point = m > 0`` says more: the last m unknowns are multipliers and
+    ``A = [[M, −Gᵀ], [G, 0]]`` with M symmetric positive definite (notes eq. 4.87).
+    Small systems are then solved through the Schur complement: LDLᵀ of M, then of
+    S = G M⁻¹ Gᵀ (singular S: code 6), as straight-line code without allocation.
     """
 
     unknowns: tuple[Any, ...]
@@ -35,6 +40,11 @@ class LinearSolve:
     matrix: tuple[tuple[Any, ...], ...]
     rhs: tuple[Any, ...]
     positive_definite: bool = True
+    saddle_point: int = 0
+
+    def __post_init__(self) -> None:
+        if self.saddle_point and self.positive_definite:
+            raise ValueError("a saddle-point system [[M, -Gᵀ], [G, 0]] is not positive definite")
 
 
 @dataclass(frozen=True)
@@ -101,6 +111,7 @@ class EquationsOfMotion:
     warnings: tuple[Any, ...] = ()
     structure: HamiltonianStructure | None = None
     initial_momenta: tuple[Any, ...] = ()  # Legendre transform: p(q, q̇) for the initial state (eq. 4.142)
+    constraints: Any = None  # ConstraintRows (mechc.derive.constrained_lagrange) when constrained
 
     @property
     def energy(self) -> Any:

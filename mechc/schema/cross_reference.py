@@ -18,8 +18,9 @@ from .dependencies import find_cycles, topological_order
 from .expressions import ExpressionReader
 from .hamiltonian_sections import HamiltonianSections, read_hamiltonian_sections, visible_names
 from .names import KIND, NAMED_SECTIONS, RATE_SUFFIX, article, did_you_mean, name_problem, rate_name
+from .constraints import read_constraints
 from .stop_conditions import read_stop_conditions
-from .valid_model import StopCondition
+from .valid_model import Constraint, StopCondition
 
 
 @dataclass
@@ -33,6 +34,7 @@ class References:
     outputs: dict[str, Expression] = field(default_factory=dict)
     stop_conditions: list[StopCondition] = field(default_factory=list)
     hamiltonian_sections: HamiltonianSections | None = None
+    constraints: list[Constraint] = field(default_factory=list)
 
 
 def cross_reference(source: SourceDocument, diagnostics: list[Diagnostic]) -> References:
@@ -58,6 +60,7 @@ def cross_reference(source: SourceDocument, diagnostics: list[Diagnostic]) -> Re
     references.stop_conditions = read_stop_conditions(reader, simulate.get("stop_when"), signals)
     _check_simulation(source, simulate, diagnostics)
     references.hamiltonian_sections = read_hamiltonian_sections(reader, names, signals)
+    references.constraints = read_constraints(reader, names, signals, rate_use=_rates_used(references, rates))
     return references
 
 

@@ -7,6 +7,7 @@ import symengine as se
 from ..expr.symbolic import to_symengine
 from .mechanical_system import MechanicalSystem, StopExpression
 from .port_hamiltonian_system import build_ida_pbc_target, build_port_hamiltonian_system
+from .mechanical_system import ConstraintExpression, MechanicalSystem, StopExpression
 
 
 def build_system(model) -> MechanicalSystem:
@@ -66,6 +67,10 @@ def build_system(model) -> MechanicalSystem:
         energy_key="L" if model.lagrangian is not None else "kinetic",
         formulation=sections.formulation if sections is not None else "lagrange",
         controller=build_ida_pbc_target(sections.ida_pbc, build, symbols, model) if sections and sections.ida_pbc else None,
+        constraints=tuple(
+            ConstraintExpression(c.name, c.kind, build(c.expression), c.alpha, c.beta, c.index)
+            for c in getattr(model, "constraints", ())
+        ),
     )
 
 

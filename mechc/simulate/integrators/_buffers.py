@@ -32,12 +32,15 @@ def allocate(t_out: np.ndarray, n_state: int) -> tuple[np.ndarray, np.ndarray, n
 
 
 def loop_arguments(x0, p, t_out, event_directions) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """The arrays in the dtypes the jitted loops are compiled for (one signature, one cache entry)."""
-    return (
-        np.ascontiguousarray(x0, dtype=np.float64),
-        np.ascontiguousarray(p, dtype=np.float64),
-        np.ascontiguousarray(t_out, dtype=np.float64),
-        np.ascontiguousarray(event_directions, dtype=np.int64),
+    """The arrays in the dtypes the jitted loops are compiled for (one signature, one cache entry).
+
+    Always fresh, writable, C-contiguous copies: numba types a read-only array
+    differently, and a read-only ``event_directions`` (as ``CompiledModel`` keeps it)
+    would compile and cache a second version of the loop (measured: 5.6 s).
+    """
+    return tuple(
+        np.array(a, dtype=dtype, order="C", copy=True)
+        for a, dtype in ((x0, np.float64), (p, np.float64), (t_out, np.float64), (event_directions, np.int64))
     )
 
 

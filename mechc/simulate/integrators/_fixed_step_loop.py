@@ -70,8 +70,11 @@ def newton_update(A, residual, work_matrix, y, tol):
     return 0 if size <= tol * scale else 1
 
 
-def fixed_step_loop(x0, p, t_out, h, max_steps, event_dir, xs, ts, info, tol):
-    """Fixed step h from t_out[0] to t_out[-1], landing exactly on every output time."""
+def fixed_step_loop(x0, p, t_out, h, max_steps, event_dir, xs, ts, info, tol, projection):
+    """Fixed step h from t_out[0] to t_out[-1], landing exactly on every output time.
+
+    ``projection`` != 0 moves every step's end back onto the constraints (``project``).
+    """
     n_out = t_out.shape[0]
     x = x0.copy()
     x_new = np.empty(N_STATE)
@@ -105,11 +108,16 @@ def fixed_step_loop(x0, p, t_out, h, max_steps, event_dir, xs, ts, info, tol):
         if code != 0:
             status = code
             break
+        t_new = target if landing else t + step
+        if projection != 0:
+            code = project(t_new, x_new, p)
+            if code != 0:
+                status = code
+                break
         bad_variable = _fs_first_non_finite(x_new)
         if bad_variable >= 0:
             status = 3
             break
-        t_new = target if landing else t + step
         if N_EVENT > 0:
             events(t_new, x_new, p, g_new)
             event_index = _fs_first_crossing(g_old, g_new, event_dir)
@@ -159,7 +167,7 @@ def fixed_step_loop_source(prefix: str, step) -> str:
     return re.sub(r"\bfixed_step_loop\b", f"{prefix}_loop", text)
 
 
-def run_fixed_step(module, loop_name, step, tolerance, x0, p, t_out, max_steps, event_directions):
+def run_fixed_step(module, loop_name, step, tolerance, x0, p, t_out, max_steps, event_directions, projection=False):
     """Call the pasted loop ``loop_name`` with the arrays in the dtypes it is compiled for."""
     from ._buffers import allocate, loop_arguments, read_result
 
@@ -167,5 +175,6 @@ def run_fixed_step(module, loop_name, step, tolerance, x0, p, t_out, max_steps, 
     xs, ts, info = allocate(t_out, x0.shape[0])
     if step is None:
         step = float(t_out[1] - t_out[0]) if t_out.shape[0] > 1 else 1.0
-    getattr(module, loop_name)(x0, p, t_out, float(step), int(max_steps), event_dir, xs, ts, info, float(tolerance))
+    loop = getattr(module, loop_name)
+    loop(x0, p, t_out, float(step), int(max_steps), event_dir, xs, ts, info, float(tolerance), int(projection))
     return read_result(xs, ts, info)

@@ -43,11 +43,11 @@ class DiscreteGradient(AbstractIntegrator):
                       rule="between 1e-16 and 1e-3", example="1e-12")  # fmt: skip
 
     def run(self, module: ModuleType, x0: np.ndarray, p: np.ndarray, t_out: np.ndarray, max_steps: int,
-            event_directions: np.ndarray) -> LoopResult:  # fmt: skip
+            event_directions: np.ndarray, *, projection: bool = False) -> LoopResult:  # fmt: skip
         if not getattr(module, "HAS_STRUCTURE", False):
             raise SimulationError(
                 "discrete_gradient needs an explicit Hamiltonian structure (a `hamiltonian:` or `port_hamiltonian:` "
                 "model); this model has none. Use --integrator implicit_midpoint."
             )
         return run_fixed_step(module, "discrete_gradient_loop", self.step, self.tolerance, x0, p, t_out, max_steps,
-                              event_directions)  # fmt: skip
+                              event_directions, projection)  # fmt: skip

@@ -38,11 +38,11 @@ class StormerVerlet(AbstractIntegrator):
         require_positive("StormerVerlet", "step", self.step, example="0.001", optional=True)
 
     def run(self, module: ModuleType, x0: np.ndarray, p: np.ndarray, t_out: np.ndarray, max_steps: int,
-            event_directions: np.ndarray) -> LoopResult:  # fmt: skip
+            event_directions: np.ndarray, *, projection: bool = False) -> LoopResult:  # fmt: skip
         if not getattr(module, "SEPARABLE", False):
             raise SimulationError(
                 "stormer_verlet needs a Hamiltonian model with separable H = T(p) + V(q) (q_dot free of q, p_dot free "
                 "of p); this model is not. Use --integrator implicit_midpoint."
             )
         return run_fixed_step(module, "stormer_verlet_loop", self.step, 0.0, x0, p, t_out, max_steps,
-                              event_directions)  # fmt: skip
+                              event_directions, projection)  # fmt: skip
