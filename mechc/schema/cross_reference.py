@@ -16,6 +16,7 @@ from ..expr import Expression
 from ..source import SourceDocument
 from .dependencies import find_cycles, topological_order
 from .expressions import ExpressionReader
+from .mechanism import Mechanism, read_mechanism
 from .names import KIND, NAMED_SECTIONS, RATE_SUFFIX, article, did_you_mean, name_problem, rate_name
 from .stop_conditions import read_stop_conditions
 from .valid_model import StopCondition
@@ -31,6 +32,7 @@ class References:
     forces: dict[str, Expression] = field(default_factory=dict)
     outputs: dict[str, Expression] = field(default_factory=dict)
     stop_conditions: list[StopCondition] = field(default_factory=list)
+    mechanism: Mechanism | None = None
 
 
 def cross_reference(source: SourceDocument, diagnostics: list[Diagnostic]) -> References:
@@ -54,6 +56,8 @@ def cross_reference(source: SourceDocument, diagnostics: list[Diagnostic]) -> Re
     simulate = _section(source.data, "simulate")
     references.stop_conditions = read_stop_conditions(reader, simulate.get("stop_when"), signals)
     _check_simulation(source, simulate, diagnostics)
+    carriers = rates | {name for name, used in _rates_used(references, rates).items() if used}
+    references.mechanism = read_mechanism(reader, names, signals, carriers)
     return references
 
 
@@ -213,7 +217,7 @@ def _check_lagrangian_form(source: SourceDocument, energies: dict, diagnostics: 
                 "remove `L`, or remove `kinetic` and `potential`",
             )
         )
-    elif "L" not in given and "kinetic" not in given:
+    elif "L" not in given and "kinetic" not in given and not source.data.get("bodies"):
         what = "has a `potential` but no `kinetic`" if "potential" in given else "needs `kinetic` or `L`"
         diagnostics.append(
             Diagnostic(

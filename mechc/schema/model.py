@@ -168,7 +168,9 @@ class ModelSpec(_Spec):
         description="Named intermediate expressions; may use other definitions (no cycles), not inputs. "
         + _NAMES_IN_EXPRESSIONS,
     )
-    lagrangian: LagrangianSpec = Field(description="The energies: `kinetic` (+ `potential`), or `L`.")
+    lagrangian: LagrangianSpec | None = Field(
+        None, description="The energies: `kinetic` (+ `potential`), or `L`; optional with `bodies` (extra terms)."
+    )
     forces: dict[str, Expression] = Field(
         default_factory=dict,
         description="Non-conservative generalised forces Q'_i: coordinate name -> expression. "
@@ -184,7 +186,27 @@ class ModelSpec(_Spec):
         description="Named expressions logged beside the state; may not use other outputs. " + _NAMES_IN_EXPRESSIONS,
     )
     simulate: SimulateSpec = Field(description="Duration, output interval, integrator and stop conditions.")
+    bodies: dict[str, "BodySpec"] = Field(
+        default_factory=dict,
+        description="Rigid bodies as a tree: name -> {parent, joint, offset, orientation, mass, centre_of_mass, "
+        "inertia, shape}. T and V are derived from them (gravity from `gravity`).",
+    )
+    gravity: list[Expression] | None = Field(None, description="Gravity [gx, gy, gz] in the world frame, e.g. `[0, 0, -g]`.")
+    points: dict[str, "PointSpec"] = Field(
+        default_factory=dict,
+        description="Named points fixed on bodies; logged as outputs `<point>_x`, `_vx`, ... (and `_ax` with "
+        "`acceleration: true`).",
+    )
+    loads: dict[str, "LoadSpec"] = Field(
+        default_factory=dict,
+        description="Forces and torques on bodies, mapped to generalised forces by virtual work (notes eq. 4.13).",
+    )
 
     _empty_sections = field_validator(
         "parameters", "coordinates", "definitions", "forces", "inputs", "outputs", mode="before"
     )(_empty_section)
+
+
+from .body_spec import BodySpec, LoadSpec, PointSpec  # noqa: E402  (the body sections, see body_spec.py)
+
+ModelSpec.model_rebuild()

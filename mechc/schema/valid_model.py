@@ -7,7 +7,7 @@ errors that only they can find ("coordinate `theta` has no inertia").
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Literal
+from typing import Any, Literal
 
 from ..errors import SourceSpan
 from ..expr import Expression
@@ -83,6 +83,7 @@ class ValidModel:
     outputs: dict[str, Expression]
     stop_conditions: tuple[StopCondition, ...]
     simulation: SimulationSettings
+    mechanism: Any = None  # a ``Mechanism`` (schema/mechanism.py) when the model has `bodies`
 
     def location(self, loc: tuple) -> SourceSpan:
         """Where ``loc`` is in the model file.

@@ -76,6 +76,7 @@ def _valid_model(spec: ModelSpec, source: SourceDocument, references: References
             atol=float(settings.atol),
             max_steps=int(settings.max_steps),
         ),
+        mechanism=references.mechanism,
     )
 
 

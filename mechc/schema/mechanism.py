@@ -1,0 +1,356 @@
+"""Cross-reference pass of the rigid-body sections: a validated :class:`Mechanism`.
+
+Checks, each with a located message: parents that exist and form a tree rooted at
+`world`; joint fields that match the joint type; vectors of three and matrices of
+3x3; kinematic expressions without rates (T must be quadratic in the rates);
+shape dimensions of parameters only (they are drawn); points and loads on known
+bodies; point outputs that do not clash with declared names.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Any
+
+from ..errors import Diagnostic
+from ..expr import Expression
+from .dependencies import find_cycles
+from .expressions import ExpressionReader
+from .names import did_you_mean, name_problem
+
+WORLD = "world"
+JOINT_COORDINATES = {"revolute": 1, "prismatic": 1, "fixed": 0, "free": 6, "planar": 3}
+POINT_SUFFIXES = ("x", "y", "z", "vx", "vy", "vz")
+ACCELERATION_SUFFIXES = ("ax", "ay", "az")
+_SHAPE_FIELDS = {"box": ("size",), "cylinder": ("radius", "length"), "sphere": ("radius",), "rod": ("length",),
+                 "point": ()}  # fmt: skip
+
+
+@dataclass(frozen=True)
+class JointDecl:
+    kind: str
+    axis: tuple[float, float, float] | None
+    coordinates: tuple[Expression, ...]
+
+
+@dataclass(frozen=True)
+class ShapeDecl:
+    kind: str
+    dimensions: dict  # size -> tuple[Expression], radius/length -> Expression, axis -> str
+
+
+@dataclass(frozen=True)
+class BodyDecl:
+    """One body as written; ``inertia`` is (about, 3x3 Expressions), "shape", or None (a point mass)."""
+
+    name: str
+    parent: str | None
+    joint: JointDecl
+    offset: tuple | None
+    orientation_axis: tuple[float, float, float] | None
+    orientation_angle: Expression | None
+    orientation_zyx: tuple | None
+    mass: Expression
+    centre_of_mass: tuple | None
+    inertia: Any
+    shape: ShapeDecl | None
+
+
+@dataclass(frozen=True)
+class PointDecl:
+    name: str
+    body: str
+    position: tuple | None
+    frame: str | None
+    acceleration: bool
+
+    @property
+    def output_names(self) -> tuple[str, ...]:
+        suffixes = POINT_SUFFIXES + (ACCELERATION_SUFFIXES if self.acceleration else ())
+        return tuple(f"{self.name}_{s}" for s in suffixes)
+
+
+@dataclass(frozen=True)
+class LoadDecl:
+    name: str
+    body: str
+    point: tuple | None
+    force: tuple | None
+    torque: tuple | None
+    frame: str
+
+
+@dataclass(frozen=True)
+class Mechanism:
+    """The validated ``bodies``, ``gravity``, ``points`` and ``loads`` (parents before children)."""
+
+    bodies: tuple[BodyDecl, ...]
+    gravity: tuple | None
+    points: tuple[PointDecl, ...] = field(default_factory=tuple)
+    loads: tuple[LoadDecl, ...] = field(default_factory=tuple)
+
+
+class _Reader:
+    def __init__(self, reader: ExpressionReader, signals: set[str], rate_carriers: set[str], parameters: set[str]):
+        self.reader, self.signals, self.rates, self.parameters = reader, signals, rate_carriers, parameters
+        self.diagnostics = reader.diagnostics
+        self.source = reader.source
+
+    def problem(self, loc: tuple, message: str, hint: str | None = None, *, key: bool = False) -> None:
+        span = self.source.key_span(loc) if key else self.source.span(self.source.deepest(loc))
+        self.diagnostics.append(Diagnostic(message, span, hint))
+
+    def expression(self, loc: tuple, value, *, kinematic: bool = True, constant: bool = False):
+        visible = self.parameters if constant else self.signals
+        expression = self.reader.read(loc, value, visible)
+        if expression is None:
+            return None
+        if kinematic and not constant:
+            what = "/".join(str(part) for part in loc[2:]) or loc[-1]
+            refused = self.reader.refuse_names(
+                loc, expression, self.rates, f"`{what}` of `{loc[1]}` depends on the rate `{{name}}`",
+                "positions, joint coordinates and mass properties depend on `t` and the coordinates only; "
+                "rates belong in `loads` or `forces`",
+            )  # fmt: skip
+            if refused:
+                return None
+        return expression
+
+    def vector(self, loc: tuple, value, *, kinematic: bool = True, constant: bool = False):
+        if value is None:
+            return None
+        if not isinstance(value, list):
+            return None  # pydantic reports it
+        if len(value) != 3:
+            self.problem(loc, f"`{loc[-1]}` needs 3 components [x, y, z], got {len(value)}",
+                         "write a list of three expressions, e.g. `[0, 0, l]`")  # fmt: skip
+            return None
+        parts = tuple(self.expression(loc + (k,), v, kinematic=kinematic, constant=constant) for k, v in enumerate(value))
+        return None if any(p is None for p in parts) else parts
+
+    def axis(self, loc: tuple, value) -> tuple[float, float, float] | None:
+        if not isinstance(value, list) or not all(isinstance(c, (int, float)) and not isinstance(c, bool) for c in value):
+            return None
+        if len(value) != 3:
+            self.problem(loc, f"`axis` needs 3 components [x, y, z], got {len(value)}", "e.g. `axis: [0, 0, 1]`")
+            return None
+        if math.hypot(*value) == 0:
+            self.problem(loc, "`axis` is the zero vector", "give a direction, e.g. `axis: [0, 0, 1]`")
+            return None
+        return tuple(float(c) for c in value)  # type: ignore[return-value]
+
+
+def read_mechanism(reader: ExpressionReader, names: dict[str, set[str]], signals: set[str],
+                   rate_carriers: set[str]) -> Mechanism | None:  # fmt: skip
+    """The validated mechanism of the file, or None when it has no `bodies` (problems appended)."""
+    data = reader.source.data
+    bodies_data = data.get("bodies")
+    if not isinstance(bodies_data, dict) or not bodies_data:
+        _require_energies(reader, data)
+        return None
+    r = _Reader(reader, signals, rate_carriers, names["parameters"])
+    declared = set(names["parameters"]) | names["coordinates"] | names["definitions"] | names["inputs"] | names["outputs"]
+    bodies = [_body(r, name, spec, bodies_data, declared) for name, spec in bodies_data.items() if isinstance(spec, dict)]
+    _refuse_cycles(r, bodies_data)
+    gravity = r.vector(("gravity",), data.get("gravity"))
+    points = [_point(r, name, spec, bodies_data, declared) for name, spec in _mapping(data, "points").items()
+              if isinstance(spec, dict)]  # fmt: skip
+    loads = [_load(r, name, spec, bodies_data) for name, spec in _mapping(data, "loads").items() if isinstance(spec, dict)]
+    if any(x is None for x in bodies + points + loads):
+        return None
+    return Mechanism(tuple(_parents_first(bodies)), gravity, tuple(points), tuple(loads))
+
+
+def _require_energies(reader: ExpressionReader, data: dict) -> None:
+    if "lagrangian" not in data:
+        from .locate import missing_span
+
+        reader.diagnostics.append(Diagnostic(
+            "missing required field `lagrangian`", missing_span(reader.source, ()),
+            "add `lagrangian:` with `kinetic:` and `potential:`, or with `L:`",
+        ))  # fmt: skip
+
+
+def _mapping(data: dict, key: str) -> dict:
+    value = data.get(key)
+    return value if isinstance(value, dict) else {}
+
+
+def _known_body(r: _Reader, loc: tuple, name, bodies: dict, *, allow_world: bool) -> bool:
+    if not isinstance(name, str) or name in bodies or (allow_world and name == WORLD):
+        return True
+    hint = did_you_mean(name, list(bodies) + ([WORLD] if allow_world else []))
+    if hint is None:
+        hint = "the bodies are " + ", ".join(f"`{b}`" for b in bodies) + (" and `world`" if allow_world else "")
+    r.problem(loc, f"unknown body `{name}`", hint)
+    return False
+
+
+def _body(r: _Reader, name: str, spec: dict, bodies: dict, declared: set[str]) -> BodyDecl | None:
+    loc = ("bodies", name)
+    problem = name_problem(name) if name != WORLD else ("`world` is the fixed frame and cannot be a body", "rename the body")
+    if problem is not None:
+        r.problem(loc, problem[0], problem[1], key=True)
+    parent = spec.get("parent", WORLD)
+    ok = _known_body(r, loc + ("parent",), parent, bodies, allow_world=True) and problem is None
+    joint = _joint(r, loc + ("joint",), spec.get("joint"))
+    offset = r.vector(loc + ("offset",), spec.get("offset"))
+    orientation = spec.get("orientation") if isinstance(spec.get("orientation"), dict) else {}
+    o_axis = r.axis(loc + ("orientation", "axis"), orientation.get("axis")) if "axis" in orientation else None
+    o_angle = r.expression(loc + ("orientation", "angle"), orientation.get("angle")) if "angle" in orientation else None
+    o_zyx = r.vector(loc + ("orientation", "zyx"), orientation.get("zyx"))
+    if ("axis" in orientation) != ("angle" in orientation):
+        r.problem(loc + ("orientation",), "an axis-angle orientation needs both `axis` and `angle`",
+                  "e.g. `orientation: {axis: [0, 0, 1], angle: pi/2}`, or `orientation: {zyx: [phi, theta, psi]}`")
+        ok = False
+    mass = r.expression(loc + ("mass",), spec.get("mass"))
+    centre = r.vector(loc + ("centre_of_mass",), spec.get("centre_of_mass"))
+    shape = _shape(r, loc + ("shape",), spec.get("shape"))
+    inertia = _inertia(r, loc, spec.get("inertia"), spec.get("shape"))
+    if not ok or joint is None or mass is None or inertia is False or shape is False:
+        return None
+    return BodyDecl(name, None if parent == WORLD else parent, joint, offset, o_axis, o_angle, o_zyx, mass, centre,
+                    inertia, shape)  # fmt: skip
+
+
+def _joint(r: _Reader, loc: tuple, spec) -> JointDecl | None:
+    if not isinstance(spec, dict) or spec.get("type") not in JOINT_COORDINATES:
+        return None  # pydantic reports it
+    kind = spec["type"]
+    needed = JOINT_COORDINATES[kind]
+    axis = None
+    if kind in ("revolute", "prismatic"):
+        if spec.get("axis") is None or spec.get("coordinate") is None:
+            missing = "axis" if spec.get("axis") is None else "coordinate"
+            r.problem(loc, f"a {kind} joint needs `{missing}`",
+                      f"e.g. `joint: {{type: {kind}, axis: [0, 0, 1], coordinate: q}}`")  # fmt: skip
+            return None
+        axis = r.axis(loc + ("axis",), spec["axis"])
+        coordinate = r.expression(loc + ("coordinate",), spec["coordinate"])
+        return None if axis is None or coordinate is None else JointDecl(kind, axis, (coordinate,))
+    given = spec.get("coordinates")
+    if needed == 0:
+        return JointDecl(kind, None, ())
+    if not isinstance(given, list) or len(given) != needed:
+        got = f"got {len(given)}" if isinstance(given, list) else "got none"
+        layout = "[x, y, z, phi, theta, psi]" if kind == "free" else "[x, y, theta]"
+        r.problem(loc + ("coordinates",) if isinstance(given, list) else loc,
+                  f"a {kind} joint needs {needed} coordinates {layout}, {got}",
+                  f"write `coordinates: {layout.replace('[', '[').replace(']', ']')}` with your coordinate names")
+        return None
+    parts = tuple(r.expression(loc + ("coordinates", k), v) for k, v in enumerate(given))
+    return None if any(p is None for p in parts) else JointDecl(kind, axis, parts)
+
+
+def _shape(r: _Reader, loc: tuple, spec):
+    if spec is None:
+        return None
+    if not isinstance(spec, dict) or spec.get("type") not in _SHAPE_FIELDS:
+        return False
+    kind = spec["type"]
+    dimensions: dict = {"axis": spec.get("axis") or ("z" if kind == "cylinder" else "x")}
+    for key in _SHAPE_FIELDS[kind]:
+        if spec.get(key) is None:
+            r.problem(loc, f"a {kind} shape needs `{key}`", f"e.g. `shape: {{type: {kind}, {key}: ...}}`")
+            return False
+        value = r.vector(loc + (key,), spec[key], constant=True) if key == "size" else \
+            r.expression(loc + (key,), spec[key], constant=True)  # fmt: skip
+        if value is None:
+            return False
+        dimensions[key] = value
+    return ShapeDecl(kind, dimensions)
+
+
+def _inertia(r: _Reader, loc: tuple, spec, shape):
+    if spec is None:
+        return None
+    if spec == "shape":
+        if not isinstance(shape, dict):
+            r.problem(loc + ("inertia",), "`inertia: shape` needs a `shape` to compute the inertia from",
+                      "add e.g. `shape: {type: rod, length: l}`, or give `inertia: {about: ..., moments: [...]}`")
+            return False
+        return "shape"
+    if not isinstance(spec, dict) or spec.get("about") not in ("centre_of_mass", "origin"):
+        return False
+    iloc = loc + ("inertia",)
+    if (spec.get("matrix") is None) == (spec.get("moments") is None):
+        r.problem(iloc, "give the inertia as `matrix` or as `moments` (and `products`), not both or neither",
+                  "e.g. `inertia: {about: centre_of_mass, moments: [Ixx, Iyy, Izz]}`")
+        return False
+    if spec.get("matrix") is not None:
+        rows = spec["matrix"]
+        if not isinstance(rows, list) or len(rows) != 3:
+            r.problem(iloc + ("matrix",), "the inertia `matrix` needs 3 rows of 3", "write `[[Ixx, -Ixy, -Ixz], ...]`")
+            return False
+        matrix = tuple(r.vector(iloc + ("matrix", k), row) for k, row in enumerate(rows))
+        if any(row is None for row in matrix):
+            return False
+        for i in range(3):
+            for j in range(i):
+                if matrix[i][j].root != matrix[j][i].root and matrix[i][j].text.strip() != matrix[j][i].text.strip():
+                    r.problem(iloc + ("matrix", i, j), f"the inertia matrix is not symmetric: entry ({i + 1}, {j + 1}) "
+                              f"is `{matrix[i][j].text}` but ({j + 1}, {i + 1}) is `{matrix[j][i].text}`",
+                              "an inertia matrix is symmetric (eq. 3.36): write the same expression in both")
+                    return False
+        return (spec["about"], matrix, None)
+    moments = r.vector(iloc + ("moments",), spec["moments"])
+    products = r.vector(iloc + ("products",), spec.get("products"))
+    if moments is None or (spec.get("products") is not None and products is None):
+        return False
+    return (spec["about"], moments, products)
+
+
+def _refuse_cycles(r: _Reader, bodies: dict) -> None:
+    parents = {name: {spec.get("parent")} & set(bodies) for name, spec in bodies.items() if isinstance(spec, dict)}
+    for cycle in find_cycles(parents):
+        r.problem(("bodies", cycle[0], "parent"), "bodies form a loop of parents: " + " -> ".join(cycle),
+                  "bodies form a tree: follow the parents of every body to `world` (closed loops need constraints)")
+
+
+def _parents_first(bodies: list[BodyDecl]) -> list[BodyDecl]:
+    ordered, placed, pending = [], set(), list(bodies)
+    while pending:
+        ready = [b for b in pending if b.parent is None or b.parent in placed]
+        if not ready:
+            return ordered + pending  # a loop, already reported
+        for body in ready:
+            ordered.append(body)
+            placed.add(body.name)
+            pending.remove(body)
+    return ordered
+
+
+def _point(r: _Reader, name: str, spec: dict, bodies: dict, declared: set[str]) -> PointDecl | None:
+    loc = ("points", name)
+    problem = name_problem(name)
+    if problem is not None:
+        r.problem(loc, problem[0], problem[1], key=True)
+        return None
+    ok = _known_body(r, loc + ("body",), spec.get("body"), bodies, allow_world=False)
+    frame = spec.get("frame", WORLD)
+    ok = _known_body(r, loc + ("frame",), frame, bodies, allow_world=True) and ok
+    position = r.vector(loc + ("position",), spec.get("position"))
+    point = PointDecl(name, spec.get("body"), position, None if frame == WORLD else frame, bool(spec.get("acceleration")))
+    clashes = sorted(set(point.output_names) & declared)
+    if clashes:
+        r.problem(loc, f"point `{name}` logs `{clashes[0]}`, which is already declared",
+                  f"rename the point or the declared `{clashes[0]}`", key=True)
+        ok = False
+    if spec.get("position") is not None and position is None:
+        ok = False
+    return point if ok else None
+
+
+def _load(r: _Reader, name: str, spec: dict, bodies: dict) -> LoadDecl | None:
+    loc = ("loads", name)
+    ok = _known_body(r, loc + ("body",), spec.get("body"), bodies, allow_world=False)
+    point = r.vector(loc + ("point",), spec.get("point"))
+    force = r.vector(loc + ("force",), spec.get("force"), kinematic=False)
+    torque = r.vector(loc + ("torque",), spec.get("torque"), kinematic=False)
+    if spec.get("force") is None and spec.get("torque") is None:
+        r.problem(loc, f"load `{name}` has neither `force` nor `torque`", "add `force: [Fx, Fy, Fz]` or `torque: [...]`",
+                  key=True)  # fmt: skip
+        ok = False
+    bad = any(spec.get(k) is not None and v is None for k, v in (("point", point), ("force", force), ("torque", torque)))
+    return LoadDecl(name, spec.get("body"), point, force, torque, spec.get("frame", "world")) if ok and not bad else None
