@@ -82,6 +82,7 @@ class EquationsOfMotion:
     stop_conditions: tuple[Any, ...]
     observed_extra: dict[str, Any] = field(default_factory=dict)
     warnings: tuple[Any, ...] = ()
+    body_poses: dict[str, Any] = field(default_factory=dict)  # body -> (R, r) in the world, for the 3D view
 
     @property
     def energy(self) -> Any:

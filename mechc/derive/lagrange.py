@@ -22,11 +22,14 @@ def derive_lagrange(system: MechanicalSystem, *, location=None) -> EquationsOfMo
     """Derive M q̈ = f with p = ∂L/∂q̇ (4.142), H = pᵀq̇ − L (4.141) and the power balance (4.161)."""
     q, qd, t, L = system.coordinates, system.rates, system.time, system.lagrangian
     n = len(q)
-    momenta = [L.diff(rate) for rate in qd]
-    mass = [[None] * n for _ in range(n)]
-    for i in range(n):
-        for j in range(i, n):
-            mass[i][j] = mass[j][i] = momenta[i].diff(qd[j])
+    if system.momenta is not None:  # from bodies: p = Σ Jᵀ M_body v and M = Σ Jᵀ M_body J
+        momenta, mass = list(system.momenta), [list(row) for row in system.mass_matrix]
+    else:
+        momenta = [L.diff(rate) for rate in qd]
+        mass = [[None] * n for _ in range(n)]
+        for i in range(n):
+            for j in range(i, n):
+                mass[i][j] = mass[j][i] = momenta[i].diff(qd[j])
     _require_rate_independent_mass(system, mass, location)
 
     epsilon = se.Dummy("epsilon")
@@ -38,7 +41,9 @@ def derive_lagrange(system: MechanicalSystem, *, location=None) -> EquationsOfMo
 
     # Dummies: a user parameter may be called `theta_ddot`; these never collide with it.
     accelerations = tuple(se.Dummy(f"{name}_ddot") for name in system.coordinate_names)
-    hamiltonian = sum((momenta[i] * qd[i] for i in range(n)), se.Integer(0)) - L
+    hamiltonian = system.hamiltonian
+    if hamiltonian is None:
+        hamiltonian = sum((momenta[i] * qd[i] for i in range(n)), se.Integer(0)) - L
     state = tuple(q) + tuple(qd)
     balance = EnergyBalance(
         supplied=sum((qd[i] * system.forces[i] for i in range(n)), se.Integer(0)),
@@ -70,6 +75,9 @@ def derive_lagrange(system: MechanicalSystem, *, location=None) -> EquationsOfMo
         inputs=system.inputs,
         outputs=system.outputs,
         stop_conditions=system.stop_conditions,
+        observed_extra={k: e.xreplace(dict(zip(system.accelerations, accelerations)))
+                        for k, e in system.observed_extra.items()},  # fmt: skip
+        body_poses=system.body_poses,
     )
 
 

@@ -40,6 +40,7 @@ class RigidBodyEnergy:
     mass_matrix: tuple
     momenta: tuple
     motions: dict
+    hamiltonian: Any  # pᵀq̇ − L in compact form, see rigid_body_energy
 
 
 def body_motion(body: Body, frame: Frame, coordinates, rates, time) -> BodyMotion:
@@ -78,7 +79,7 @@ def _rotational(inertia, u, v):
 def rigid_body_energy(bodies: Sequence[Body], frames: dict[str, Frame], coordinates, rates, time, gravity) -> RigidBodyEnergy:
     """T (4.48), V (4.55), M = Σ Jᵀ M_body J and p = ∂T/∂q̇ of the whole tree."""
     n = len(coordinates)
-    kinetic, potential = ZERO, ZERO
+    kinetic, potential, hamiltonian = ZERO, ZERO, ZERO
     mass = [[ZERO] * n for _ in range(n)]
     momenta = [ZERO] * n
     motions = {}
@@ -89,6 +90,7 @@ def rigid_body_energy(bodies: Sequence[Body], frames: dict[str, Frame], coordina
         kinetic += m * dot(motion.velocity, motion.velocity) / 2 + _rotational(inertia, motion.angular_velocity,
                                                                                motion.angular_velocity) / 2
         potential -= m * dot(gravity, motion.centre)
+        hamiltonian += _hamiltonian_part(body, motion, rates)
         for i in range(n):
             Ji, Wi = motion.linear[i], motion.angular[i]
             if _is_zero(Ji) and _is_zero(Wi):
@@ -106,7 +108,21 @@ def rigid_body_energy(bodies: Sequence[Body], frames: dict[str, Frame], coordina
     for i in range(n):
         for j in range(i + 1, n):
             mass[i][j] = mass[j][i]
-    return RigidBodyEnergy(kinetic, potential, tuple(map(tuple, mass)), tuple(momenta), motions)
+    return RigidBodyEnergy(kinetic, potential, tuple(map(tuple, mass)), tuple(momenta), motions, hamiltonian + potential)
+
+
+def _hamiltonian_part(body: Body, motion: BodyMotion, rates):
+    """pᵀq̇ − T of one body: with v = J q̇ + b, it is ½|J q̇|²_M − ½|b|²_M (the energy function, 4.141).
+
+    Written per body it stays as small as T; Σ p_i q̇_i − L would repeat every momentum.
+    """
+    at_rest = {r: ZERO for r in rates}
+    b = tuple(c.xreplace(at_rest) for c in motion.velocity)
+    w0 = tuple(c.xreplace(at_rest) for c in motion.angular_velocity)
+    v = tuple(c - c0 for c, c0 in zip(motion.velocity, b))
+    w = tuple(c - c0 for c, c0 in zip(motion.angular_velocity, w0))
+    m, inertia = body.mass, body.inertia
+    return (m * (dot(v, v) - dot(b, b)) + _rotational(inertia, w, w) - _rotational(inertia, w0, w0)) / 2
 
 
 def point_kinematics(frame: Frame, position: Sequence, coordinates, rates, time, accelerations=None):

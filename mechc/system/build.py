@@ -33,7 +33,7 @@ def build_system(model) -> MechanicalSystem:
         potential = -lagrangian.xreplace(at_rest)
         kinetic = lagrangian + potential
     else:
-        kinetic = build(model.kinetic)
+        kinetic = build(model.kinetic) if model.kinetic is not None else se.Integer(0)
         potential = build(model.potential) if model.potential is not None else se.Integer(0)
         lagrangian = kinetic - potential
 
@@ -44,7 +44,7 @@ def build_system(model) -> MechanicalSystem:
     stops = tuple(
         StopExpression(stop.name, build(stop.expression), stop.direction) for stop in model.stop_conditions
     )
-    return MechanicalSystem(
+    system = MechanicalSystem(
         name=model.name,
         time=time,
         coordinates=coordinates,
@@ -61,6 +61,11 @@ def build_system(model) -> MechanicalSystem:
         stop_conditions=stops,
         energy_key="L" if model.lagrangian is not None else "kinetic",
     )
+    if getattr(model, "mechanism", None) is not None:
+        from .rigid_bodies import with_mechanism
+
+        system = with_mechanism(system, model.mechanism, symbols)
+    return system
 
 
 def _resolve_named(expressions: dict, symbols: dict) -> dict:

@@ -6,7 +6,7 @@ YAML and nothing of how equations are derived from it.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 
@@ -46,6 +46,15 @@ class MechanicalSystem:
     outputs: dict[str, Any]
     stop_conditions: tuple[StopExpression, ...]
     energy_key: str = "kinetic"
+    # From `bodies` (system/rigid_bodies.py): M and p = ∂L/∂q̇ precomputed, so that Lagrange
+    # need not differentiate T twice; point accelerations use the placeholders ``accelerations``.
+    mass_matrix: tuple | None = None
+    momenta: tuple | None = None
+    hamiltonian: Any = None  # pᵀq̇ − L when it has a smaller form than the sum
+    accelerations: tuple = ()
+    observed_extra: dict = field(default_factory=dict)
+    body_poses: dict = field(default_factory=dict)
+    body_shapes: dict = field(default_factory=dict)
 
     @property
     def rate_names(self) -> tuple[str, ...]:

@@ -1,0 +1,148 @@
+"""A validated mechanism turned into T, V, M, p, generalised forces and point outputs.
+
+The bodies of the model (``schema/mechanism.py``) become ``kinematics.Body`` objects of
+symengine expressions; ``kinematics`` derives the frames (2.51, 2.63), the energies
+(4.48, 4.55), the mass matrix and momenta, the generalised forces of the loads by
+virtual work (4.13) and the motion of the named points (2.102, 2.106, 2.109). Hand-written
+`lagrangian` terms (springs, extra inertia) are added to the derived ones.
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+from fractions import Fraction
+
+import symengine as se
+
+from ..expr.symbolic import to_symengine
+from ..kinematics.rigid_body_energy import rigid_body_energy
+from ..kinematics._linear import IDENTITY, ZERO, ZERO_VECTOR, mat_vec, transpose
+from ..kinematics.inertia import centre_of_mass_inertia, inertia_matrix, shape_inertia
+from ..kinematics.rigid_body_energy import generalised_force, motion_of
+from ..kinematics.rotation import about_axis, zyx
+from ..kinematics.tree import Body, Joint, body_frames
+from .mechanical_system import MechanicalSystem, StopExpression
+
+SINGULARITY_SUFFIX = "_euler_singularity"
+
+
+def exact_axis(axis) -> tuple:
+    """A unit axis of exact numbers: ±e_k stays integer, others are divided by their exact norm."""
+    parts = [se.Rational(Fraction(str(c)).numerator, Fraction(str(c)).denominator) for c in axis]
+    norm_squared = sum((c * c for c in parts), se.Integer(0))
+    if norm_squared == 1:
+        return tuple(parts)
+    norm = se.sqrt(norm_squared)
+    return tuple(c / norm for c in parts)
+
+
+def mechanism_bodies(mechanism, symbols) -> tuple[list[Body], dict]:
+    """The ``kinematics.Body`` of every declared body, and each body's shape with built dimensions."""
+    build = lambda e: to_symengine(e, symbols)  # noqa: E731
+    vec = lambda v: tuple(build(c) for c in v) if v is not None else ZERO_VECTOR  # noqa: E731
+    bodies, shapes = [], {}
+    for decl in mechanism.bodies:
+        mass = build(decl.mass)
+        centre = vec(decl.centre_of_mass)
+        orientation = IDENTITY
+        if decl.orientation_axis is not None:
+            orientation = about_axis(exact_axis(decl.orientation_axis), build(decl.orientation_angle))
+        elif decl.orientation_zyx is not None:
+            orientation = zyx(*vec(decl.orientation_zyx))
+        shape = None
+        if decl.shape is not None:
+            dims = {k: (vec(v) if k == "size" else build(v)) if k != "axis" else v for k, v in decl.shape.dimensions.items()}
+            shape = (decl.shape.kind, dims)
+            shapes[decl.name] = shape
+        inertia = _inertia(decl.inertia, mass, centre, shape, build)
+        joint = Joint(decl.joint.kind, exact_axis(decl.joint.axis) if decl.joint.axis else None,
+                      tuple(build(c) for c in decl.joint.coordinates))  # fmt: skip
+        bodies.append(Body(decl.name, decl.parent, joint, vec(decl.offset), orientation, mass, centre, inertia))
+    return bodies, shapes
+
+
+def _inertia(spec, mass, centre, shape, build):
+    if spec is None:
+        return tuple(tuple(ZERO for _ in range(3)) for _ in range(3))
+    if spec == "shape":
+        return shape_inertia(shape[0], mass, shape[1])
+    about, values, products = spec
+    if isinstance(values[0], tuple):
+        matrix = tuple(tuple(build(c) for c in row) for row in values)
+    else:
+        matrix = inertia_matrix([build(c) for c in values], [build(c) for c in products] if products else (0, 0, 0))
+    return matrix if about == "centre_of_mass" else centre_of_mass_inertia(matrix, mass, centre)
+
+
+def with_mechanism(system: MechanicalSystem, mechanism, symbols) -> MechanicalSystem:
+    """``system`` with the mechanism's energies, M, p, loads, point outputs and body poses added."""
+    q, qd, t = system.coordinates, system.rates, system.time
+    bodies, shapes = mechanism_bodies(mechanism, symbols)
+    frames = body_frames(bodies, q, qd, t)
+    gravity = tuple(to_symengine(g, symbols) for g in mechanism.gravity) if mechanism.gravity else ZERO_VECTOR
+    derived = rigid_body_energy(bodies, frames, q, qd, t, gravity)
+
+    # Hand-written terms L₀ (springs, rotors): p₀ = ∂L₀/∂q̇, M₀ = ∂p₀/∂q̇.
+    extra = system.lagrangian
+    extra_momenta = [extra.diff(r) if r in extra.free_symbols else ZERO for r in qd]
+    n = len(q)
+    momenta = tuple(derived.momenta[i] + extra_momenta[i] for i in range(n))
+    mass = tuple(tuple(derived.mass_matrix[i][j] + (extra_momenta[i].diff(qd[j]) if extra_momenta[i] != ZERO else ZERO)
+                       for j in range(n)) for i in range(n))  # fmt: skip
+    kinetic = derived.kinetic + system.kinetic
+    extra_hamiltonian = sum((p * r for p, r in zip(extra_momenta, qd)), ZERO) - extra
+    hamiltonian = derived.hamiltonian + extra_hamiltonian
+    potential = derived.potential + system.potential
+
+    forces = list(system.forces)
+    for load in mechanism.loads:
+        frame = frames[load.body]
+        build = lambda v: tuple(to_symengine(c, symbols) for c in v) if v is not None else ZERO_VECTOR  # noqa: E731
+        force, torque = build(load.force), build(load.torque)
+        if load.frame == "body":
+            force = mat_vec(frame.rotation, force)
+        else:
+            torque = mat_vec(transpose(frame.rotation), torque)
+        Q = generalised_force(frame, build(load.point), force, torque, q, qd, t)
+        forces = [f + g for f, g in zip(forces, Q)]
+
+    accelerations = tuple(se.Dummy(f"{name}_ddot") for name in system.coordinate_names)
+    outputs = dict(system.outputs)
+    observed_extra = {}
+    for point in mechanism.points:
+        frame = frames[point.body]
+        local = tuple(to_symengine(c, symbols) for c in point.position) if point.position else ZERO_VECTOR
+        r = tuple(o + c for o, c in zip(frame.origin, mat_vec(frame.rotation, local)))
+        if point.frame is not None:
+            seen = frames[point.frame]
+            r = mat_vec(transpose(seen.rotation), tuple(a - b for a, b in zip(r, seen.origin)))
+        r, v, a = motion_of(r, q, qd, t, accelerations if point.acceleration else None)
+        names = point.output_names
+        outputs.update(zip(names[:6], r + v))
+        if a is not None:
+            observed_extra.update(zip(names[6:], a))
+
+    stops = list(system.stop_conditions)
+    for body in bodies:
+        if body.joint.kind == "free":
+            pitch = body.joint.coordinates[4]
+            stops.append(StopExpression(body.name + SINGULARITY_SUFFIX, se.cos(pitch), 0))
+    poses = {body.name: (frames[body.name].rotation, frames[body.name].origin) for body in bodies}
+    return replace(
+        system,
+        lagrangian=kinetic - potential,
+        kinetic=kinetic,
+        potential=potential,
+        forces=tuple(forces),
+        outputs=outputs,
+        stop_conditions=tuple(stops),
+        mass_matrix=mass,
+        hamiltonian=hamiltonian,
+        momenta=momenta,
+        accelerations=accelerations,
+        observed_extra=observed_extra,
+        body_poses=poses,
+        body_shapes=shapes,
+    )
+
+
