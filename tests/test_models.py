@@ -35,6 +35,10 @@ TESTED_MODELS = {
     "double_pendulum": "test_models",
     "mass_spring_2dof": "test_models",
     "cylinder_on_slope": "test_models",
+    "planar_manipulator": "test_bodies",
+    "double_pendulum_bodies": "test_bodies",
+    "spherical_pendulum": "test_bodies",
+    "rigid_rod_pendulum": "test_bodies",
 }
 
 
