@@ -218,3 +218,31 @@ def test_three_link_pendulum_from_bodies_equals_kanes_method(tmp_path):
     oracle = _kane_rates(3, dict(zip(compiled.parameter_names, p)))
     for x in _random_states(compiled, 10, seed=5):
         np.testing.assert_allclose(_rates(compiled, x, p), oracle(x), rtol=SAME_EQUATIONS, atol=SAME_EQUATIONS)
+
+
+def test_rrd_holds_one_pose_per_body_per_output_time(compiled_models, tmp_path):
+    """Each body's Transform3D rows equal (r, R) of the kinematics at every stored time (quaternion → R)."""
+    import pyarrow as pa
+    from rerun.chunk import RrdReader
+
+    from mechc.log import write_rrd
+    from mechc.log.rerun_bodies import body_logger
+
+    compiled = compiled_models("spherical_pendulum")
+    run = compiled.simulate(duration=1.0, dt=0.05)
+    path = write_rrd(run, tmp_path / "bodies.rrd", extra_logger=body_logger(compiled, run), spatial=True)
+    poses = np.empty((len(run.times), 3, 12))
+    compiled.module.body_poses(run.times, run.states, compiled.parameters(), poses)
+    for b, name in enumerate(compiled.module.BODY_NAMES):
+        chunks = RrdReader(path).stream().filter(content=f"/world/{name}", is_static=False).to_chunks()
+        table = pa.concat_tables([pa.Table.from_batches([c.to_record_batch()]) for c in chunks],
+                                 promote_options="permissive").sort_by("step")  # fmt: skip
+        assert table.num_rows == len(run.times)
+        translation = np.array(table["Transform3D:translation"].combine_chunks().to_pylist()).reshape(-1, 3)
+        x, y, z, w = np.array(table["Transform3D:quaternion"].combine_chunks().to_pylist()).reshape(-1, 4).T
+        R = poses[:, b, 3:].reshape(-1, 3, 3)
+        np.testing.assert_allclose(translation, poses[:, b, :3], atol=1e-6)  # stored as float32
+        np.testing.assert_allclose(1 - 2 * (y * y + z * z), R[:, 0, 0], atol=1e-6)
+        np.testing.assert_allclose(2 * (x * z + y * w), R[:, 0, 2], atol=1e-6)
+        # rows of R are orthonormal: R is a rotation at every row
+        np.testing.assert_allclose(np.einsum("kij,kil->kjl", R, R), np.broadcast_to(np.eye(3), R.shape), atol=1e-12)

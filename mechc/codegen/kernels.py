@@ -17,6 +17,7 @@ from __future__ import annotations
 import symengine as se
 
 from ..derive import EquationsOfMotion
+from .pose_kernel import body_poses_source
 from .printer import PythonPrinter
 
 SINGULAR_MASS_MATRIX = 5
@@ -152,6 +153,7 @@ def kernel_sources(eom: EquationsOfMotion) -> str:
     parts = [HELPERS.strip("\n"), _rhs(eom, writer), _events(eom, writer), _mass_matrix(eom, numpy_writer)]
     parts += [_state_rates_all(eom), _observe_all(eom, _KernelWriter(eom, arrays=True, rows=True))]
     parts.append(OBSERVE.strip("\n"))
+    parts.append(body_poses_source(eom, _KernelWriter(eom, arrays=True, rows=True)))
     return "\n\n\n".join(parts) + "\n"
 
 

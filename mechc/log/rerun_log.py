@@ -48,13 +48,15 @@ def write_rrd(
     application_id: str = "mechc",
     groups: Mapping[str, str] | None = None,
     extra_logger: Callable[[Any], None] | None = None,
+    spatial: bool = False,
 ) -> Path:
     """Write ``trajectory`` as a rerun recording at ``path`` (atomically) and return the path.
 
     ``groups`` maps an observed name to ``"energy"``, ``"inputs"`` or ``"outputs"``;
     names it leaves out go to ``energy`` when they are one of ``T V E H power
     power_residual``, else to ``outputs``. ``extra_logger(rec)`` may log more (3D
-    geometry) into the ``rr.RecordingStream`` before the file is closed.
+    geometry) into the ``rr.RecordingStream`` before the file is closed; ``spatial`` adds a
+    3D view of ``/world`` to the default blueprint.
     """
     import rerun as rr
 
@@ -70,7 +72,7 @@ def write_rrd(
         )
     with atomic_path(target) as temporary:
         try:
-            rec.save(temporary, default_blueprint=_blueprint(trajectory, placement))
+            rec.save(temporary, default_blueprint=_blueprint(trajectory, placement, spatial))
             if hasattr(rec, "set_log_time_enabled"):
                 rec.set_log_time_enabled(False)  # a simulation has no meaningful wall-clock timeline
             _log_properties(rec, trajectory)
@@ -178,7 +180,7 @@ def _log_model_and_outcome(rec: Any, trajectory: Trajectory) -> None:
     rec.reset_time()
 
 
-def _blueprint(trajectory: Trajectory, placement: Mapping[str, tuple[str, str]]) -> Any:
+def _blueprint(trajectory: Trajectory, placement: Mapping[str, tuple[str, str]], spatial: bool = False) -> Any:
     """Time series of coordinates, rates, energy, inputs and outputs beside the model text."""
     import rerun.blueprint as rrb
 
@@ -198,4 +200,6 @@ def _blueprint(trajectory: Trajectory, placement: Mapping[str, tuple[str, str]])
         row_shares=[4, 1],
     )
     layout = rrb.Horizontal(rrb.Vertical(*plots), side, column_shares=[3, 1]) if plots else side
+    if spatial:
+        layout = rrb.Horizontal(rrb.Spatial3DView(name="Bodies", origin="/world"), layout, column_shares=[2, 3])
     return rrb.Blueprint(layout, rrb.TimePanel(timeline="sim_time"), collapse_panels=False)
