@@ -47,5 +47,84 @@ def n_link_bodies_yaml(n: int, *, duration: float = 10.0, dt: float = 0.001) -> 
     return "\n".join(lines) + "\n"
 
 
-if __name__ == "__main__" and "--yaml" in sys.argv:
-    sys.stdout.write(n_link_bodies_yaml(int(sys.argv[-1])))
+def _measure(n: int, workdir) -> dict:
+    """Cold derivation + source, numba compile, µs per RK4 step and wall time of the 10 s run."""
+    import subprocess
+    import time
+    from pathlib import Path
+
+    path = Path(workdir) / f"n_link_bodies_{n}.yaml"
+    path.write_text(n_link_bodies_yaml(n))
+    cache = Path(workdir) / f"cache_{n}"
+    script = f"""
+import time, json, numpy as np
+t0 = time.perf_counter()
+from mechc.pipeline import load_model, derive_model
+from mechc.codegen.generate import module_source, generate
+model = load_model({str(path)!r}); eom = derive_model(model); module_source(eom, "x")
+t1 = time.perf_counter()
+from pathlib import Path
+compiled = generate(eom, model, cache_dir=Path({str(cache)!r}))
+from mechc.simulate import RK4
+c0 = time.perf_counter(); compiled.simulate(duration=0.01); c1 = time.perf_counter()
+w0 = time.perf_counter(); run = compiled.simulate(); w1 = time.perf_counter()
+print(json.dumps(dict(derive=t1 - t0, compile=c1 - c0, wall=w1 - w0, steps=run.steps, loop=run.wall_time)))
+"""
+    out = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, check=True,
+                         cwd=Path(__file__).resolve().parent.parent)  # fmt: skip
+    import json
+
+    row = json.loads(out.stdout.strip().splitlines()[-1])
+    row["us_per_step"] = 1e6 * row["loop"] / row["steps"]
+    return row
+
+
+def _mujoco_us_per_step(n: int) -> float | None:
+    try:
+        import mujoco
+    except ImportError:
+        return None
+    import time
+
+    l = 1.0 / n
+    body = ""
+    for k in range(n):
+        body += f'<body pos="0 {-l if k else 0} 0"><joint type="hinge" axis="0 0 1"/>' \
+                f'<geom type="sphere" size="0.01" pos="0 {-l} 0" mass="1"/>'
+    body += "</body>" * n
+    xml = f'<mujoco><option timestep="0.001" integrator="RK4" gravity="0 -9.81 0"/><worldbody>{body}</worldbody></mujoco>'
+    model = mujoco.MjModel.from_xml_string(xml)
+    data = mujoco.MjData(model)
+    steps = 10_000
+    t0 = time.perf_counter()
+    for _ in range(steps):
+        mujoco.mj_step(model, data)
+    return 1e6 * (time.perf_counter() - t0) / steps
+
+
+def main(sizes=(2, 5, 10, 12, 20)) -> None:
+    import tempfile
+
+    targets = {2: 0.9, 5: 1.3, 10: 1.9}
+    source_targets = {12: 3.0, 20: 8.0}
+    print("n-link pendulum from bodies (rk4, h = 1e-3, 10 s)")
+    header = f"{'n':>3} {'derive+source s':>16} {'compile s':>10} {'us/RK4 step':>12} {'target':>7} {'10 s wall s':>12}"
+    with_mujoco = "--mujoco" in sys.argv
+    print(header + (f" {'MuJoCo us':>10} {'ratio':>6}" if with_mujoco else ""))
+    with tempfile.TemporaryDirectory() as workdir:
+        for n in sizes:
+            row = _measure(n, workdir)
+            target = targets.get(n)
+            line = (f"{n:>3} {row['derive']:>11.2f} {'(<=' + str(source_targets[n]) + ')' if n in source_targets else '':>4} "
+                    f"{row['compile']:>10.2f} {row['us_per_step']:>12.2f} {target if target else '-':>7} {row['wall']:>12.3f}")
+            if with_mujoco:
+                mj = _mujoco_us_per_step(n)
+                line += f" {mj:>10.2f} {mj / row['us_per_step']:>6.1f}" if mj else f" {'n/a':>10}"
+            print(line, flush=True)
+
+
+if __name__ == "__main__":
+    if "--yaml" in sys.argv:
+        sys.stdout.write(n_link_bodies_yaml(int(sys.argv[-1])))
+    else:
+        main()

@@ -246,3 +246,17 @@ def test_rrd_holds_one_pose_per_body_per_output_time(compiled_models, tmp_path):
         np.testing.assert_allclose(2 * (x * z + y * w), R[:, 0, 2], atol=1e-6)
         # rows of R are orthonormal: R is a rotation at every row
         np.testing.assert_allclose(np.einsum("kij,kil->kjl", R, R), np.broadcast_to(np.eye(3), R.shape), atol=1e-12)
+
+
+def test_inspect_prints_the_rod_centre_of_mass_and_pivot_inertia():
+    """Rod at θ0: centre of mass (l/2)(sin θ0, −cos θ0, 0); principal moments about it 0, m l²/12, m l²/12."""
+    from typer.testing import CliRunner
+
+    from mechc.cli import app
+
+    result = CliRunner().invoke(app, ["inspect", str(MODELS / "rigid_rod_pendulum.yaml")])
+    assert result.exit_code == 0, result.output
+    m, l, theta = 1.2, 0.9, 0.3
+    centre = np.array([l / 2 * math.sin(theta), -l / 2 * math.cos(theta), 0.0])
+    assert f"total mass = {m:.6g},  centre of mass = {np.array2string(centre, precision=4)}" in result.output
+    assert np.array2string(np.array([0.0, m * l**2 / 12, m * l**2 / 12]), precision=6) in result.output

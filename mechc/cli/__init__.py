@@ -12,6 +12,7 @@ import typer
 from .. import __version__
 from . import check as _check
 from . import equations as _equations
+from . import inspect as _inspect
 from . import schema as _schema
 from . import simulate as _simulate
 from . import validate as _validate
@@ -44,6 +45,7 @@ app.command("simulate")(_simulate.simulate)
 app.command("check")(_check.check)
 app.command("equations")(_equations.equations)
 app.command("schema")(_schema.schema)
+app.command("inspect")(_inspect.inspect)
 
 
 def main() -> None:
