@@ -24,10 +24,11 @@ def test_schema_is_json_with_the_model_fields():
     assert schema["$schema"] == "https://json-schema.org/draft/2020-12/schema"
     assert schema["$id"] and schema["title"]
     assert schema["additionalProperties"] is False
-    assert set(schema["required"]) == {"mechc", "name", "coordinates", "lagrangian", "simulate"}
+    # `lagrangian` became optional with `bodies` (issue 4): a model without both is refused in cross-reference.
+    assert set(schema["required"]) == {"mechc", "name", "coordinates", "simulate"}
     assert set(schema["properties"]) == {
         "mechc", "name", "description", "parameters", "coordinates", "definitions",
-        "lagrangian", "forces", "inputs", "outputs", "simulate",
+        "lagrangian", "forces", "inputs", "outputs", "simulate", "bodies", "gravity", "points", "loads",
     }  # fmt: skip
     assert schema["properties"]["mechc"]["const"] == 1
 

@@ -31,6 +31,7 @@ def format_bodies(model) -> str:
     import numpy as np
     import symengine as se
 
+    from ..kinematics._linear import basic
     from ..kinematics.inertia import principal_axes
     from ..kinematics.tree import body_frames
     from ..system import build_system
@@ -45,7 +46,7 @@ def format_bodies(model) -> str:
     at.update({q: model.coordinates[n].initial for q, n in zip(system.coordinates, system.coordinate_names)})
     at.update({r: model.coordinates[n].rate for r, n in zip(system.rates, system.coordinate_names)})
     at[system.time] = 0.0
-    number = lambda e: float(se.sympify(e).xreplace({k: se.Float(v) for k, v in at.items()}))  # noqa: E731
+    number = lambda e: float(basic(e).xreplace({k: se.Float(v) for k, v in at.items()}))  # noqa: E731
     array = lambda m: np.array([[number(e) for e in row] for row in m]) if isinstance(m[0], tuple) else np.array([number(e) for e in m])  # noqa: E731,E501
     lines = [f"{model.name}: {len(bodies)} bodies at the initial state (t = 0)", ""]
     total_mass, moment = 0.0, np.zeros(3)

@@ -19,8 +19,15 @@ IDENTITY: Matrix = ((ONE, ZERO, ZERO), (ZERO, ONE, ZERO), (ZERO, ZERO, ONE))
 ZERO_VECTOR: Vector = (ZERO, ZERO, ZERO)
 
 
+def basic(value):
+    """A symengine number for a Python number (no text is ever converted); symengine objects pass."""
+    if isinstance(value, se.Basic):
+        return value
+    return se.Integer(value) if isinstance(value, int) else se.Float(value)
+
+
 def vector(values: Sequence) -> Vector:
-    return tuple(se.sympify(v) if not isinstance(v, se.Basic) else v for v in values)  # type: ignore[return-value]
+    return tuple(basic(v) for v in values)  # type: ignore[return-value]
 
 
 def add(u: Sequence, v: Sequence) -> Vector:

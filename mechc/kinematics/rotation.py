@@ -12,7 +12,7 @@ from typing import Sequence
 import numpy as np
 import symengine as se
 
-from ._linear import IDENTITY, Matrix, Vector, mat_mul
+from ._linear import IDENTITY, Matrix, Vector, basic, mat_mul
 
 _AXES = {(1, 0, 0): "x", (0, 1, 0): "y", (0, 0, 1): "z"}
 
@@ -29,7 +29,7 @@ def axis_angle(axis: Sequence, angle) -> Matrix:
 
     Coordinate axes give the single-axis matrices (2.57)–(2.59) exactly (no zero terms).
     """
-    n = tuple(se.sympify(c) for c in axis)
+    n = tuple(basic(c) for c in axis)
     c, s = se.cos(angle), se.sin(angle)
     S = skew(n)
     return tuple(

@@ -22,7 +22,7 @@ from typing import Any, Sequence
 
 import symengine as se
 
-from ._linear import IDENTITY, ZERO, ZERO_VECTOR, Matrix, Vector, add, is_identity, mat_mul, mat_vec, scale, transpose
+from ._linear import IDENTITY, basic, ZERO, ZERO_VECTOR, Matrix, Vector, add, is_identity, mat_mul, mat_vec, scale, transpose
 from .euler_rates import body_rate_matrix
 from .rotation import about_axis
 
@@ -118,7 +118,7 @@ def body_frames(bodies: Sequence[Body], coordinates, rates, time) -> dict[str, F
 
 def _child_frame(parent: Frame, body: Body, coordinates, rates, time) -> Frame:
     joint = body.joint
-    rate = lambda e: time_derivative(se.sympify(e), coordinates, rates, time)  # noqa: E731
+    rate = lambda e: time_derivative(basic(e), coordinates, rates, time)  # noqa: E731
     rotation = parent._rotation.then_matrix(body.orientation)
     origin = add(parent.origin, mat_vec(parent.rotation, body.offset))
     placed = rotation.matrix()  # R_p R_o: the joint frame in the world
