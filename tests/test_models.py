@@ -46,6 +46,10 @@ TESTED_MODELS = {
     "rolling_disk": "test_constraints",
     "unicycle": "test_constraints",
     "two_particles_rigid": "test_constraints",
+    "planar_manipulator": "test_bodies",
+    "double_pendulum_bodies": "test_bodies",
+    "spherical_pendulum": "test_bodies",
+    "rigid_rod_pendulum": "test_bodies",
 }
 
 

@@ -112,6 +112,7 @@ class EquationsOfMotion:
     structure: HamiltonianStructure | None = None
     initial_momenta: tuple[Any, ...] = ()  # Legendre transform: p(q, q̇) for the initial state (eq. 4.142)
     constraints: Any = None  # ConstraintRows (mechc.derive.constrained_lagrange) when constrained
+    body_poses: dict[str, Any] = field(default_factory=dict)  # body -> (R, r) in the world, for the 3D view
 
     @property
     def energy(self) -> Any:

@@ -17,6 +17,7 @@ from ..source import SourceDocument
 from .dependencies import find_cycles, topological_order
 from .expressions import ExpressionReader
 from .hamiltonian_sections import HamiltonianSections, read_hamiltonian_sections, visible_names
+from .mechanism import Mechanism, read_mechanism
 from .names import KIND, NAMED_SECTIONS, RATE_SUFFIX, article, did_you_mean, name_problem, rate_name
 from .constraints import read_constraints
 from .stop_conditions import read_stop_conditions
@@ -35,6 +36,7 @@ class References:
     stop_conditions: list[StopCondition] = field(default_factory=list)
     hamiltonian_sections: HamiltonianSections | None = None
     constraints: list[Constraint] = field(default_factory=list)
+    mechanism: Mechanism | None = None
 
 
 def cross_reference(source: SourceDocument, diagnostics: list[Diagnostic]) -> References:
@@ -61,6 +63,8 @@ def cross_reference(source: SourceDocument, diagnostics: list[Diagnostic]) -> Re
     _check_simulation(source, simulate, diagnostics)
     references.hamiltonian_sections = read_hamiltonian_sections(reader, names, signals)
     references.constraints = read_constraints(reader, names, signals, rate_use=_rates_used(references, rates))
+    carriers = rates | {name for name, used in _rates_used(references, rates).items() if used}
+    references.mechanism = read_mechanism(reader, names, signals, carriers)
     return references
 
 
@@ -220,7 +224,7 @@ def _check_lagrangian_form(source: SourceDocument, energies: dict, diagnostics: 
                 "remove `L`, or remove `kinetic` and `potential`",
             )
         )
-    elif "L" not in given and "kinetic" not in given:
+    elif "L" not in given and "kinetic" not in given and not source.data.get("bodies"):
         what = "has a `potential` but no `kinetic`" if "potential" in given else "needs `kinetic` or `L`"
         diagnostics.append(
             Diagnostic(

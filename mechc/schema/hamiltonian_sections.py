@@ -165,10 +165,15 @@ def _replace(sections: HamiltonianSections, **changes) -> HamiltonianSections:
 
 def _check_energy_sources(reader: ExpressionReader, given: list[str]) -> None:
     source, data = reader.source, reader.source.data
-    if not given:
+    if given and given[0] != "lagrangian" and isinstance(data.get("bodies"), dict) and data["bodies"]:
+        reader.diagnostics.append(Diagnostic(
+            f"`bodies` derive a Lagrangian; they do not combine with `{given[0]}`", source.key_span((given[0],)),
+            f"remove `{given[0]}`, or describe the system without `bodies`",
+        ))  # fmt: skip
+    if not given and not data.get("bodies"):
         reader.diagnostics.append(Diagnostic(
             "missing required field `lagrangian`", source.span(()),
-            "add `lagrangian:` with `kinetic:` and `potential:`, or with `L:`",
+            "add `lagrangian:` with `kinetic:` and `potential:`, or with `L:` (or describe `bodies`)",
         ))  # fmt: skip
     for extra in given[1:]:
         reader.diagnostics.append(Diagnostic(

@@ -81,6 +81,7 @@ def _valid_model(spec: ModelSpec, source: SourceDocument, references: References
         ),
         hamiltonian_sections=references.hamiltonian_sections,
         constraints=tuple(references.constraints),
+        mechanism=references.mechanism,
     )
 
 
