@@ -162,3 +162,15 @@ def test_help_and_validate_import_no_heavy_library(argv):
     )
     output = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert "HEAVY []" in output
+
+
+def test_simulate_step_reaches_structure_preserving_integrators(tmp_path):
+    """--step sets the step of every fixed-step integrator; an option it does not take is refused."""
+    csv = tmp_path / "h.csv"
+    result = _invoke("simulate", MODELS / "pendulum_hamiltonian.yaml", "--integrator", "implicit_midpoint",
+                     "--step", "0.05", "--dt", "0.1", "--duration", "1", "--no-rrd", "--csv", csv, "-q")
+    assert result.exit_code == 0, result.output
+    assert "20 steps" in result.output  # 1 s at the step given (output every 0.1 s), not the model's 0.001
+    refused = _invoke("simulate", MODELS / "pendulum.yaml", "--integrator", "rk4", "--rtol", "1e-6", "--no-rrd")
+    assert refused.exit_code == 2
+    assert "--rtol does not apply to the integrator `rk4`" in refused.output

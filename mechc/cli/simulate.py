@@ -19,7 +19,10 @@ def simulate(
     ] = None,
     duration: Annotated[Optional[float], typer.Option(help="Simulated time in seconds.")] = None,
     dt: Annotated[Optional[float], typer.Option(help="Output interval in seconds.")] = None,
-    integrator: Annotated[Optional[str], typer.Option(help="rk4 (fixed step) or dopri5 (adaptive).")] = None,
+    integrator: Annotated[
+        Optional[str],
+        typer.Option(help="rk4, dopri5 (adaptive), implicit_midpoint, stormer_verlet or discrete_gradient."),
+    ] = None,
     step: Annotated[Optional[float], typer.Option(help="Step of fixed-step integrators (default: dt).")] = None,
     rtol: Annotated[Optional[float], typer.Option(help="Relative tolerance of adaptive integrators.")] = None,
     atol: Annotated[Optional[float], typer.Option(help="Absolute tolerance of adaptive integrators.")] = None,
@@ -65,7 +68,7 @@ def _run(file, timer, assignments, duration, dt, integrator, step, rtol, atol, m
     from ..derive.sanity import check_initial_state
     from ..pipeline import derive_model, load_model
     from ..simulate import simulate as run_simulation
-    from ..simulate.integrators import integrator_from_name, integrator_from_settings
+    from ..simulate.integrators import integrator_from_settings
     from .overrides import parse_assignments, split_overrides
 
     with timer.stage("load", "reading and validating the model"):
@@ -80,12 +83,7 @@ def _run(file, timer, assignments, duration, dt, integrator, step, rtol, atol, m
         print_warnings(compiled.warnings)
         check_initial_state(compiled, model, project_initial=bool((constraints or {}).get("project_initial")))
         parameters, initial = split_overrides(compiled, values)
-        chosen = integrator_from_settings(model.simulation, integrator)
-        settings = {"step": step} if chosen.name == "rk4" else {"rtol": rtol, "atol": atol}
-        if any(v is not None for v in settings.values()):
-            current = {k: getattr(chosen, k) for k in settings}
-            current.update({k: v for k, v in settings.items() if v is not None})
-            chosen = integrator_from_name(chosen.name, **current)
+        chosen = _with_options(integrator_from_settings(model.simulation, integrator), step=step, rtol=rtol, atol=atol)
         # Compile (or load from numba's cache) the chosen loop now, so "simulate" times only the run.
         chosen.run(compiled.module, compiled.initial_state.copy(), compiled.parameters(), np.zeros(1), 1,
                    np.asarray(compiled.event_directions, dtype=np.int64))
@@ -103,6 +101,25 @@ def _run(file, timer, assignments, duration, dt, integrator, step, rtol, atol, m
     for note in run.notes:
         print_warnings((note,))
     return compiled, run
+
+
+def _with_options(chosen, **options):
+    """The integrator with the command-line settings it takes (``--step`` for fixed-step ones, ...)."""
+    from dataclasses import asdict, fields
+
+    from ..errors import SimulationError
+    from ..simulate.integrators import integrator_from_name
+
+    accepted = {f.name for f in fields(chosen)}
+    given = {k: v for k, v in options.items() if v is not None}
+    ignored = sorted(set(given) - accepted)
+    if ignored:
+        takes = ", ".join(f"--{name}" for name in sorted(accepted & set(options))) or "none of them"
+        raise SimulationError(
+            f"--{ignored[0]} does not apply to the integrator `{chosen.name}`; it takes {takes}. "
+            "Drop the option or choose another --integrator."
+        )
+    return integrator_from_name(chosen.name, **{**asdict(chosen), **given}) if given else chosen
 
 
 def _write(compiled, run, out, csv, parquet, no_rrd) -> list[Path]:
