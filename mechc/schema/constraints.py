@@ -24,6 +24,28 @@ DEFAULT_ALPHA = 10.0  # 1/s: critically damped return to the constraint in ~0.1 
 DEFAULT_BETA = 10.0
 
 
+_WITHOUT_CONSTRAINTS = {
+    "hamiltonian": "a `hamiltonian` model",
+    "port_hamiltonian": "a `port_hamiltonian` model",
+    "controller": "a `controller`",
+}
+
+
+def _refuse_other_formulations(reader: ExpressionReader) -> None:
+    """Constraints enter through the multipliers of Lagrange's equations (4.87) only."""
+    data = reader.source.data
+    present = [what for key, what in _WITHOUT_CONSTRAINTS.items() if data.get(key) is not None]
+    if data.get("formulation") == "hamiltonian":
+        present.append("`formulation: hamiltonian`")
+    for what in present:
+        reader.diagnostics.append(Diagnostic(
+            f"constraints work with Lagrangian models only; they cannot be combined with {what}",
+            reader.source.key_span(("constraints",)),
+            "eliminate the constraints with independent coordinates, or model the system with `lagrangian` "
+            "(or `bodies`) without a controller",
+        ))  # fmt: skip
+
+
 def read_constraints(
     reader: ExpressionReader, names: dict[str, set[str]], visible: set[str], *, rate_use: dict[str, set[str]]
 ) -> list[Constraint]:
@@ -32,6 +54,8 @@ def read_constraints(
     items = source.data.get("constraints")
     if not isinstance(items, list):
         return []  # absent, or pydantic reports the wrong type
+    if items:
+        _refuse_other_formulations(reader)
     rates = {name for name in visible if name.endswith("_dot") and name[: -len("_dot")] in names["coordinates"]}
     default_alpha, default_beta = _gains(_mapping(_mapping(source.data.get("simulate")).get("baumgarte")),
                                          DEFAULT_ALPHA, DEFAULT_BETA)  # fmt: skip
