@@ -2,7 +2,8 @@
 
 Run from the repository root: ``python benchmarks/structure_preserving.py``. Models: the
 2-DOF mass-spring in Hamiltonian form (Example 17) and the double pendulum (Lagrangian,
-and in (q, p) after the Legendre transform for the implicit midpoint rule). Step h = 0.01;
+in (q, p) after the Legendre transform for the implicit midpoint rule, and with the explicit
+H = ½ pᵀM⁻¹p + V of ``double_pendulum_hamiltonian.yaml`` for the discrete gradient). Step h = 0.01;
 the energy error is max |H − H(0)| / |H(0)| over the run. Each run is timed after a warm-up
 that compiles the loop.
 """
@@ -52,6 +53,8 @@ def main() -> None:
              [RK4(step=H), ImplicitMidpoint(step=H)]),
             ("double pendulum (Legendre, q p)", compile_model(_double_pendulum_legendre(Path(tmp))), "H",
              [RK4(step=H), ImplicitMidpoint(step=H)]),
+            ("double pendulum (explicit H)", compile_model(ROOT / "models" / "double_pendulum_hamiltonian.yaml"), "H",
+             [RK4(step=H), ImplicitMidpoint(step=H), DiscreteGradient(step=H)]),
         ]
         print(f"{'model':34s} {'integrator':18s} {'us/step':>9s} {'max |dH|/|H0| after 1e6 steps':>32s}")
         for label, compiled, energy, integrators in cases:

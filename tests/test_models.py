@@ -41,6 +41,7 @@ TESTED_MODELS = {
     "energy_shaping_full": "test_hamiltonian",
     "energy_shaping_underactuated": "test_hamiltonian",
     "double_pendulum_ida_pbc": "test_hamiltonian",
+    "double_pendulum_hamiltonian": "test_double_pendulum_hamiltonian",
     "pendulum_cartesian": "test_constraints",
     "cylinder_on_slope_dependent": "test_constraints",
     "rolling_disk": "test_constraints",
