@@ -150,7 +150,20 @@ def test_check_exit_codes_for_invalid_and_failing(tmp_path):
     assert _invoke("check", BAD_MODEL).exit_code == 2
 
 
-@pytest.mark.parametrize("argv", [["--help"], ["validate", str(MODELS / "double_pendulum.yaml")]])
+LIGHT_VALIDATE_MODELS = [
+    "double_pendulum",  # Lagrangian
+    "pendulum_hamiltonian",  # hamiltonian:
+    "mass_spring_2dof_phs",  # port_hamiltonian:
+    "energy_shaping_full",  # controller: ida_pbc
+    "double_pendulum_ida_pbc",  # controller on a Lagrangian plant
+    "pendulum_cartesian",  # constraints
+    "planar_manipulator",  # bodies
+]
+
+
+@pytest.mark.parametrize(
+    "argv", [["--help"]] + [["validate", str(MODELS / f"{name}.yaml")] for name in LIGHT_VALIDATE_MODELS]
+)
 def test_help_and_validate_import_no_heavy_library(argv):
     """``mechc --help`` and ``mechc validate`` stay fast: no numba, sympy, symengine or rerun."""
     code = (
@@ -160,8 +173,10 @@ def test_help_and_validate_import_no_heavy_library(argv):
         "heavy = [m for m in ('numba', 'sympy', 'symengine', 'rerun', 'scipy') if m in sys.modules]\n"
         "print('HEAVY', heavy)\n"
     )
-    output = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    output = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, cwd=ROOT).stdout
     assert "HEAVY []" in output
+    if argv[0] == "validate":
+        assert ": valid" in output  # the sections were read, not skipped by an early error
 
 
 def test_simulate_step_reaches_structure_preserving_integrators(tmp_path):
