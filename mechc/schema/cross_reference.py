@@ -15,6 +15,7 @@ from ..errors import Diagnostic
 from ..expr import Expression
 from ..source import SourceDocument
 from .dependencies import find_cycles, topological_order
+from .derived_quantities import refuse_derived_quantity_names
 from .expressions import ExpressionReader
 from .hamiltonian_sections import HamiltonianSections, read_hamiltonian_sections, visible_names
 from .mechanism import Mechanism, read_mechanism
@@ -65,6 +66,7 @@ def cross_reference(source: SourceDocument, diagnostics: list[Diagnostic]) -> Re
     references.constraints = read_constraints(reader, names, signals, rate_use=_rates_used(references, rates))
     carriers = rates | {name for name, used in _rates_used(references, rates).items() if used}
     references.mechanism = read_mechanism(reader, names, signals, carriers)
+    refuse_derived_quantity_names(source, diagnostics)
     return references
 
 
