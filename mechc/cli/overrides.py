@@ -28,12 +28,15 @@ def parse_assignments(texts: list[str]) -> dict[str, float]:
 
 def split_overrides(compiled, values: dict[str, float]) -> tuple[dict[str, float], dict[str, float]]:
     """Separate parameter overrides from initial-state overrides, with did-you-mean for unknown names."""
+    from ..simulate.legendre_initial_state import legendre_rate_names
+
     parameters, state = {}, {}
-    known = tuple(compiled.parameter_names) + tuple(compiled.state_names)
+    rates = legendre_rate_names(compiled)  # (q, p) models from a Lagrangian: q̇0 sets p0
+    known = tuple(compiled.parameter_names) + tuple(compiled.state_names) + rates
     for name, value in values.items():
         if name in compiled.parameter_names:
             parameters[name] = value
-        elif name in compiled.state_names:
+        elif name in compiled.state_names or name in rates:
             state[name] = value
         else:
             close = difflib.get_close_matches(name, list(known), n=1)

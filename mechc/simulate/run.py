@@ -13,6 +13,7 @@ import numpy as np
 from .. import __version__
 from ..errors import SimulationError
 from .initial_constraints import constrained_initial_state
+from .legendre_initial_state import legendre_initial_state
 from .integrators import AbstractIntegrator, LoopResult, integrator_from_settings
 from .outcome import Outcome
 from .trajectory import Trajectory
@@ -50,7 +51,8 @@ def simulate(
         integrator = integrator_from_settings(settings, integrator)
     values = _parameter_values(compiled, parameters or {})
     p = np.array(list(values.values()), dtype=np.float64)
-    x0 = _initial_state(compiled, initial_state)
+    x0 = legendre_initial_state(compiled, initial_state, p, _initial_state)  # p0 = M(q0) q̇0 at these p
+    x0 = _initial_state(compiled, initial_state) if x0 is None else x0
     projection = bool(constraint_projection if constraint_projection is not None
                       else getattr(settings, "constraint_projection", False))  # fmt: skip
     project_initial = bool(project_initial if project_initial is not None else getattr(settings, "project_initial", False))
