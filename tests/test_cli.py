@@ -189,3 +189,18 @@ def test_simulate_step_reaches_structure_preserving_integrators(tmp_path):
     refused = _invoke("simulate", MODELS / "pendulum.yaml", "--integrator", "rk4", "--rtol", "1e-6", "--no-rrd")
     assert refused.exit_code == 2
     assert "--rtol does not apply to the integrator `rk4`" in refused.output
+
+
+def test_simulate_summary_reports_the_power_balance_for_dissipative_models():
+    """Energy drift only where H is conserved; the power-balance residual where forces or R do work (4.163, 4.174)."""
+    import re
+
+    conservative = _invoke("simulate", MODELS / "pendulum.yaml", "--duration", "2", "--no-rrd", "-q")
+    assert conservative.exit_code == 0, conservative.output
+    assert "energy H drift" in conservative.output and "residual" not in conservative.output
+    for name, column in (("damped_pendulum", "power_residual"), ("mass_spring_2dof_phs", "power_balance_residual")):
+        result = _invoke("simulate", MODELS / f"{name}.yaml", "--duration", "2", "--no-rrd", "-q")
+        assert result.exit_code == 0, result.output
+        assert "drift" not in result.output
+        worst = float(re.search(rf"max \|{column}\| (\S+)", result.output)[1])
+        assert worst <= 1e-9  # the balance closes to round-off and solver tolerance while H itself falls

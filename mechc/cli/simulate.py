@@ -149,11 +149,18 @@ def _summary(out, run, written) -> None:
     scale = max(float(np.max(np.abs(finite))) if finite.size else 0.0, 1e-300)
     from rich.markup import escape
 
+    energy = f"energy H drift {drift:.3g} (relative {drift / scale:.2g})"
+    # Forces, port inputs or dissipation doing work: H is not conserved, the power balance is the check.
+    powers = [run.column(n) for n in ("power", "supplied_power", "dissipated_power") if n in run.names]
+    if any(np.nanmax(np.abs(w), initial=0.0) > 0.0 for w in powers):
+        name = "power_balance_residual" if "power_balance_residual" in run.names else "power_residual"
+        worst = float(np.nanmax(np.abs(run.column(name)), initial=0.0))
+        energy = f"max |{name}| {worst:.3g} (non-conservative: H changes by the power balance)"
     style = "green" if run.outcome.ok else "red"
     out.print(f"[{style}]{escape(run.message)}[/{style}]")
     out.print(
         f"  {len(run.times)} rows, {run.steps} steps ({run.rejected_steps} rejected), "
-        f"simulated in {run.wall_time:.3f} s; energy H drift {drift:.3g} (relative {drift / scale:.2g})"
+        f"simulated in {run.wall_time:.3f} s; {energy}"
     )
     for path in written:
         out.print(f"  wrote {escape(str(path))}")
