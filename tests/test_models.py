@@ -50,6 +50,7 @@ TESTED_MODELS = {
     "double_pendulum_bodies": "test_bodies",
     "spherical_pendulum": "test_bodies",
     "rigid_rod_pendulum": "test_bodies",
+    "free_rigid_body": "test_free_joint",
 }
 
 

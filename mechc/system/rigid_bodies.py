@@ -24,6 +24,11 @@ from ..kinematics.tree import Body, Joint, body_frames
 from .mechanical_system import MechanicalSystem, StopExpression
 
 SINGULARITY_SUFFIX = "_euler_singularity"
+# A free joint's run stops where cos θ falls below this (θ within 0.06° of ±π/2). The
+# motion touches the pole tangentially (θ turns back while φ and ψ jump by π), so cos θ
+# itself rarely changes sign; near the pole E_d (2.85) has det cos θ, the Euler rates
+# grow like 1/cos θ and the mass matrix's condition number like 1/cos² θ (1e6 here).
+EULER_SINGULARITY_COS = se.Rational(1, 1000)
 
 
 def exact_axis(axis) -> tuple:
@@ -126,7 +131,7 @@ def with_mechanism(system: MechanicalSystem, mechanism, symbols) -> MechanicalSy
     for body in bodies:
         if body.joint.kind == "free":
             pitch = body.joint.coordinates[4]
-            stops.append(StopExpression(body.name + SINGULARITY_SUFFIX, se.cos(pitch), 0))
+            stops.append(StopExpression(body.name + SINGULARITY_SUFFIX, se.cos(pitch) - EULER_SINGULARITY_COS, -1))
     poses = {body.name: (frames[body.name].rotation, frames[body.name].origin) for body in bodies}
     return replace(
         system,
