@@ -51,6 +51,7 @@ TESTED_MODELS = {
     "spherical_pendulum": "test_bodies",
     "rigid_rod_pendulum": "test_bodies",
     "free_rigid_body": "test_free_joint",
+    "puck_on_incline": "test_planar_joint",
 }
 
 
