@@ -20,6 +20,10 @@ def check_initial_state(compiled, model, *, project_initial: bool = False) -> No
         from .constraint_checks import check_constraints
 
         check_constraints(compiled, model, project_initial=project_initial)
+    if getattr(model, "mechanism", None) is not None:
+        from .euler_singularity import check_euler_angles
+
+        check_euler_angles(compiled, model)
     if not compiled.module.SOLVE_POSITIVE_DEFINITE:
         return  # no mass-matrix solve (e.g. an explicit Hamiltonian), or a formulation with its own checks
     mass = compiled.mass_matrix_at()
