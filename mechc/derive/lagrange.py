@@ -36,6 +36,9 @@ def derive_lagrange(system: MechanicalSystem, *, location=None) -> EquationsOfMo
     shift = {q[j]: q[j] + epsilon * qd[j] for j in range(n)}
     forcing = []
     for i in range(n):
+        if system.bias_forces is not None:  # from bodies, by d'Alembert: M q̈ + h = Q
+            forcing.append(system.forces[i] - system.bias_forces[i])
+            continue
         along_rates = momenta[i].xreplace(shift).diff(epsilon).xreplace({epsilon: se.Integer(0)})
         forcing.append(system.forces[i] + L.diff(q[i]) - along_rates - momenta[i].diff(t))
 

@@ -73,6 +73,8 @@ class MechanicalSystem:
     observed_extra: dict = field(default_factory=dict)
     body_poses: dict = field(default_factory=dict)
     body_shapes: dict = field(default_factory=dict)
+    # From `bodies`: h of M q̈ + h = Q (velocity, gravity and hand-written-L terms, kinematics/dalembert.py).
+    bias_forces: tuple | None = None
 
     @property
     def rate_names(self) -> tuple[str, ...]:

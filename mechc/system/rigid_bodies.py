@@ -19,6 +19,7 @@ from ..kinematics.rigid_body_energy import rigid_body_energy
 from ..kinematics._linear import IDENTITY, ZERO, ZERO_VECTOR, mat_vec, transpose
 from ..kinematics.inertia import centre_of_mass_inertia, inertia_matrix, shape_inertia
 from ..kinematics.rigid_body_energy import generalised_force, motion_of
+from ..kinematics.dalembert import bias_acceleration, bias_forces
 from ..kinematics.rotation import about_axis, zyx
 from ..kinematics.tree import Body, Joint, body_frames
 from .mechanical_system import MechanicalSystem, StopExpression
@@ -99,6 +100,7 @@ def with_mechanism(system: MechanicalSystem, mechanism, symbols) -> MechanicalSy
     hamiltonian = derived.hamiltonian + extra_hamiltonian
     potential = derived.potential + system.potential
 
+    bias = _bias_forces(bodies, derived, extra, extra_momenta, q, qd, t, gravity)
     forces = list(system.forces)
     for load in mechanism.loads:
         frame = frames[load.body]
@@ -148,6 +150,17 @@ def with_mechanism(system: MechanicalSystem, mechanism, symbols) -> MechanicalSy
         observed_extra=observed_extra,
         body_poses=poses,
         body_shapes=shapes,
+        bias_forces=bias,
     )
 
 
+def _bias_forces(bodies, derived, extra, extra_momenta, q, qd, t, gravity) -> tuple:
+    """h of M q̈ + h = Q: the bodies' part by d'Alembert (kinematics/dalembert.py), plus the
+    hand-written L₀'s d/dt ∂L₀/∂q̇ − ∂L₀/∂q − M₀ q̈ (as in derive/lagrange.py)."""
+    h = list(bias_forces(bodies, derived.motions, q, qd, t, gravity))
+    for i in range(len(q)):
+        if extra_momenta[i] != ZERO:
+            h[i] += bias_acceleration((extra_momenta[i],), q, qd, t)[0]
+        if q[i] in extra.free_symbols:
+            h[i] -= extra.diff(q[i])
+    return tuple(h)
