@@ -9,7 +9,7 @@ description: >
   y: near the intermediate axis the spin is unstable and the box flips over
   (Dzhanibekov effect), while its centre of mass follows the parabola r0 + v0 t + g t^2/2
   and its angular momentum about the centre of mass and its energy stay constant.
-  The pitch theta stays below about 64 degrees on this motion, away from the Euler-angle
+  The pitch theta stays below about 65 degrees on this motion, away from the Euler-angle
   singularity at theta = +-pi/2 (where the run would stop with `box_euler_singularity`).
 parameters:
   m: {value: 0.5, unit: kg}
