@@ -20,10 +20,9 @@ from .module_loader import GENERATED_HEADER, default_cache_dir, import_module_fi
 
 def _loop_sources() -> str:
     """The integrator loops; ``observe_all`` comes from the kernels (numpy over rows, no JIT)."""
-    from ..simulate.integrators import RK4, DiscreteGradient, Dopri5, ImplicitMidpoint, StormerVerlet
+    from ..simulate.generated_source import loop_sources
 
-    loops = (RK4, Dopri5, ImplicitMidpoint, StormerVerlet, DiscreteGradient)
-    return "\n\n".join(s.LOOP_SOURCE.strip("\n") for s in loops) + "\n"
+    return loop_sources()
 
 
 def module_source(eom, digest: str) -> str:

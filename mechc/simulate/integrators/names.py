@@ -18,6 +18,11 @@ _BY_NAME: dict[str, type[AbstractIntegrator]] = {RK4.name: RK4, Dopri5.name: Dop
 _BY_NAME.update({cls.name: cls for cls in (ImplicitMidpoint, StormerVerlet, DiscreteGradient)})
 
 
+def registered_integrators() -> tuple[type[AbstractIntegrator], ...]:
+    """Every integrator, in registration order (their loops are pasted into generated modules)."""
+    return tuple(_BY_NAME.values())
+
+
 def integrator_from_name(name: str, **settings: Any) -> AbstractIntegrator:
     """``integrator_from_name("dopri5", rtol=1e-6)`` -> ``Dopri5(rtol=1e-6)``; ``None`` settings keep the defaults."""
     cls = _class_for(name)
