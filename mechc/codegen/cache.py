@@ -18,7 +18,7 @@ from pathlib import Path
 from .. import __version__
 
 CODEGEN_FORMAT = 1
-_STAGES_THAT_SHAPE_CODE = ("expr", "system", "derive", "codegen", "simulate/integrators")
+_STAGES_THAT_SHAPE_CODE = ("expr", "kinematics", "system", "derive", "codegen", "simulate/integrators")
 
 
 @functools.lru_cache(maxsize=1)

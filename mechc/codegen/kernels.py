@@ -141,6 +141,27 @@ class _KernelWriter:
             lines.append(f"    {prefix}{k} = {printer(expression)}")
         return lines, [printer(e) for e in reduced]
 
+    def sequence(self, steps, results, *, prefix: str, loaded: set) -> tuple[list[str], list[str]]:
+        """Lines assigning each (symbol, expression) of ``steps`` in order to ``<prefix>k``; and the
+        source of each of ``results`` (expressions of the steps' symbols).
+
+        No CSE: each step is a few operations on earlier ones, and LLVM merges repeats."""
+        names = dict(self.names)
+        printer = PythonPrinter(names, arrays=self.arrays)
+        lines = []
+
+        def load(expression):
+            renamed = _basic(expression).xreplace(self.rename)
+            new = [s for s in self.loads if s in renamed.free_symbols and s not in loaded]
+            lines.extend(self.loads[s] for s in new)
+            loaded.update(new)
+            return renamed
+
+        for k, (symbol, expression) in enumerate(steps):
+            lines.append(f"    {prefix}{k} = {printer(load(expression))}")
+            names[symbol] = f"{prefix}{k}"
+        return lines, [printer(load(e)) for e in results]
+
 
 def _basic(value):
     """Symbolic form of a kernel expression (plain Python zeros appear for absent terms)."""
@@ -172,7 +193,15 @@ def _rhs_body(eom: EquationsOfMotion, writer: _KernelWriter) -> tuple[list[str],
     loaded: set = set()
     unknowns: dict = {}
     solve = eom.solve
-    if solve is not None:
+    recursive = eom.recursive_solve
+    if solve is not None and recursive is not None:
+        body, results = writer.sequence(recursive.steps, recursive.pivots + recursive.values, prefix="_a", loaded=loaded)
+        lines += body
+        for pivot in results[: len(recursive.pivots)]:  # D_i ≥ 0; 0 where a subtree has no inertia about its axis
+            lines += [f"    if not {pivot} > 0.0:", f"        return {SINGULAR_MASS_MATRIX}"]
+        lines += [f"    u_{i} = {value}" for i, value in enumerate(results[len(recursive.pivots) :])]
+        unknowns = {symbol: f"u_{i}" for i, symbol in enumerate(solve.unknowns)}
+    elif solve is not None:
         k = len(solve.unknowns)
         pairs = _matrix_entries(solve)
         body, results = writer.body([solve.matrix[i][j] for i, j in pairs] + list(solve.rhs), loaded=loaded)

@@ -113,6 +113,9 @@ class EquationsOfMotion:
     initial_momenta: tuple[Any, ...] = ()  # Legendre transform: p(q, q̇) for the initial state (eq. 4.142)
     constraints: Any = None  # ConstraintRows (mechc.derive.constrained_lagrange) when constrained
     body_poses: dict[str, Any] = field(default_factory=dict)  # body -> (R, r) in the world, for the 3D view
+    # The solve's unknowns by the articulated-body algorithm (a RecursiveSolve): how the rhs kernel
+    # evaluates M q̈ = f of a tree of bodies in O(n) (derive/articulated_body.py).
+    recursive_solve: Any = None
 
     @property
     def energy(self) -> Any:

@@ -81,7 +81,18 @@ def derive_lagrange(system: MechanicalSystem, *, location=None) -> EquationsOfMo
         observed_extra={k: e.xreplace(dict(zip(system.accelerations, accelerations)))
                         for k, e in system.observed_extra.items()},  # fmt: skip
         body_poses=system.body_poses,
+        recursive_solve=_recursive_solve(system),
     )
+
+
+def _recursive_solve(system: MechanicalSystem):
+    """q̈ by the articulated-body algorithm, for a tree of bodies on free joint coordinates."""
+    if system.tree is None:
+        return None
+    from .articulated_body import articulated_body_solve
+
+    tree = system.tree
+    return articulated_body_solve(tree.bodies, system.coordinates, system.rates, system.time, tree.gravity, tree.joint_forces)
 
 
 def _require_rate_independent_mass(system: MechanicalSystem, mass, location) -> None:

@@ -66,6 +66,8 @@ def zyx(phi, theta, psi) -> Matrix:
 def about_axis(axis: Sequence, angle) -> Matrix:
     """R(n, μ): the single-axis matrix for a coordinate axis, else the rotation formula (2.56)."""
     key = tuple(int(c) if float(c).is_integer() else None for c in axis) if _is_number_vector(axis) else None
+    if key is not None and None in key:  # not a coordinate axis, e.g. (0, 1, 1)/√2
+        key = None
     single = {"x": rotation_x, "y": rotation_y, "z": rotation_z}
     if key in _AXES:
         return single[_AXES[key]](angle)

@@ -62,24 +62,25 @@ class Frame:
     rotation: Matrix
     origin: Vector
     angular_velocity: Vector
-    _rotation: "_Rotation"
+    _rotation: "ChainRotation"
 
 
 @dataclass(frozen=True)
-class _Rotation:
-    """``folded`` · R(axis, angle): the last single-axis factor kept open for merging."""
+class ChainRotation:
+    """A product of rotations, ``folded`` · R(axis, angle), with the last single-axis factor
+    kept open so that a following rotation about the same axis merges into it."""
 
     folded: Matrix
     axis: tuple[float, float, float] | None = None
     angle: Any = ZERO
 
-    def then_axis(self, axis, angle) -> "_Rotation":
+    def then_axis(self, axis, angle) -> "ChainRotation":
         if self.axis is not None and axis == self.axis:
-            return _Rotation(self.folded, axis, self.angle + angle)
-        return _Rotation(self.matrix(), tuple(axis), angle)
+            return ChainRotation(self.folded, axis, self.angle + angle)
+        return ChainRotation(self.matrix(), tuple(axis), angle)
 
-    def then_matrix(self, matrix: Matrix) -> "_Rotation":
-        return self if is_identity(matrix) else _Rotation(mat_mul(self.matrix(), matrix), None, ZERO)
+    def then_matrix(self, matrix: Matrix) -> "ChainRotation":
+        return self if is_identity(matrix) else ChainRotation(mat_mul(self.matrix(), matrix), None, ZERO)
 
     def matrix(self) -> Matrix:
         if self.axis is None:
@@ -88,7 +89,7 @@ class _Rotation:
         return single if is_identity(self.folded) else mat_mul(self.folded, single)
 
 
-WORLD = Frame(IDENTITY, ZERO_VECTOR, ZERO_VECTOR, _Rotation(IDENTITY))
+WORLD = Frame(IDENTITY, ZERO_VECTOR, ZERO_VECTOR, ChainRotation(IDENTITY))
 
 
 def time_derivative(expression, coordinates: Sequence, rates: Sequence, time):

@@ -75,6 +75,9 @@ class MechanicalSystem:
     body_shapes: dict = field(default_factory=dict)
     # From `bodies`: h of M q̈ + h = Q (velocity, gravity and hand-written-L terms, kinematics/dalembert.py).
     bias_forces: tuple | None = None
+    # From `bodies`, when every joint axis moves on a coordinate of its own and L₀ has no
+    # rates: the tree for the articulated-body algorithm (derive/articulated_body.py).
+    tree: Any = None
 
     @property
     def rate_names(self) -> tuple[str, ...]:

@@ -9,7 +9,7 @@ virtual work (4.13) and the motion of the named points (2.102, 2.106, 2.109). Ha
 
 from __future__ import annotations
 
-from dataclasses import replace
+from dataclasses import dataclass, replace
 from fractions import Fraction
 
 import symengine as se
@@ -129,6 +129,11 @@ def with_mechanism(system: MechanicalSystem, mechanism, symbols) -> MechanicalSy
         if a is not None:
             observed_extra.update(zip(names[6:], a))
 
+    tree = None
+    if not set(qd) & extra.free_symbols:
+        # τ of the recursion: every generalised force that is not the bodies' inertia or weight.
+        joint_forces = tuple(f + (extra.diff(c) if c in extra.free_symbols else ZERO) for f, c in zip(forces, q))
+        tree = RigidBodyTree(tuple(bodies), gravity, joint_forces)
     stops = list(system.stop_conditions)
     for body in bodies:
         if body.joint.kind == "free":
@@ -151,7 +156,18 @@ def with_mechanism(system: MechanicalSystem, mechanism, symbols) -> MechanicalSy
         body_poses=poses,
         body_shapes=shapes,
         bias_forces=bias,
+        tree=tree,
     )
+
+
+@dataclass(frozen=True)
+class RigidBodyTree:
+    """What the articulated-body algorithm needs: the bodies, gravity in the world and the
+    joint forces τ = Q + ∂L₀/∂q (loads, generalised forces, hand-written potentials)."""
+
+    bodies: tuple[Body, ...]
+    gravity: tuple
+    joint_forces: tuple
 
 
 def _bias_forces(bodies, derived, extra, extra_momenta, q, qd, t, gravity) -> tuple:
