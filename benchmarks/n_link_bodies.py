@@ -89,7 +89,10 @@ print(json.dumps(dict(derive=t1 - t0, compile=c1 - c0, wall=w1 - w0, steps=run.s
     return row
 
 
-def _mujoco_us_per_step(n: int) -> float | None:
+def _mujoco_us_per_step(n: int, *, contacts: bool) -> float | None:
+    """MuJoCo's RK4 (h = 1e-3) on the same chain: hinges about z, unit masses (spheres of radius
+    1 cm) at the link ends, gravity along -y. The steps run inside MuJoCo (``nstep``), best of 3;
+    ``contacts=False`` skips collision detection, which the mechc model does not have."""
     try:
         import mujoco
     except ImportError:
@@ -102,17 +105,21 @@ def _mujoco_us_per_step(n: int) -> float | None:
         body += f'<body pos="0 {-l if k else 0} 0"><joint type="hinge" axis="0 0 1"/>' \
                 f'<geom type="sphere" size="0.01" pos="0 {-l} 0" mass="1"/>'
     body += "</body>" * n
-    xml = f'<mujoco><option timestep="0.001" integrator="RK4" gravity="0 -9.81 0"/><worldbody>{body}</worldbody></mujoco>'
+    flag = "" if contacts else '<flag contact="disable"/>'
+    xml = (f'<mujoco><option timestep="0.001" integrator="RK4" gravity="0 -9.81 0">{flag}</option>'
+           f"<worldbody>{body}</worldbody></mujoco>")  # fmt: skip
     model = mujoco.MjModel.from_xml_string(xml)
     data = mujoco.MjData(model)
-    steps = 10_000
-    t0 = time.perf_counter()
-    for _ in range(steps):
-        mujoco.mj_step(model, data)
-    return 1e6 * (time.perf_counter() - t0) / steps
+    data.qpos[0], data.qpos[1:] = 0.35, 0.05
+    steps, best = 10_000, float("inf")
+    for _ in range(3):
+        t0 = time.perf_counter()
+        mujoco.mj_step(model, data, nstep=steps)
+        best = min(best, time.perf_counter() - t0)
+    return 1e6 * best / steps
 
 
-def main(sizes=(2, 5, 10, 12, 20)) -> None:
+def main(sizes=(2, 5, 10, 12, 20)) -> None:  # 12: the core issue's derivation target
     import tempfile
 
     targets = {2: 0.9, 5: 1.3, 10: 1.9}
@@ -120,7 +127,12 @@ def main(sizes=(2, 5, 10, 12, 20)) -> None:
     print("n-link pendulum from bodies (rk4, h = 1e-3, 10 s)")
     header = f"{'n':>3} {'derive+source s':>16} {'compile s':>10} {'us/RK4 step':>12} {'target':>7} {'10 s wall s':>12}"
     with_mujoco = "--mujoco" in sys.argv
-    print(header + (f" {'MuJoCo us':>10} {'ratio':>6}" if with_mujoco else ""))
+    if with_mujoco:
+        import mujoco
+
+        print(f"MuJoCo {mujoco.__version__}: us per RK4 step with its default collision detection, and without;"
+              " ratio = MuJoCo without contacts / mechc")  # fmt: skip
+    print(header + (f" {'MuJoCo us':>10} {'no contact':>10} {'ratio':>6}" if with_mujoco else ""))
     with tempfile.TemporaryDirectory() as workdir:
         for n in sizes:
             row = _measure(n, workdir)
@@ -128,8 +140,8 @@ def main(sizes=(2, 5, 10, 12, 20)) -> None:
             line = (f"{n:>3} {row['derive']:>11.2f} {'(<=' + str(source_targets[n]) + ')' if n in source_targets else '':>4} "
                     f"{row['compile']:>10.2f} {row['us_per_step']:>12.2f} {target if target else '-':>7} {row['wall']:>12.3f}")
             if with_mujoco:
-                mj = _mujoco_us_per_step(n)
-                line += f" {mj:>10.2f} {mj / row['us_per_step']:>6.1f}" if mj else f" {'n/a':>10}"
+                mj, bare = _mujoco_us_per_step(n, contacts=True), _mujoco_us_per_step(n, contacts=False)
+                line += f" {mj:>10.2f} {bare:>10.2f} {bare / row['us_per_step']:>5.1f}x"
             print(line, flush=True)
 
 

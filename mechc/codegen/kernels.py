@@ -3,7 +3,9 @@
 Every kernel reads the state ``x`` and parameters ``p`` into locals, evaluates its
 expressions after common-subexpression elimination, and writes its outputs. The
 right-hand side solves ``M a = f`` with an LDLᵀ factorisation (unrolled for small
-systems) and reports a mass matrix that is not positive definite with code 5.
+systems) and reports a mass matrix that is not positive definite with code 5; for a
+tree of bodies it evaluates the articulated-body recursion's named steps in order
+instead (``derive/articulated_body.py``), code 5 when a pivot D_i is not positive.
 
 The kernels used inside the time loop (``rhs``, ``events``) are numba-compiled.
 The observed quantities are evaluated once per stored row, after the loop, so

@@ -323,16 +323,24 @@ def articulated_body_solve(bodies: Sequence[Body], coordinates, rates, time, gra
         incoming_bias[node.parent].append((carried, carried_projection))
     # Pass 3, outwards: the world accelerates at −g (gravity acts on every body through it).
     world = ZERO_VECTOR + tuple(-x for x in gravity)
-    acceleration = [None] * n
+    # With a_λ = a'_λ + S_λ q̈_λ, q̈ = h − gᵀa_λ = (h − gᵀa'_λ) − (gᵀS_λ) q̈_λ: only the last
+    # multiply-add waits for the parent's q̈ (a'_λ = X a_λλ + c_λ was known a link earlier).
+    before, acceleration, joint_acc = [None] * n, [None] * n, [None] * n
     values: dict[int, Any] = {}
     for k, node in enumerate(nodes):
-        parent_a = acceleration[node.parent] if node.parent is not None else world
-        a = record.vector(tuple(x + c for x, c in zip(_motion(node.origin, parent_a), bias_acc[k])))  # X a_λ + c
-        if node.axis is not None:
+        parent = node.parent
+        parent_a = acceleration[parent] if parent is not None else world
+        before[k] = record.vector(tuple(x + c for x, c in zip(_motion(node.origin, parent_a), bias_acc[k])))  # X a_λ + c
+        if node.axis is None:
+            acceleration[k] = before[k]
+            continue
+        if parent is not None and joint_acc[parent] is not None:
+            known = record(h[k] - _dot6(g[k], before[parent]))
+            qdd = record(known - record(_dot6(g[k], nodes[parent].axis)) * joint_acc[parent])
+        else:
             qdd = record(h[k] - _dot6(g[k], parent_a))
-            values[node.coordinate] = qdd
-            a = tuple(x + s * qdd for x, s in zip(a, node.axis))
-        acceleration[k] = record.vector(a)
+        joint_acc[k] = values[node.coordinate] = qdd
+        acceleration[k] = record.vector(tuple(x + s * qdd for x, s in zip(before[k], node.axis)))
     ordered = tuple(values[i] for i in range(len(coordinates)))
     pivots = tuple(D[k] for k in range(n) if D[k] is not None)
     return RecursiveSolve(_needed(record.steps, ordered + pivots), pivots, ordered)

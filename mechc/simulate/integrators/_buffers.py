@@ -45,10 +45,13 @@ def loop_arguments(x0, p, t_out, event_directions) -> tuple[np.ndarray, np.ndarr
 
 
 def read_result(xs: np.ndarray, ts: np.ndarray, info: np.ndarray) -> LoopResult:
+    """The loop's result; the buffers themselves when the run filled them (no copy of a full
+    run's states: 1.6 MB for 10 s of a 20-state model at 1 ms, 5% of the loop's time)."""
     rows = int(info[1])
+    full = rows == ts.shape[0]
     return LoopResult(
-        times=ts[:rows].copy(),
-        states=xs[:rows].copy(),
+        times=ts if full else ts[:rows].copy(),
+        states=xs if full else xs[:rows].copy(),
         status=int(info[0]),
         steps=int(info[2]),
         rejected_steps=int(info[3]),
