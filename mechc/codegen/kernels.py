@@ -356,6 +356,14 @@ def _observe_all(eom: EquationsOfMotion, writer: _KernelWriter) -> str:
         for i, symbol in enumerate(eom.solve.unknowns):
             unknowns[symbol] = f"_v{i}"
             loads.append(f"    _v{i} = vs[:, {i}]")
+    if balance.gradient is None:  # ∂H/∂x·ẋ = d/dε H(t, x + ε ẋ) at ε = 0, with ẋ the columns of dxs
+        directions = tuple(se.Dummy(f"xdot{i}") for i in range(len(eom.state)))
+        epsilon = se.Dummy("epsilon")
+        shifted = _basic(eom.hamiltonian).xreplace({x: x + epsilon * d for x, d in zip(eom.state, directions)})
+        along = [shifted.diff(epsilon).xreplace({epsilon: se.Integer(0)})]
+        unknowns = {**unknowns, **{d: f"dxs[:, {i}]" for i, d in enumerate(directions)}}
+    else:
+        along = list(balance.gradient)
     expressions = [
         eom.kinetic,
         eom.potential,
@@ -364,14 +372,17 @@ def _observe_all(eom: EquationsOfMotion, writer: _KernelWriter) -> str:
         balance.supplied,
         balance.explicit_time,
         balance.time_derivative,
-        *balance.gradient,
+        *along,
         *named,
     ]
     lines, results = writer.body(expressions, known=unknowns)
     T, V, E, H, supplied, explicit_time, dH_dt = results[:7]
-    gradient = results[7 : 7 + len(balance.gradient)]
-    values = results[7 + len(balance.gradient) :]
-    rate = " + ".join(f"{g}*dxs[:, {i}]" for i, g in enumerate(gradient)) or "0.0"
+    gradient = results[7 : 7 + len(along)]
+    values = results[7 + len(along) :]
+    if balance.gradient is None:
+        rate = gradient[0]
+    else:
+        rate = " + ".join(f"{g}*dxs[:, {i}]" for i, g in enumerate(gradient)) or "0.0"
     n_unknowns = len(eom.solve.unknowns) if eom.uses_unknowns_after_solve else 0
     body = [
         "    dxs = np.empty_like(xs)",

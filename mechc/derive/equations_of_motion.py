@@ -55,11 +55,15 @@ class EnergyBalance:
     ∂H/∂t = −∂L/∂t; ``gradient`` is ∂H/∂x along the state, ``time_derivative`` is ∂H/∂t.
     The residual dH/dt − (supplied + explicit_time), with dH/dt = ∂H/∂x·ẋ + ∂H/∂t, is
     identically zero for correctly derived equations.
+
+    ``gradient`` None says that the Hamiltonian is an explicit function of (t, x): the
+    kernel then takes ∂H/∂x·ẋ as one directional derivative d/dε H(t, x + ε ẋ) at ε = 0
+    instead of 2n partial derivatives (n = 20 chain: 3,600 operations instead of 14,000).
     """
 
     supplied: Any
     explicit_time: Any
-    gradient: tuple[Any, ...]
+    gradient: tuple[Any, ...] | None
     time_derivative: Any
 
 

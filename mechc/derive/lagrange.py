@@ -51,7 +51,7 @@ def derive_lagrange(system: MechanicalSystem, *, location=None) -> EquationsOfMo
     balance = EnergyBalance(
         supplied=sum((qd[i] * system.forces[i] for i in range(n)), se.Integer(0)),
         explicit_time=-L.diff(t),
-        gradient=tuple(hamiltonian.diff(x) for x in state),
+        gradient=None,  # H(t, q, q̇) is explicit: the kernel differentiates it along ẋ
         time_derivative=hamiltonian.diff(t),
     )
     return EquationsOfMotion(
