@@ -262,6 +262,7 @@ def articulated_body_solve(bodies: Sequence[Body], coordinates, rates, time, gra
         return None
     n = len(nodes)
     velocity, bias_acc, inertia, bias = [None] * n, [None] * n, [None] * n, [None] * n
+    zero6 = tuple(tuple(ZERO for _ in range(6)) for _ in range(6))
     for k, node in enumerate(nodes):  # pass 1, outwards
         parent_v = velocity[node.parent] if node.parent is not None else ZERO_VECTOR + ZERO_VECTOR
         v = _motion(node.origin, parent_v) if any(c != ZERO for c in parent_v) else ZERO_VECTOR + ZERO_VECTOR
@@ -272,7 +273,6 @@ def articulated_body_solve(bodies: Sequence[Body], coordinates, rates, time, gra
         else:
             bias_acc[k] = ZERO_VECTOR + ZERO_VECTOR
         velocity[k] = v = record.vector(v)
-        zero6 = tuple(tuple(ZERO for _ in range(6)) for _ in range(6))
         inertia[k] = node.inertia if node.inertia is not None else zero6
         bias[k] = record.vector(_cross_force(v, _mat6_vec(node.inertia, v))) if node.inertia is not None else ZERO_VECTOR + ZERO_VECTOR
     # Pass 2, inwards: the contributions of each node's children are collected before it.
@@ -280,7 +280,7 @@ def articulated_body_solve(bodies: Sequence[Body], coordinates, rates, time, gra
     # the kernel is that chain): Xᵀ I^a X = Xᵀ I^A X − w wᵀ/D with w = Xᵀ U, and
     # Xᵀ p^a = Xᵀ (p^A + I^A c) + w (u − Uᵀc)/D, so everything but the last multiply-add is
     # computed while 1/D is.
-    U, D, inverse, h, g = [None] * n, [None] * n, [None] * n, [None] * n, [None] * n
+    D, h, g = [None] * n, [None] * n, [None] * n
     incoming_inertia: list[list] = [[] for _ in range(n)]
     incoming_bias: list[list] = [[] for _ in range(n)]
     for k in reversed(range(n)):
@@ -289,27 +289,26 @@ def articulated_body_solve(bodies: Sequence[Body], coordinates, rates, time, gra
         rigid = record.symmetric(_sum_all(inertia[k], [moved for moved, _ in incoming_inertia[k]]))
         IA = record.symmetric(_sum_all(rigid, [projection for _, projection in incoming_inertia[k]]))
         rigid_bias = record.vector(tuple(sum(parts, ZERO) for parts in zip(bias[k], *(c for c, _ in incoming_bias[k]))))
-        pA = record.vector(tuple(sum(parts, ZERO) for parts in zip(rigid_bias, *(w for _, w in incoming_bias[k]))))
+        pA = record.vector(tuple(sum(parts, ZERO) for parts in zip(rigid_bias, *(p for _, p in incoming_bias[k]))))
         moved_bias = tuple(a + b for a, b in zip(pA, _mat6_vec(IA, bias_acc[k])))  # p^A + I^A c
         if node.axis is not None:
-            U[k] = record.vector(_mat6_vec(IA, node.axis))
-            D[k] = record(_dot6(node.axis, U[k]))
+            U = record.vector(_mat6_vec(IA, node.axis))
+            D[k] = record(_dot6(node.axis, U))
             if D[k] == ZERO:  # a subtree without inertia about its axis: M is singular for every q
                 return None
             u = record(joint_forces[node.coordinate] - _dot6(node.axis, pA))
-            inverse[k] = record(1 / D[k])
+            inverse = record(1 / D[k])
             along = _unit_index(node.axis)
-            scaled = record.vector(tuple(se.Integer(1) if i == along else e * inverse[k] for i, e in enumerate(U[k])))
+            scaled = record.vector(tuple(se.Integer(1) if i == along else e * inverse for i, e in enumerate(U)))
             # q̈ = (u − Uᵀa')/D with a' = X a_λ + c: h − gᵀ a_λ (pass 3), h = (u − Uᵀc)/D, g = Xᵀ U/D
-            coefficient = record((u - _dot6(U[k], bias_acc[k])) * inverse[k])
-            h[k] = coefficient
+            h[k] = coefficient = record((u - _dot6(U, bias_acc[k])) * inverse)
             g[k] = record.vector(_force_to_parent(node.origin, scaled))
             if node.parent is None:
                 continue
-            w = record.vector(_force_to_parent(node.origin, U[k]))
+            w = record.vector(_force_to_parent(node.origin, U))
             # named apart, so that only the last operation waits for 1/D
             moved = record.symmetric(_inertia_to_parent(record, node.origin, IA))
-            projection = tuple(tuple(-(w[i] * w[j]) * inverse[k] for j in range(6)) for i in range(6))
+            projection = tuple(tuple(-(w[i] * w[j]) * inverse for j in range(6)) for i in range(6))
             carried = record.vector(_force_to_parent(node.origin, record.vector(moved_bias)))
             carried_projection = tuple(b * coefficient for b in w)
         else:
