@@ -125,14 +125,14 @@ def _add_body(record, nodes: list[_Node], frames: list, parent: int | None, body
         above = frames[parent] if parent is not None else ChainRotation(IDENTITY)
         offset = tuple(body.offset) if k == 0 else ZERO_VECTOR
         # R_p R_o: the joint frame's axes in the world (named, so that products stay short)
-        placed = above.then_matrix(body.orientation) if k == 0 else above
+        placed = _named(record, above.then_matrix(body.orientation)) if k == 0 else above
         placed_matrix = record.matrix(placed.matrix())
         parent_matrix = record.matrix(above.matrix())
         unit = tuple(se.Integer(a) if isinstance(a, int) else a for a in axis) if axis is not None else None
         shift = mat_vec(parent_matrix, offset)
         rotation = placed
         if kind == "revolute":
-            rotation = placed.then_axis(axis, value)
+            rotation = _named(record, placed.then_axis(axis, value))
             motion = record.vector(mat_vec(placed_matrix, unit)) + ZERO_VECTOR
         elif kind == "prismatic":
             direction = record.vector(mat_vec(placed_matrix, unit))
@@ -148,6 +148,12 @@ def _add_body(record, nodes: list[_Node], frames: list, parent: int | None, body
         nodes.append(_Node(parent, record.vector(shift), motion, coordinate, inertia))
         parent = len(nodes) - 1
     return parent
+
+
+def _named(record, rotation: ChainRotation) -> ChainRotation:
+    """``rotation`` with its folded product named, so that the next product is of named entries
+    (a chain of k rotations about different axes stays k small products, not one deep one)."""
+    return ChainRotation(record.matrix(rotation.folded), rotation.axis, rotation.angle)
 
 
 def _spatial_inertia(record, mass, centre, inertia_c) -> tuple | None:
