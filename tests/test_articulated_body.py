@@ -140,6 +140,48 @@ gravity: [0, -g, 0]
 simulate: {duration: 1.0, dt: 0.01}
 """
 
+# IDA-PBC on a pendulum built from bodies: the controller's forces are added after the bodies
+# (derive/legendre.py), and must reach the recursion's joint forces.
+SHAPED_PENDULUM = """
+mechc: 1
+name: body_pendulum_shaped
+parameters: {m: 1.0, l: 1.0, g: 9.81, K: 5.0, d: 1.0, qs: 0.8}
+coordinates: {q: 0.2}
+bodies:
+  link:
+    joint: {type: revolute, axis: [0, 0, 1], coordinate: q}
+    mass: m
+    centre_of_mass: [0, -l, 0]
+gravity: [0, -g, 0]
+controller:
+  ida_pbc:
+    G: [[1]]
+    controls: [u]
+    V_d: K/2*(q - qs)**2
+    D_d: [[d]]
+    equilibrium: {q: qs}
+simulate: {duration: 10.0, dt: 0.01}
+"""
+
+# A puck on a planar joint held on the line y = 0 against gravity along −y.
+PUCK_ON_A_LINE = """
+mechc: 1
+name: puck_on_a_line
+parameters: {m: 0.7, g: 9.81, r: 0.1}
+coordinates: {x: {initial: 0.0, rate: 0.5}, y: 0.0, theta: {initial: 0.0, rate: 2.0}}
+bodies:
+  puck:
+    joint: {type: planar, coordinates: [x, y, theta]}
+    mass: m
+    inertia: shape
+    shape: {type: cylinder, radius: r, length: 0.02, axis: z}
+gravity: [0, -g, 0]
+constraints:
+  - name: line
+    holonomic: y
+simulate: {duration: 2.0, dt: 0.01, integrator: dopri5}
+"""
+
 SHIPPED = ["planar_manipulator", "double_pendulum_bodies", "spherical_pendulum", "rigid_rod_pendulum",
            "free_rigid_body", "puck_on_incline"]  # fmt: skip
 
@@ -249,6 +291,36 @@ def test_trees_the_recursion_does_not_cover_keep_the_linear_solve(tmp_path, text
     eom = derive_model(_model(tmp_path, "other", text))
     assert eom.recursive_solve is None
     assert eom.solve is not None
+
+
+def test_controller_forces_reach_the_recursion(tmp_path):
+    """IDA-PBC (eq. 4.196) adds its forces after the bodies are built: the recursion's q̈ equals
+    M⁻¹f with them, and the shaped equilibrium q* (4.199) is one: q̈(q*, 0) = 0."""
+    model = _model(tmp_path, "shaped", SHAPED_PENDULUM)
+    eom = derive_model(model)
+    assert eom.recursive_solve is not None
+    _assert_agree(model, eom, seed=5)
+    values, _ = _values(model, eom, np.random.default_rng(0))
+    values.update({eom.state[0]: se.RealDouble(0.8), eom.state[1]: se.RealDouble(0.0)})
+    qdd, _ = _recursive_accelerations(eom.recursive_solve, values)
+    assert abs(qdd[0]) < 1e-12
+
+
+def test_a_constrained_tree_solves_the_saddle_point_system(tmp_path):
+    """Bodies with a constraint keep the saddle-point solve (eq. 4.87): the puck stays on y = 0,
+    the multiplier is the normal force m g, x moves uniformly and the spin is constant."""
+    from mechc.pipeline import compile_model
+
+    path = tmp_path / "puck_on_a_line.yaml"
+    path.write_text(PUCK_ON_A_LINE)
+    eom = derive_model(load_model(path))
+    assert eom.recursive_solve is None and eom.solve.saddle_point == 1
+    run = compile_model(path).simulate()
+    m, g = 0.7, 9.81
+    assert np.max(np.abs(run.column("y"))) < 1e-12
+    np.testing.assert_allclose(run.column("line"), m * g, rtol=1e-12)
+    np.testing.assert_allclose(run.column("x"), 0.5 * run.times, atol=1e-12)
+    np.testing.assert_allclose(run.column("theta_dot"), 2.0, rtol=1e-12)
 
 
 def _module(eom, tmp_path, name):

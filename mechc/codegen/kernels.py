@@ -196,6 +196,8 @@ def _rhs_body(eom: EquationsOfMotion, writer: _KernelWriter) -> tuple[list[str],
     unknowns: dict = {}
     solve = eom.solve
     recursive = eom.recursive_solve
+    if recursive is not None and not (solve.positive_definite and len(recursive.values) == len(solve.unknowns)):
+        raise AssertionError("a recursive solve stands only for M q̈ = f")  # pragma: no cover - derive never builds one
     if solve is not None and recursive is not None:
         body, results = writer.sequence(recursive.steps, recursive.pivots + recursive.values, prefix="_a", loaded=loaded)
         lines += body

@@ -144,6 +144,7 @@ def derive_constrained_lagrange(system: MechanicalSystem, *, location=None) -> E
         observed_extra={**free.observed_extra, **observed},
         warnings=free.warnings + tuple(warnings),
         constraints=rows,
+        recursive_solve=None,  # the recursion knows no constraints: the saddle-point system is solved
     )
 
 

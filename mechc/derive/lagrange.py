@@ -86,13 +86,18 @@ def derive_lagrange(system: MechanicalSystem, *, location=None) -> EquationsOfMo
 
 
 def _recursive_solve(system: MechanicalSystem):
-    """q̈ by the articulated-body algorithm, for a tree of bodies on free joint coordinates."""
+    """q̈ by the articulated-body algorithm, for a tree of bodies on free joint coordinates.
+
+    The joint forces are τ = Q′ + ∂L₀/∂q, from the system as it is now (with any forces a
+    controller added after the bodies were built)."""
     if system.tree is None:
         return None
     from .articulated_body import articulated_body_solve
 
-    tree = system.tree
-    return articulated_body_solve(tree.bodies, system.coordinates, system.rates, system.time, tree.gravity, tree.joint_forces)
+    tree, L0 = system.tree, system.tree.hand_written
+    used = L0.free_symbols
+    tau = tuple(f + (L0.diff(c) if c in used else se.Integer(0)) for f, c in zip(system.forces, system.coordinates))
+    return articulated_body_solve(tree.bodies, system.coordinates, system.rates, system.time, tree.gravity, tau)
 
 
 def _require_rate_independent_mass(system: MechanicalSystem, mass, location) -> None:

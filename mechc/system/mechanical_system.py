@@ -75,8 +75,8 @@ class MechanicalSystem:
     body_shapes: dict = field(default_factory=dict)
     # From `bodies`: h of M q̈ + h = Q (velocity, gravity and hand-written-L terms, kinematics/dalembert.py).
     bias_forces: tuple | None = None
-    # From `bodies`, when every joint axis moves on a coordinate of its own and L₀ has no
-    # rates: the tree for the articulated-body algorithm (derive/articulated_body.py).
+    # From `bodies`, when the hand-written L₀ has no rates: the tree for the articulated-body
+    # algorithm (derive/articulated_body.py decides whether it applies).
     tree: Any = None
 
     @property

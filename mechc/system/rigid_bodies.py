@@ -129,11 +129,7 @@ def with_mechanism(system: MechanicalSystem, mechanism, symbols) -> MechanicalSy
         if a is not None:
             observed_extra.update(zip(names[6:], a))
 
-    tree = None
-    if not set(qd) & extra.free_symbols:
-        # τ of the recursion: every generalised force that is not the bodies' inertia or weight.
-        joint_forces = tuple(f + (extra.diff(c) if c in extra.free_symbols else ZERO) for f, c in zip(forces, q))
-        tree = RigidBodyTree(tuple(bodies), gravity, joint_forces)
+    tree = RigidBodyTree(tuple(bodies), gravity, extra) if not set(qd) & extra.free_symbols else None
     stops = list(system.stop_conditions)
     for body in bodies:
         if body.joint.kind == "free":
@@ -162,12 +158,13 @@ def with_mechanism(system: MechanicalSystem, mechanism, symbols) -> MechanicalSy
 
 @dataclass(frozen=True)
 class RigidBodyTree:
-    """What the articulated-body algorithm needs: the bodies, gravity in the world and the
-    joint forces τ = Q + ∂L₀/∂q (loads, generalised forces, hand-written potentials)."""
+    """What the articulated-body algorithm needs besides the system's forces Q: the bodies,
+    gravity in the world and the hand-written L₀ (free of rates: a potential), whose
+    ∂L₀/∂q joins Q in the joint forces τ."""
 
     bodies: tuple[Body, ...]
     gravity: tuple
-    joint_forces: tuple
+    hand_written: object
 
 
 def _bias_forces(bodies, derived, extra, extra_momenta, q, qd, t, gravity) -> tuple:
