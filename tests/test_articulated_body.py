@@ -219,8 +219,25 @@ def _recursive_accelerations(recursive, values) -> tuple[np.ndarray, np.ndarray]
     return np.array([evaluate(v) for v in recursive.values]), np.array([evaluate(d) for d in recursive.pivots])
 
 
+def _recursive_mass_matrix(recursive, values) -> np.ndarray:
+    """M from the composite-rigid-body steps, evaluated step by step."""
+    known = dict(values)
+    for symbol, expression in recursive.mass_steps:
+        known[symbol] = se.RealDouble(float(expression.xreplace(known)))
+    n = int(round((np.sqrt(8 * len(recursive.mass_entries) + 1) - 1) / 2))
+    M = np.zeros((n, n))
+    entries = iter(recursive.mass_entries)
+    for i in range(n):
+        for j in range(i + 1):
+            M[i, j] = M[j, i] = float(se.sympify(next(entries)).xreplace(known))
+    return M
+
+
 def _assert_agree(model, eom, seed, states=6):
+    """q̈ of the articulated-body recursion equals M⁻¹f, and M of the composite-rigid-body
+    recursion equals M of the body Jacobians (4.52), at random states."""
     rng = np.random.default_rng(seed)
+    n = len(eom.solve.unknowns)
     for _ in range(states):
         values, _ = _values(model, eom, rng)
         expected = _lagrange_accelerations(eom, values)
@@ -228,6 +245,9 @@ def _assert_agree(model, eom, seed, states=6):
         assert np.all(pivots > 0)
         scale = max(1.0, float(np.max(np.abs(expected))))
         np.testing.assert_allclose(recursive, expected, rtol=0, atol=AGREEMENT_RTOL * scale)
+        M = np.array([[float(eom.solve.matrix[i][j].xreplace(values)) for j in range(n)] for i in range(n)])
+        np.testing.assert_allclose(_recursive_mass_matrix(eom.recursive_solve, values), M, rtol=0,
+                                   atol=AGREEMENT_RTOL * max(1.0, float(np.max(np.abs(M)))))  # fmt: skip
 
 
 @pytest.mark.parametrize("name", SHIPPED)
@@ -347,6 +367,10 @@ def test_compiled_kernel_uses_the_recursion_and_agrees_with_the_linear_solve(tmp
         assert with_recursion.rhs(t, x, p, a) == 0
         assert with_solve.rhs(t, x, p, b) == 0
         np.testing.assert_allclose(a, b, rtol=1e-11, atol=1e-12)
+        M_recursion, M_solve = np.empty((3, 3)), np.empty((3, 3))
+        with_recursion.mass_matrix(t, x, p, M_recursion)
+        with_solve.mass_matrix(t, x, p, M_solve)
+        np.testing.assert_allclose(M_recursion, M_solve, rtol=1e-12, atol=1e-14)
 
 
 def test_a_massless_tip_is_a_singular_mass_matrix_both_ways(tmp_path):

@@ -301,7 +301,11 @@ def _unrolled_saddle_solve(n: int, m: int) -> list[str]:
 def _mass_matrix(eom: EquationsOfMotion, writer: _KernelWriter) -> str:
     """``mass_matrix(t, x, p, out)``: the matrix A of the linear solve (for Lagrange, M)."""
     pairs = _matrix_entries(eom.solve) if eom.solve is not None else []
-    lines, results = writer.body([eom.mass_matrix[i][j] for i, j in pairs])
+    recursive = eom.recursive_solve
+    if recursive is not None and recursive.mass_entries:  # M by the composite-rigid-body recursion
+        lines, results = writer.sequence(recursive.mass_steps, recursive.mass_entries, prefix="_m", loaded=set())
+    else:
+        lines, results = writer.body([eom.mass_matrix[i][j] for i, j in pairs])
     # Plain numpy, not jitted: it is called once per run, for the checks at the initial state.
     body = list(lines)
     for (i, j), value in zip(pairs, results):

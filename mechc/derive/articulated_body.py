@@ -58,6 +58,10 @@ class RecursiveSolve:
     steps: tuple[tuple[Any, Any], ...]
     pivots: tuple[Any, ...]
     values: tuple[Any, ...]
+    # M itself by the composite-rigid-body recursion, for the mass-matrix kernel (the checks at
+    # the initial state): its own steps, and M[i][j] for i ≥ j in the order (0,0), (1,0), (1,1), ...
+    mass_steps: tuple[tuple[Any, Any], ...] = ()
+    mass_entries: tuple[Any, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -348,7 +352,34 @@ def articulated_body_solve(bodies: Sequence[Body], coordinates, rates, time, gra
         acceleration[k] = record.vector(tuple(x + s * qdd for x, s in zip(before[k], node.axis)))
     ordered = tuple(values[i] for i in range(len(coordinates)))
     pivots = tuple(D[k] for k in range(n) if D[k] is not None)
-    return RecursiveSolve(_needed(record.steps, ordered + pivots), pivots, ordered)
+    mass = _composite_rigid_body(record, nodes, inertia, len(coordinates))
+    return RecursiveSolve(_needed(record.steps, ordered + pivots), pivots, ordered, _needed(record.steps, mass), mass)
+
+
+def _composite_rigid_body(record: _Recorder, nodes: list[_Node], inertia: list, n: int) -> tuple:
+    """M by the composite-rigid-body algorithm (Featherstone Table 6.2): the composite inertia
+    I^c of each subtree, F = I^c S_k carried towards the root, M_jk = S_jᵀ F on the way: O(n²)
+    named steps where the expanded entries of a spatial chain grow like n⁴."""
+    composite = [None] * len(nodes)
+    incoming: list[list] = [[] for _ in nodes]
+    for k in reversed(range(len(nodes))):
+        composite[k] = record.symmetric(_sum_all(inertia[k], incoming[k]))
+        if nodes[k].parent is not None:
+            incoming[nodes[k].parent].append(_inertia_to_parent(record, nodes[k].origin, composite[k]))
+    M = [[ZERO] * n for _ in range(n)]
+    for k, node in enumerate(nodes):
+        if node.axis is None:
+            continue
+        force = record.vector(_mat6_vec(composite[k], node.axis))
+        M[node.coordinate][node.coordinate] = record(_dot6(node.axis, force))
+        below, j = k, node.parent
+        while j is not None:
+            force = record.vector(_force_to_parent(nodes[below].origin, force))
+            if nodes[j].axis is not None:
+                a, b = sorted((node.coordinate, nodes[j].coordinate), reverse=True)
+                M[a][b] = record(_dot6(nodes[j].axis, force))
+            below, j = j, nodes[j].parent
+    return tuple(M[i][j] for i in range(n) for j in range(i + 1))
 
 
 def _unit_index(axis) -> int | None:
