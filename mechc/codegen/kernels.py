@@ -154,7 +154,8 @@ class _KernelWriter:
 
         def load(expression):
             renamed = _basic(expression).xreplace(self.rename)
-            new = [s for s in self.loads if s in renamed.free_symbols and s not in loaded]
+            used = renamed.free_symbols
+            new = [s for s in self.loads if s in used and s not in loaded]
             lines.extend(self.loads[s] for s in new)
             loaded.update(new)
             return renamed
@@ -196,9 +197,9 @@ def _rhs_body(eom: EquationsOfMotion, writer: _KernelWriter) -> tuple[list[str],
     unknowns: dict = {}
     solve = eom.solve
     recursive = eom.recursive_solve
-    if recursive is not None and not (solve.positive_definite and len(recursive.values) == len(solve.unknowns)):
+    if recursive is not None and (solve is None or not solve.positive_definite or len(recursive.values) != len(solve.unknowns)):
         raise AssertionError("a recursive solve stands only for M q̈ = f")  # pragma: no cover - derive never builds one
-    if solve is not None and recursive is not None:
+    if recursive is not None:
         body, results = writer.sequence(recursive.steps, recursive.pivots + recursive.values, prefix="_a", loaded=loaded)
         lines += body
         for pivot in results[: len(recursive.pivots)]:  # D_i ≥ 0; 0 where a subtree has no inertia about its axis
