@@ -40,7 +40,7 @@ import symengine as se
 
 from ..kinematics._linear import IDENTITY, ZERO, ZERO_VECTOR, add, cross, mat_mul, mat_vec, transpose
 from ..kinematics.rotation import skew
-from ..kinematics.tree import Body, ChainRotation
+from ..kinematics.tree import Body, ChainRotation, parents_first
 
 _X, _Y, _Z = (1, 0, 0), (0, 1, 0), (0, 0, 1)
 
@@ -99,13 +99,9 @@ def tree_nodes(record: "_Recorder", bodies: Sequence[Body], coordinates: Sequenc
         return None
     nodes: list[_Node] = []
     frames: list[ChainRotation] = []
-    last: dict[str | None, int | None] = {None: None}
-    pending = list(bodies)
-    while pending:
-        ready = [b for b in pending if b.parent is None or b.parent in last]
-        for body in ready:
-            pending.remove(body)
-            last[body.name] = _add_body(record, nodes, frames, last[body.parent], body, index)
+    last: dict[str | None, int | None] = {None: None}  # body -> its last node
+    for body in parents_first(bodies):
+        last[body.name] = _add_body(record, nodes, frames, last[body.parent], body, index)
     return nodes
 
 

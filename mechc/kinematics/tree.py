@@ -102,18 +102,28 @@ def time_derivative(expression, coordinates: Sequence, rates: Sequence, time):
     return total
 
 
-def body_frames(bodies: Sequence[Body], coordinates, rates, time) -> dict[str, Frame]:
-    """The frame of every body, parents before children (``bodies`` in any order)."""
-    frames: dict[str, Frame] = {}
+def parents_first(bodies: Sequence[Body]) -> list[Body]:
+    """``bodies`` (in any order) with every body after its parent."""
+    ordered: list[Body] = []
+    placed: set[str] = set()
     pending = list(bodies)
     while pending:
-        ready = [b for b in pending if b.parent is None or b.parent in frames]
+        ready = [b for b in pending if b.parent is None or b.parent in placed]
         if not ready:  # pragma: no cover - validation refuses cycles and unknown parents
             raise AssertionError(f"bodies without a path to the world: {[b.name for b in pending]}")
         for body in ready:
-            parent = WORLD if body.parent is None else frames[body.parent]
-            frames[body.name] = _child_frame(parent, body, coordinates, rates, time)
+            ordered.append(body)
+            placed.add(body.name)
             pending.remove(body)
+    return ordered
+
+
+def body_frames(bodies: Sequence[Body], coordinates, rates, time) -> dict[str, Frame]:
+    """The frame of every body, parents before children (``bodies`` in any order)."""
+    frames: dict[str, Frame] = {}
+    for body in parents_first(bodies):
+        parent = WORLD if body.parent is None else frames[body.parent]
+        frames[body.name] = _child_frame(parent, body, coordinates, rates, time)
     return frames
 
 
