@@ -152,3 +152,14 @@ def test_a_body_passing_the_pole_at_a_distance_runs_on(compiled_models):
     assert SINGULARITY_COS < cos_theta.min() < 10 * SINGULARITY_COS
     E = run.column("E")
     assert np.max(np.abs(E - E[0])) <= CONSERVED_REL * abs(E[0])
+
+
+@pytest.mark.filterwarnings("error::RuntimeWarning")
+def test_recording_the_flight_raises_no_runtime_warning(flight, compiled_models, tmp_path):
+    """The default run, written with its 3D view (body poses → quaternions), warns of no numpy division or invalid
+    value: a run of the shipped model prints nothing but its report."""
+    from mechc.log import write_rrd
+    from mechc.log.rerun_bodies import body_logger
+
+    compiled = compiled_models("free_rigid_body")
+    write_rrd(flight, tmp_path / "flight.rrd", extra_logger=body_logger(compiled, flight), spatial=True)

@@ -119,3 +119,12 @@ def test_quaternions_reproduce_the_rotation_matrices():
         np.stack([2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)], -1),
     ], axis=1)  # fmt: skip
     np.testing.assert_allclose(back, R, atol=1e-13)
+
+
+def test_quaternions_of_half_turns_and_identity_raise_no_floating_point_warning():
+    """Each Shepperd branch divides only its own rows: a batch of the identity and half turns about x, y and z
+    (each picks another branch, and zeroes the others' divisors) gives exact quaternions and no RuntimeWarning."""
+    R = np.array([np.eye(3), np.diag([1.0, -1, -1]), np.diag([-1.0, 1, -1]), np.diag([-1.0, -1, 1])])
+    with np.errstate(all="raise"):
+        q = quaternion_from_matrix(R)
+    np.testing.assert_array_equal(np.abs(q), [[0, 0, 0, 1], [1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0]])
