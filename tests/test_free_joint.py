@@ -124,6 +124,42 @@ def test_pure_pitch_spin_stops_at_the_euler_singularity(compiled_models):
     assert run.outcome_time == pytest.approx((math.acos(SINGULARITY_COS) - 1.4) / 2.0, rel=1e-9)
 
 
+# (θ0, θ̇) of a pure pitch spin and the pitch θ* where |cos θ| first reaches the threshold on its way to the pole.
+_TOWARDS_THE_POLE = {
+    "0.5 up to +pi/2": (0.5, 2.0, math.acos(SINGULARITY_COS)),
+    "2.5 down to +pi/2": (2.5, -2.0, math.acos(-SINGULARITY_COS)),
+    "-0.5 down to -pi/2": (-0.5, -2.0, -math.acos(SINGULARITY_COS)),
+    "-2.5 up to -pi/2": (-2.5, 2.0, -math.acos(-SINGULARITY_COS)),
+}
+
+
+@pytest.mark.parametrize("integrator", [TIGHT, None], ids=["dopri5", "rk4"])
+@pytest.mark.parametrize("start", _TOWARDS_THE_POLE.values(), ids=_TOWARDS_THE_POLE.keys())
+def test_pure_pitch_spin_stops_at_the_euler_singularity_from_either_side(compiled_models, start, integrator):
+    """θ = θ0 + θ̇ t (torque-free spin about the principal y axis): from cos θ > 0 or cos θ < 0, the run stops where
+    |cos θ| = 1e-3, at t* = (θ* − θ0)/θ̇, before the pole; the pitch of the last row is θ*."""
+    theta0, rate, theta_stop = start
+    compiled = compiled_models("free_rigid_body")
+    state = {"theta": theta0, "theta_dot": rate, "phi_dot": 0.0, "psi_dot": 0.0}
+    options = {} if integrator is None else {"integrator": integrator}
+    run = compiled.simulate(initial_state=state, duration=1.0, **options)
+    assert run.outcome is Outcome.stop_condition
+    assert "box_euler_singularity" in run.outcome_detail
+    expected = (theta_stop - theta0) / rate
+    assert run.outcome_time == pytest.approx(expected, rel=1e-9 if integrator is not None else 1e-6)
+    assert run.column("theta")[-1] == pytest.approx(theta_stop, abs=1e-9)
+    assert np.all(np.abs(np.cos(run.column("theta")[:-1])) > SINGULARITY_COS)
+
+
+def test_pure_pitch_spin_away_from_the_pole_runs_on(compiled_models):
+    """From θ0 = 2.5 turning up, the pitch goes through π (cos θ = −1) and never nears ±π/2 within the run."""
+    compiled = compiled_models("free_rigid_body")
+    state = {"theta": 2.5, "theta_dot": 1.0, "phi_dot": 0.0, "psi_dot": 0.0}
+    run = compiled.simulate(initial_state=state, integrator=TIGHT, duration=1.0)
+    assert run.outcome is Outcome.finished
+    np.testing.assert_allclose(run.column("theta"), 2.5 + run.times, atol=1e-9)
+
+
 @pytest.mark.parametrize("integrator", [TIGHT, None], ids=["dopri5", "rk4"])
 def test_wobbling_body_near_the_pole_stops_and_keeps_the_rows_before(compiled_models, integrator):
     """Started at θ = 1.4 with a wobble: the run ends with the singularity stop, rows up to it kept."""

@@ -2,7 +2,7 @@
 
 The body angular velocity of a free joint is ω^b = E_d(Θ) Θ̇ (2.85) with det E_d = cos θ, so
 its inverse (2.87) and the mass matrix M = … + E_dᵀ I_C E_d lose rank at θ = ±π/2: φ̇ and ψ̇
-turn the body about the same axis (gimbal lock). The run stops where cos θ falls below
+turn the body about the same axis (gimbal lock). The run stops where |cos θ| falls to
 ``EULER_SINGULARITY_COS`` (``system/rigid_bodies.py``); an initial state already below it
 would run straight into the singularity, so it is reported in the model file instead of as
 a singular mass matrix of "coordinates without inertia".
@@ -19,7 +19,11 @@ STAGE = "deriving (free joints)"
 
 
 def check_euler_angles(compiled, model) -> None:
-    """Raise a located ``ModelError`` when a free joint's |cos θ| ≤ EULER_SINGULARITY_COS at the initial state."""
+    """Raise a located ``ModelError`` when a free joint's |cos θ| ≤ EULER_SINGULARITY_COS at the initial state.
+
+    The joint's two stop conditions (``rigid_bodies.euler_singularity_stops``) hold cos θ − ε and cos θ + ε;
+    cos θ is read back from the first.
+    """
     names = tuple(getattr(compiled.module, "EVENT_NAMES", ()))
     free = [b for b in model.mechanism.bodies if b.joint.kind == "free" and b.name + SINGULARITY_SUFFIX in names]
     if not free:

@@ -25,11 +25,24 @@ from ..kinematics.tree import Body, Joint, body_frames
 from .mechanical_system import MechanicalSystem, StopExpression
 
 SINGULARITY_SUFFIX = "_euler_singularity"
-# A free joint's run stops where cos θ falls below this (θ within 0.06° of ±π/2). The
+# A free joint's run stops where |cos θ| falls to this, from either side (θ within 0.06° of ±π/2). The
 # motion touches the pole tangentially (θ turns back while φ and ψ jump by π), so cos θ
 # itself rarely changes sign; near the pole E_d (2.85) has det cos θ, the Euler rates
 # grow like 1/cos θ and the mass matrix's condition number like 1/cos² θ (1e6 here).
 EULER_SINGULARITY_COS = se.Rational(1, 1000)
+
+
+def euler_singularity_stops(body: str, pitch) -> tuple[StopExpression, StopExpression]:
+    """The two zero crossings that end a run where |cos θ| falls to EULER_SINGULARITY_COS, one per side of the pole.
+
+    cos θ − ε falling catches the pitch coming from cos θ > 0 (θ → +π/2 from below, −π/2 from above), cos θ + ε
+    rising the pitch coming from cos θ < 0 (θ → +π/2 from above, −π/2 from below). Each value changes sign on
+    entering the band |cos θ| ≤ ε from its side, even when one step jumps the whole band, which a single event
+    |cos θ| − ε would not. Both carry the name ``<body>_euler_singularity``.
+    """
+    name = body + SINGULARITY_SUFFIX
+    return StopExpression(name, se.cos(pitch) - EULER_SINGULARITY_COS, -1), \
+        StopExpression(name, se.cos(pitch) + EULER_SINGULARITY_COS, 1)  # fmt: skip
 
 
 def exact_axis(axis) -> tuple:
@@ -134,7 +147,7 @@ def with_mechanism(system: MechanicalSystem, mechanism, symbols) -> MechanicalSy
     for body in bodies:
         if body.joint.kind == "free":
             pitch = body.joint.coordinates[4]
-            stops.append(StopExpression(body.name + SINGULARITY_SUFFIX, se.cos(pitch) - EULER_SINGULARITY_COS, -1))
+            stops.extend(euler_singularity_stops(body.name, pitch))
     poses = {body.name: (frames[body.name].rotation, frames[body.name].origin) for body in bodies}
     return replace(
         system,
