@@ -18,18 +18,21 @@ from ..system.rigid_bodies import EULER_SINGULARITY_COS, SINGULARITY_SUFFIX
 STAGE = "deriving (free joints)"
 
 
-def check_euler_angles(compiled, model) -> None:
-    """Raise a located ``ModelError`` when a free joint's |cos θ| ≤ EULER_SINGULARITY_COS at the initial state.
+def check_euler_angles(compiled, model, *, parameters=None, state=None) -> None:
+    """Raise a located ``ModelError`` when a free joint's |cos θ| ≤ EULER_SINGULARITY_COS at the initial state
+    (the model's, or ``state`` with ``parameters``).
 
     The joint's two stop conditions (``rigid_bodies.euler_singularity_stops``) hold cos θ − ε and cos θ + ε;
-    cos θ is read back from the first.
+    cos θ is read back from the first. A start inside the band would cross neither.
     """
     names = tuple(getattr(compiled.module, "EVENT_NAMES", ()))
     free = [b for b in model.mechanism.bodies if b.joint.kind == "free" and b.name + SINGULARITY_SUFFIX in names]
     if not free:
         return
     values = np.zeros(len(names))
-    compiled.module.events(0.0, compiled.initial_state, compiled.parameter_defaults, values)
+    state = compiled.initial_state if state is None else np.asarray(state, dtype=np.float64)
+    parameters = compiled.parameter_defaults if parameters is None else np.asarray(parameters, dtype=np.float64)
+    compiled.module.events(0.0, state, parameters, values)
     limit = float(EULER_SINGULARITY_COS)
     for body in free:
         cos_theta = values[names.index(body.name + SINGULARITY_SUFFIX)] + limit

@@ -18,6 +18,7 @@ from .dependencies import find_cycles, topological_order
 from .derived_quantities import refuse_derived_quantity_names
 from .expressions import ExpressionReader
 from .hamiltonian_sections import HamiltonianSections, read_hamiltonian_sections, visible_names
+from .mass_properties import refuse_impossible_mass_properties
 from .mechanism import Mechanism, read_mechanism
 from .names import KIND, NAMED_SECTIONS, RATE_SUFFIX, article, did_you_mean, name_problem, rate_name
 from .constraints import read_constraints
@@ -66,6 +67,8 @@ def cross_reference(source: SourceDocument, diagnostics: list[Diagnostic]) -> Re
     references.constraints = read_constraints(reader, names, signals, rate_use=_rates_used(references, rates))
     carriers = rates | {name for name, used in _rates_used(references, rates).items() if used}
     references.mechanism = read_mechanism(reader, names, signals, carriers)
+    if references.mechanism is not None:
+        refuse_impossible_mass_properties(reader, references.mechanism, (references.definitions, references.inputs))
     refuse_derived_quantity_names(source, diagnostics)
     return references
 

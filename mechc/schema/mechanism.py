@@ -4,7 +4,8 @@ Checks, each with a located message: parents that exist and form a tree rooted a
 `world`; joint fields that match the joint type; vectors of three and matrices of
 3x3; kinematic expressions without rates (T must be quadratic in the rates);
 shape dimensions of parameters only (they are drawn); points and loads on known
-bodies; point outputs that do not clash with declared names.
+bodies; point outputs that do not clash with declared names. Whether the mass properties
+are physically possible is checked at numbers by ``mass_properties.py``.
 """
 
 from __future__ import annotations
@@ -14,7 +15,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from ..errors import Diagnostic
-from ..expr import Expression
+from ..expr import Expression, evaluate
 from .dependencies import find_cycles
 from .expressions import ExpressionReader
 from .names import did_you_mean, name_problem
@@ -277,7 +278,7 @@ def _inertia(r: _Reader, loc: tuple, spec, shape):
             return False
         for i in range(3):
             for j in range(i):
-                if matrix[i][j].root != matrix[j][i].root and matrix[i][j].text.strip() != matrix[j][i].text.strip():
+                if not _same_entry(matrix[i][j], matrix[j][i]):
                     r.problem(iloc + ("matrix", i, j), f"the inertia matrix is not symmetric: entry ({i + 1}, {j + 1}) "
                               f"is `{matrix[i][j].text}` but ({j + 1}, {i + 1}) is `{matrix[j][i].text}`",
                               "an inertia matrix is symmetric (eq. 3.36): write the same expression in both")
@@ -288,6 +289,19 @@ def _inertia(r: _Reader, loc: tuple, spec, shape):
     if moments is None or (spec.get("products") is not None and products is None):
         return False
     return (spec["about"], moments, products)
+
+
+def _same_entry(a: Expression, b: Expression) -> bool:
+    """Symmetric entries: the same expression, or constants of the same value (`0.5` and `1/2`)."""
+    if a.root == b.root or a.text.strip() == b.text.strip():
+        return True
+    if a.names or b.names:
+        return False
+    try:
+        x, y = float(evaluate(a, {})), float(evaluate(b, {}))
+    except (ArithmeticError, ValueError):
+        return False
+    return math.isclose(x, y, rel_tol=1e-12, abs_tol=0.0)
 
 
 def _refuse_cycles(r: _Reader, bodies: dict) -> None:

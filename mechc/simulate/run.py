@@ -11,6 +11,7 @@ from typing import Any
 import numpy as np
 
 from .. import __version__
+from ..derive.sanity import check_run_start
 from ..errors import SimulationError
 from .initial_constraints import constrained_initial_state
 from .legendre_initial_state import legendre_initial_state
@@ -57,6 +58,7 @@ def simulate(
                       else getattr(settings, "constraint_projection", False))  # fmt: skip
     project_initial = bool(project_initial if project_initial is not None else getattr(settings, "project_initial", False))
     x0, notes = constrained_initial_state(compiled, x0, p, project=project_initial)
+    check_run_start(compiled, p, x0)  # bodies' mass properties, Euler-angle start: at this run's numbers
     t_out = output_times(duration, dt)
     directions = np.asarray(tuple(compiled.event_directions), dtype=np.int64)
 
