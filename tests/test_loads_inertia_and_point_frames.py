@@ -106,8 +106,8 @@ def test_body_frame_force_on_a_rotating_link_is_its_virtual_work(tmp_path):
 SPATIAL_BODY = """
 mechc: 1
 name: spatial_{about}
-parameters: {{m: 1.7, cx: 0.1, cy: -0.2, cz: -0.6, Ixx: 0.05, Iyy: 0.07, Izz: 0.03, Ixy: 0.01, Ixz: -0.004,
-              Iyz: 0.006, g: 9.81}}
+parameters: {{m: 1.7, cx: 0.1, cy: -0.2, cz: -0.6, Ixx: 0.05, Iyy: 0.07, Izz: 0.03, Ixy: 0.004, Ixz: -0.002,
+              Iyz: 0.003, g: 9.81}}
 coordinates: {{alpha: 0.4, beta: -0.3}}
 bodies:
   gimbal:
@@ -122,6 +122,8 @@ bodies:
 gravity: [0, 0, -g]
 simulate: {{duration: 1.0, dt: 0.01}}
 """
+# Principal moments 0.0296, 0.0493, 0.0710: a possible body (the products 0.01, -0.004, 0.006 gave 0.0288, 0.0460,
+# 0.0752, which break I1 + I2 >= I3 and are refused).
 ABOUT_CENTRE = "{about: centre_of_mass, moments: [Ixx, Iyy, Izz], products: [Ixy, Ixz, Iyz]}"
 # I_O = I_C + m (cᵀc 𝟙 − c cᵀ), written out by hand (3.42 with −S²(c) = cᵀc 𝟙 − c cᵀ).
 ABOUT_ORIGIN = """
