@@ -2,7 +2,7 @@
 
 The body angular velocity of a free joint is ω^b = E_d(Θ) Θ̇ (2.85) with det E_d = cos θ, so
 its inverse (2.87) and the mass matrix M = … + E_dᵀ I_C E_d lose rank at θ = ±π/2: φ̇ and ψ̇
-turn the body about the same axis (gimbal lock). The run stops where cos θ falls below
+turn the body about the same axis (gimbal lock). The run stops where |cos θ| falls to
 ``EULER_SINGULARITY_COS`` (``system/rigid_bodies.py``); an initial state already below it
 would run straight into the singularity, so it is reported in the model file instead of as
 a singular mass matrix of "coordinates without inertia".
@@ -18,14 +18,21 @@ from ..system.rigid_bodies import EULER_SINGULARITY_COS, SINGULARITY_SUFFIX
 STAGE = "deriving (free joints)"
 
 
-def check_euler_angles(compiled, model) -> None:
-    """Raise a located ``ModelError`` when a free joint's |cos θ| ≤ EULER_SINGULARITY_COS at the initial state."""
+def check_euler_angles(compiled, model, *, parameters=None, state=None) -> None:
+    """Raise a located ``ModelError`` when a free joint's |cos θ| ≤ EULER_SINGULARITY_COS at the initial state
+    (the model's, or ``state`` with ``parameters``).
+
+    The joint's two stop conditions (``rigid_bodies.euler_singularity_stops``) hold cos θ − ε and cos θ + ε;
+    cos θ is read back from the first. A start inside the band would cross neither.
+    """
     names = tuple(getattr(compiled.module, "EVENT_NAMES", ()))
     free = [b for b in model.mechanism.bodies if b.joint.kind == "free" and b.name + SINGULARITY_SUFFIX in names]
     if not free:
         return
     values = np.zeros(len(names))
-    compiled.module.events(0.0, compiled.initial_state, compiled.parameter_defaults, values)
+    state = compiled.initial_state if state is None else np.asarray(state, dtype=np.float64)
+    parameters = compiled.parameter_defaults if parameters is None else np.asarray(parameters, dtype=np.float64)
+    compiled.module.events(0.0, state, parameters, values)
     limit = float(EULER_SINGULARITY_COS)
     for body in free:
         cos_theta = values[names.index(body.name + SINGULARITY_SUFFIX)] + limit
