@@ -132,7 +132,8 @@ def test_blueprint_has_the_views(written):
         table = pa.Table.from_batches([chunk.to_record_batch()])
         if "ViewBlueprint:display_name" in table.column_names:
             names.update(n for row in table["ViewBlueprint:display_name"].to_pylist() for n in row)
-    assert {"Coordinates", "Rates", "Energy", "Inputs", "Outputs", "Model"} <= names
+    assert names == {"Coordinates (m)", "Rates (m/s)", "Energy", "Power", "Power balance residual", "Inputs",
+                     "Forces", "Model", "Outcome"}
 
 
 def test_default_groups_and_fresh_recording_ids(tmp_path, run):

@@ -128,11 +128,7 @@ def _write(compiled, run, out, csv, parquet, no_rrd) -> list[Path]:
     written = []
     if not no_rrd:
         target = out if out is not None else Path(f"{run.model_name}.rrd")
-        inputs = {name: "inputs" for name in compiled.model.inputs}
-        from ..log.rerun_bodies import body_logger
-
-        bodies = body_logger(compiled, run)
-        written.append(write_rrd(run, target, groups=inputs or None, extra_logger=bodies, spatial=bodies is not None))
+        written.append(write_rrd(run, target, model=compiled))
     if csv is not None:
         written.append(write_csv(run, csv))
     if parquet is not None:

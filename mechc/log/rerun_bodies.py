@@ -1,88 +1,339 @@
-"""The 3D view of a mechanism in a rerun recording: body poses, shapes and named points.
+"""The 3D view of a mechanism in a rerun recording: bodies drawn as bodies, framed to the whole motion.
 
-Each body is the entity ``world/<body>`` whose ``Transform3D`` (translation + quaternion)
-is its world pose at every stored row, sent with ``send_columns``; its shape is logged
-once, static, in the body frame (``world/<body>/shape``), centred at the centre of mass.
-Named points are drawn at ``world/points/<point>`` with their whole path as a line strip.
+Entities (all under ``world``, whose ``ViewCoordinates`` put up against gravity)::
+
+    world/<body>            Transform3D (translation + quaternion) per stored row: the body's world pose
+    world/<body>/shape      its solid shape (static, body frame, at the centre of mass), in the body's colour
+    world/<body>/link       segments from its joint to each child joint and to each of its points (static,
+                            body frame): a mechanism of massless rods is visibly connected
+    world/<body>/mass       a ball at the centre of mass of a body with mass but no shape
+    world/points/<point>    a marker per stored row, in the colour of the point's body
+    world/paths/<point>     the whole path of the point as one line strip, same colour
+    world/frame             the world axes x, y, z (red, green, blue) and the pivots of joints on the world
+
+Framing (``SceneFraming``): the bounding box of every body origin, centre of mass, point and shape
+over the whole run. When all of them stay in one plane (the smallest singular value of their spread
+is below ``PLANAR_TOLERANCE`` of the largest) the camera looks along the plane's normal, with the grid
+in that plane behind the motion; otherwise it looks obliquely from the front, above, with the grid
+on the floor. The distance fits the box into the view's field of view with ``MARGIN`` to spare.
 """
 
 from __future__ import annotations
 
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass
 from typing import Any, Callable
 
 import numpy as np
 
 from ..expr import evaluate
 from ..kinematics.rotation import quaternion_from_matrix
+from .colours import Colour, owner_hue, shade
+
+PLANAR_TOLERANCE = 1e-6  # relative spread across the plane below which a motion counts as planar
+FIELD_OF_VIEW = math.radians(55.0)  # rerun's default vertical field of view of a 3D view
+VIEW_ASPECT = 1.25  # width / height the framing assumes for the 3D view (about what the layout gives it)
+MARGIN = 1.08  # the box fills 1 / MARGIN of the view, in its tighter direction
+ROD_RADIUS = 0.035  # × length: a rod shape's radius (it has none of its own)
+LINK_RADIUS = 0.012  # × scene size: segments joint -> child joint / point
+MARKER_RADIUS = 0.025  # × scene size: point markers, pivots, mass balls
+PATH_RADIUS = 0.0015  # × scene size
+AXES_COLOURS = ((220, 50, 47), (60, 160, 60), (38, 110, 210))
 
 
-def body_logger(compiled, run) -> Callable[[Any], None] | None:
-    """An ``extra_logger(rec)`` for ``write_rrd`` when the model has bodies, else None."""
-    names = tuple(getattr(compiled.module, "BODY_NAMES", ()))
-    mechanism = getattr(compiled.model, "mechanism", None)
-    if not names or mechanism is None:
-        return None
+@dataclass(frozen=True)
+class SceneFraming:
+    """Where the default camera of the 3D view stands and looks, and the grid behind the motion."""
 
-    def log(rec) -> None:
+    eye: tuple[float, float, float]
+    target: tuple[float, float, float]
+    up: tuple[float, float, float]
+    lower: tuple[float, float, float]  # bounding box of everything drawn, over the whole run
+    upper: tuple[float, float, float]
+    normal: tuple[float, float, float] | None  # of the plane of motion; None when the motion is spatial
+    grid_normal: tuple[float, float, float]
+    grid_distance: float  # the grid plane is {x : grid_normal · x = grid_distance}
+    grid_spacing: float
+
+    @property
+    def size(self) -> float:
+        return float(np.linalg.norm(np.subtract(self.upper, self.lower)))
+
+
+@dataclass(frozen=True)
+class BodyScene:
+    """Everything the 3D view draws, computed once from the run; :meth:`log` writes it."""
+
+    names: tuple[str, ...]
+    poses: np.ndarray  # (rows, bodies, 12): origin, then R row by row
+    times: np.ndarray
+    mechanism: Any
+    values: Mapping[str, float]
+    colours: Mapping[str, Colour]
+    point_paths: Mapping[str, np.ndarray]  # point -> (rows, 3) world positions
+    framing: SceneFraming
+    up_is_y: bool
+
+    def colour(self, body: str) -> Colour:
+        return tuple(self.colours.get(body, owner_hue(self.names.index(body))))  # type: ignore[return-value]
+
+    def view(self, name: str = "Bodies") -> Any:
+        """The 3D view of ``/world`` with this framing as its default camera."""
+        import rerun as rr
+        import rerun.blueprint as rrb
+
+        f = self.framing
+        return rrb.Spatial3DView(
+            name=name,
+            origin="/world",
+            eye_controls=rrb.EyeControls3D(position=f.eye, look_target=f.target, eye_up=f.up),
+            line_grid=rrb.LineGrid3D(visible=True, spacing=f.grid_spacing,
+                                     plane=rr.components.Plane3D(f.grid_normal, f.grid_distance)),  # fmt: skip
+        )
+
+    def log(self, rec: Any) -> None:
+        """Poses as columns (one ``send_columns`` per body), geometry once, static."""
         import rerun as rr
 
-        values = dict(run.parameters)
-        p = np.array([values[name] for name in compiled.parameter_names], dtype=np.float64)
-        poses = np.empty((len(run.times), len(names), 12))
-        compiled.module.body_poses(run.times, run.states, p, poses)
-        nanoseconds = np.round(run.times * 1e9).astype(np.int64).astype("timedelta64[ns]")
+        nanoseconds = np.round(self.times * 1e9).astype(np.int64).astype("timedelta64[ns]")
         times = [rr.TimeColumn("sim_time", duration=nanoseconds),
-                 rr.TimeColumn("step", sequence=np.arange(len(run.times), dtype=np.int64))]  # fmt: skip
-        rec.log("world", _view_coordinates(rr, mechanism, values), static=True)
-        for b, name in enumerate(names):
-            rotation = poses[:, b, 3:].reshape(-1, 3, 3)
+                 rr.TimeColumn("step", sequence=np.arange(len(self.times), dtype=np.int64))]  # fmt: skip
+        up = rr.ViewCoordinates.RIGHT_HAND_Y_UP if self.up_is_y else rr.ViewCoordinates.RIGHT_HAND_Z_UP
+        rec.log("world", up, static=True)
+        scale = self.framing.size
+        self._log_frame(rec, rr, scale)
+        for b, name in enumerate(self.names):
+            rotation = self.poses[:, b, 3:].reshape(-1, 3, 3)
             rec.send_columns(f"world/{name}", indexes=times, columns=rr.Transform3D.columns(
-                translation=poses[:, b, :3], quaternion=quaternion_from_matrix(rotation)))  # fmt: skip
-        for body in mechanism.bodies:
-            shape = _shape(rr, body, values)
+                translation=self.poses[:, b, :3], quaternion=quaternion_from_matrix(rotation)))  # fmt: skip
+        for body in self.mechanism.bodies:
+            colour = self.colour(body.name)
+            shape = _shape(rr, body, self.values, colour)
             if shape is not None:
                 rec.log(f"world/{body.name}/shape", shape, static=True)
-        for point in mechanism.points:
-            if point.frame is not None:
-                continue
-            path = np.stack([run.column(f"{point.name}_{c}") for c in "xyz"], axis=1)
-            rec.log(f"world/paths/{point.name}", rr.LineStrips3D([path], radii=0.003), static=True)
-            rec.send_columns(f"world/points/{point.name}", indexes=times,
-                             columns=rr.Points3D.columns(positions=path))  # fmt: skip
+            elif _number(body.mass, self.values) > 0:
+                centre = _centre_of_mass(body, self.values)
+                rec.log(f"world/{body.name}/mass", rr.Points3D([centre], radii=MARKER_RADIUS * 1.4 * scale,
+                                                               colors=[colour]), static=True)  # fmt: skip
+            segments = [s for s in link_segments(self.mechanism, body.name, self.values) if _length(s) > 1e-12 * scale]
+            if segments:
+                rec.log(f"world/{body.name}/link", rr.LineStrips3D(segments, radii=LINK_RADIUS * scale,
+                                                                   colors=[colour]), static=True)  # fmt: skip
+        for point in self.mechanism.points:
+            colour = self.colour(point.body)
+            path = self.point_paths[point.name]
+            # The path in a light shade of the body's colour, the point itself in a dark one: both stand out.
+            rec.log(f"world/paths/{point.name}", rr.LineStrips3D([path], radii=PATH_RADIUS * scale,
+                                                                 colors=[shade(colour, 2, 3)]), static=True)  # fmt: skip
+            marker = f"world/points/{point.name}"
+            rec.log(marker, rr.Points3D.from_fields(radii=MARKER_RADIUS * scale, colors=[shade(colour, 0, 3)]),
+                    static=True)  # fmt: skip
+            rec.send_columns(marker, indexes=times, columns=rr.Points3D.columns(positions=path))
 
-    return log
+    def _log_frame(self, rec, rr, scale: float) -> None:
+        length = _nice_step(0.25 * scale)
+        rec.log("world/frame/axes", rr.Arrows3D(vectors=np.eye(3) * length, radii=0.004 * scale, colors=AXES_COLOURS,
+                                                labels=["x", "y", "z"]), static=True)  # fmt: skip
+        pivots = [joint_position(body, self.values) for body in self.mechanism.bodies
+                  if body.parent is None and body.joint.kind == "revolute"]  # fmt: skip
+        if pivots:
+            rec.log("world/frame/pivots", rr.Points3D(pivots, radii=MARKER_RADIUS * scale, colors=[(60, 60, 60)]),
+                    static=True)  # fmt: skip
 
 
-def _value(expression, values, default=0.0) -> float:
+def body_scene(compiled: Any, run: Any, colours: Mapping[str, Colour] | None = None) -> BodyScene | None:
+    """The scene of a model with bodies, or None for a model without (or a run without rows)."""
+    names = tuple(getattr(compiled.module, "BODY_NAMES", ()))
+    mechanism = getattr(compiled.model, "mechanism", None)
+    if not names or mechanism is None or len(run.times) == 0:
+        return None
+    values = dict(run.parameters)
+    poses = body_poses(compiled, run)
+    index = {name: b for b, name in enumerate(names)}
+    paths = {}
+    for point in mechanism.points:
+        local = np.array([_number(e, values) for e in point.position] if point.position else [0.0, 0.0, 0.0])
+        pose = poses[:, index[point.body]]
+        paths[point.name] = pose[:, :3] + pose[:, 3:].reshape(-1, 3, 3) @ local
+    up_is_y = _up_is_y(mechanism, values)
+    framing = scene_framing(mechanism, names, poses, paths, values, up_is_y)
+    return BodyScene(names, poses, np.asarray(run.times, dtype=np.float64), mechanism, values, dict(colours or {}),
+                     paths, framing, up_is_y)  # fmt: skip
+
+
+def body_logger(compiled: Any, run: Any) -> Callable[[Any], None] | None:
+    """An ``extra_logger(rec)`` for ``write_rrd`` when the model has bodies, else None."""
+    scene = body_scene(compiled, run)
+    return None if scene is None else scene.log
+
+
+def body_poses(compiled: Any, run: Any) -> np.ndarray:
+    """(rows, bodies, 12): each body's world origin and rotation (row-major) from the ``body_poses`` kernel."""
+    values = dict(run.parameters)
+    p = np.array([values[name] for name in compiled.parameter_names], dtype=np.float64)
+    poses = np.empty((len(run.times), len(compiled.module.BODY_NAMES), 12))
+    compiled.module.body_poses(np.asarray(run.times, dtype=np.float64), np.ascontiguousarray(run.states), p, poses)
+    return poses
+
+
+def link_segments(mechanism: Any, body_name: str, values: Mapping[str, float]) -> list[np.ndarray]:
+    """Segments in the body frame from its joint (the origin) to each child's joint and each of its points."""
+    ends = [joint_position(child, values) for child in mechanism.bodies if child.parent == body_name]
+    ends += [[_number(e, values) for e in point.position] if point.position else [0.0, 0.0, 0.0]
+             for point in mechanism.points if point.body == body_name]  # fmt: skip
+    return [np.array([[0.0, 0.0, 0.0], end], dtype=np.float64) for end in ends]
+
+
+def joint_position(body: Any, values: Mapping[str, float]) -> list[float]:
+    """Where the body's joint sits in its parent's frame (``offset``, default 0)."""
+    return [_number(e, values) for e in body.offset] if body.offset else [0.0, 0.0, 0.0]
+
+
+def scene_framing(mechanism, names, poses, paths, values, up_is_y: bool) -> SceneFraming:
+    """Bounds of everything drawn over the run, the plane of motion if there is one, camera and grid."""
+    index = {name: b for b, name in enumerate(names)}
+    moving = [poses[:, :, :3].reshape(-1, 3)] + [path for path in paths.values()]
+    solids_low, solids_high = [], []
+    for body in mechanism.bodies:
+        pose = poses[:, index[body.name]]
+        centre = pose[:, :3] + pose[:, 3:].reshape(-1, 3, 3) @ np.array(_centre_of_mass(body, values))
+        moving.append(centre)
+        reach = _reach(body, values)
+        solids_low.append(centre - reach)
+        solids_high.append(centre + reach)
+    points = np.concatenate(moving + [np.zeros((1, 3))])
+    points = points[np.all(np.isfinite(points), axis=1)]
+    lower = np.min(np.concatenate([points] + solids_low), axis=0)
+    upper = np.max(np.concatenate([points] + solids_high), axis=0)
+    up = np.array([0.0, 1.0, 0.0]) if up_is_y else np.array([0.0, 0.0, 1.0])
+    normal = _plane_normal(points)
+    size = max(float(np.linalg.norm(upper - lower)), 1e-3)
+    centre = (lower + upper) / 2
+    if normal is not None:
+        if abs(normal @ up) > 1 - 1e-9:  # motion in a horizontal plane: seen from above, screen-up is y or -z
+            normal = up.copy()
+            screen_up = np.array([0.0, 0.0, -1.0]) if up_is_y else np.array([0.0, 1.0, 0.0])
+        else:
+            screen_up = up - (up @ normal) * normal
+            screen_up /= np.linalg.norm(screen_up)
+            if np.sum(np.cross(screen_up, normal)) < 0:  # x (or the nearest axis) to the right
+                normal = -normal
+        forward = -normal
+        grid_distance = float(np.min(points @ normal)) - 0.02 * size  # just behind the plane of motion
+        grid_normal = normal
+    else:
+        screen_up = up
+        horizontal = np.array([1.0, 0.0, 0.0])
+        depth = np.cross(up, horizontal)  # -z for y up, +y for z up: towards the viewer's back
+        forward = -(0.55 * horizontal - 0.8 * depth + 0.45 * up)
+        forward /= np.linalg.norm(forward)
+        grid_distance = float(lower @ up)
+        grid_normal = up
+    right = np.cross(forward, screen_up)
+    right /= np.linalg.norm(right)
+    true_up = np.cross(right, forward)
+    corners = np.array([[x, y, z] for x in (lower[0], upper[0]) for y in (lower[1], upper[1])
+                        for z in (lower[2], upper[2])]) - centre  # fmt: skip
+    half_width = float(np.max(np.abs(corners @ right)))
+    half_height = float(np.max(np.abs(corners @ true_up)))
+    # A planar motion is fitted in its plane (solids stick out of it only by their thickness).
+    half_depth = 0.0 if normal is not None else float(np.max(np.abs(corners @ forward)))
+    tangent = math.tan(FIELD_OF_VIEW / 2)
+    distance = MARGIN * max(half_height, half_width / VIEW_ASPECT, 1e-3) / tangent + half_depth
+    eye = centre - distance * forward
+    return SceneFraming(tuple(eye), tuple(centre), tuple(screen_up), tuple(lower), tuple(upper),
+                        None if normal is None else tuple(normal), tuple(grid_normal), grid_distance,
+                        _nice_step(size / 8))  # fmt: skip
+
+
+def _plane_normal(points: np.ndarray) -> np.ndarray | None:
+    """The normal of the plane all ``points`` lie in (snapped to an axis when within rounding), or None."""
+    spread = points - points.mean(axis=0)
+    _, singular, basis = np.linalg.svd(spread, full_matrices=False)
+    if singular[0] == 0 or singular[-1] > PLANAR_TOLERANCE * singular[0]:
+        return None
+    normal = basis[-1]
+    axis = int(np.argmax(np.abs(normal)))
+    if abs(normal[axis]) > 1 - 1e-9:
+        normal = np.eye(3)[axis] * np.sign(normal[axis])
+    return normal / np.linalg.norm(normal)
+
+
+def _nice_step(length: float) -> float:
+    """1, 2 or 5 times a power of ten, at most ``length``."""
+    if not length > 0 or not math.isfinite(length):
+        return 1.0
+    power = 10 ** math.floor(math.log10(length))
+    return max(step * power for step in (1, 2, 5) if step * power <= length)
+
+
+def _length(segment: np.ndarray) -> float:
+    return float(np.linalg.norm(segment[1] - segment[0]))
+
+
+def _number(expression, values, default=0.0) -> float:
     try:
         return float(evaluate(expression, values))
     except (KeyError, ValueError, ArithmeticError, TypeError):
         return default
 
 
-def _view_coordinates(rr, mechanism, values):
+def _up_is_y(mechanism, values) -> bool:
     """Up is against gravity: −y gravity gives a y-up view, otherwise z up."""
     if mechanism.gravity is not None:
-        g = [_value(e, values) for e in mechanism.gravity]
-        if abs(g[1]) > abs(g[2]) and abs(g[1]) >= abs(g[0]):
-            return rr.ViewCoordinates.RIGHT_HAND_Y_UP
-    return rr.ViewCoordinates.RIGHT_HAND_Z_UP
+        g = [_number(e, values) for e in mechanism.gravity]
+        return abs(g[1]) > abs(g[2]) and abs(g[1]) >= abs(g[0])
+    return False
 
 
-def _shape(rr, body, values):
+def _centre_of_mass(body, values) -> list[float]:
+    return [_number(e, values) for e in body.centre_of_mass] if body.centre_of_mass else [0.0, 0.0, 0.0]
+
+
+def _reach(body, values) -> float:
+    """How far the body's shape reaches from its centre of mass (0 without a shape)."""
     if body.shape is None:
-        return None
-    centre = [_value(e, values) for e in body.centre_of_mass] if body.centre_of_mass else [0.0, 0.0, 0.0]
+        return 0.0
     dims, kind = body.shape.dimensions, body.shape.kind
     if kind == "box":
-        return rr.Boxes3D(half_sizes=[[_value(e, values) / 2 for e in dims["size"]]], centers=[centre], fill_mode="solid")
+        return 0.5 * math.hypot(*(_number(e, values) for e in dims["size"]))
     if kind == "sphere":
-        r = _value(dims["radius"], values)
-        return rr.Ellipsoids3D(half_sizes=[[r, r, r]], centers=[centre], fill_mode="solid")
+        return _number(dims["radius"], values)
+    if kind == "cylinder":
+        return math.hypot(_number(dims["radius"], values), _number(dims["length"], values) / 2)
+    if kind == "rod":
+        return _number(dims["length"], values) * (0.5 + ROD_RADIUS)
+    return 0.0
+
+
+_TURN_TO = {"x": ([0, 1, 0], 90.0), "y": ([1, 0, 0], -90.0), "z": ([0, 0, 1], 0.0)}  # +z onto the shape's axis
+
+
+def _shape(rr, body, values, colour):
+    """The body's shape, solid, in its colour; None without one (a `point` shape is a marker)."""
+    if body.shape is None:
+        return None
+    centre = _centre_of_mass(body, values)
+    dims, kind = body.shape.dimensions, body.shape.kind
+    if kind == "box":
+        half = [[_number(e, values) / 2 for e in dims["size"]]]
+        return rr.Boxes3D(half_sizes=half, centers=[centre], fill_mode="solid", colors=[colour])
+    if kind == "sphere":
+        r = _number(dims["radius"], values)
+        return rr.Ellipsoids3D(half_sizes=[[r, r, r]], centers=[centre], fill_mode="solid", colors=[colour])
     if kind in ("cylinder", "rod"):
-        length = _value(dims["length"], values)
-        radius = _value(dims["radius"], values) if kind == "cylinder" else 0.02 * max(length, 1e-3)
-        turn = {"x": rr.RotationAxisAngle(axis=[0, 1, 0], degrees=90), "y": rr.RotationAxisAngle(axis=[1, 0, 0], degrees=-90),
-                "z": rr.RotationAxisAngle(axis=[0, 0, 1], degrees=0)}[dims.get("axis", "z")]  # fmt: skip
-        return rr.Cylinders3D(lengths=[length], radii=[radius], centers=[centre], rotation_axis_angles=[turn])
-    return rr.Points3D([centre], radii=0.03)
+        length = _number(dims["length"], values)
+        axis, degrees = _TURN_TO[dims.get("axis") or ("x" if kind == "rod" else "z")]
+        turn = rr.RotationAxisAngle(axis=axis, degrees=degrees)
+        if kind == "cylinder":
+            radius = _number(dims["radius"], values)
+            return rr.Cylinders3D(lengths=[length], radii=[radius], centers=[centre], rotation_axis_angles=[turn],
+                                  fill_mode="solid", colors=[colour])  # fmt: skip
+        # A capsule runs +z from its translation: start half a length behind the centre, along the axis.
+        direction = np.zeros(3)
+        direction["xyz".index(dims.get("axis") or "x")] = 1.0
+        start = np.asarray(centre) - direction * length / 2
+        return rr.Capsules3D(lengths=[length], radii=[ROD_RADIUS * max(length, 1e-3)], translations=[start],
+                             rotation_axis_angles=[turn], fill_mode="solid", colors=[colour])  # fmt: skip
+    return rr.Points3D([centre], radii=0.03, colors=[colour])

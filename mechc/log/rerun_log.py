@@ -2,13 +2,17 @@
 
 Entities (paths escaped with ``rr.new_entity_path``)::
 
-    coordinates/<q>        rates/<q>_dot
-    energy/T  energy/V  energy/E  energy/H  energy/power  energy/residual
+    coordinates/<q>        rates/<q>_dot          momenta/p_<q>        states/<x>
+    energy/T  energy/V  energy/E  energy/H  energy/power  energy/residual  (and dH_dt, ... H_d)
+    constraints/lambda_<c> (the multiplier λ of constraint c)  constraints/<c>_position_residual ...
     inputs/<name>          outputs/<name>
+    world/...              the 3D view of a model with bodies (see ``rerun_bodies``)
     model/source           the model file (static TextDocument)
     outcome                how the run ended (TextLog at the end time)
 
-Timelines: ``sim_time`` (duration, exact nanoseconds) and ``step`` (the row index).
+Each series carries its legend name, colour and width (static ``SeriesLines``); the default
+blueprint puts them in panels by kind and unit (``series_layout``) beside the 3D view and the
+model text. Timelines: ``sim_time`` (duration, exact nanoseconds) and ``step`` (the row index).
 The run's metadata are recording properties ``model``, ``parameters`` and ``units``.
 """
 
@@ -26,42 +30,51 @@ from ..errors import OutputError
 from ..simulate.trajectory import Trajectory
 from ._run_info import integrator_name, run_summary
 from .atomic import atomic_path
+from .legend_placement import place_legend
+from .model_facts import model_facts
+from .series_layout import GROUPS as GROUPS
+from .series_layout import ModelFacts, Panel, owner_colours, panels
 
-# Observed quantities named as in the generated ``observe`` kernel -> entity under energy/.
-ENERGY_ENTITIES = {
-    "T": "T",
-    "V": "V",
-    "E": "E",
-    "H": "H",
-    "power": "power",
-    "power_residual": "residual",
-}
-GROUPS = ("energy", "inputs", "outputs")
-_GROUP_TITLES = {"energy": "Energy", "inputs": "Inputs", "outputs": "Outputs"}
+PLOT_SHARE = 0.6  # of the width, for the grid of plots; the 3D view and the model text take the rest
+PLOT_SHARE_WITHOUT_3D = 0.72  # the model text alone needs less
+PLOTS_PER_ROW = 3
+SCREEN = (1920, 1080)  # px; the legends are placed for this window size
 
 
 def write_rrd(
     trajectory: Trajectory,
     path: str | os.PathLike[str],
     *,
+    model: Any = None,
     recording_id: str | uuid.UUID | None = None,
     application_id: str = "mechc",
     groups: Mapping[str, str] | None = None,
     extra_logger: Callable[[Any], None] | None = None,
-    spatial: bool = False,
+    spatial: bool | None = None,
 ) -> Path:
     """Write ``trajectory`` as a rerun recording at ``path`` (atomically) and return the path.
 
-    ``groups`` maps an observed name to ``"energy"``, ``"inputs"`` or ``"outputs"``;
-    names it leaves out go to ``energy`` when they are one of ``T V E H power
-    power_residual``, else to ``outputs``. ``extra_logger(rec)`` may log more (3D
-    geometry) into the ``rr.RecordingStream`` before the file is closed; ``spatial`` adds a
-    3D view of ``/world`` to the default blueprint.
+    ``model`` is the ``CompiledModel`` that ran (``mechc.compile_model``): with it the
+    recording knows the inputs, controls, constraints, units and bodies of the model, and a
+    model with bodies gets its 3D view. ``groups`` maps an observed name to ``"energy"``,
+    ``"inputs"``, ``"outputs"`` or ``"constraints"`` (overriding what the model says).
+    ``extra_logger(rec)`` may log more into the ``rr.RecordingStream`` before the file is
+    closed; ``spatial`` adds (or with False removes) the 3D view of ``/world``.
     """
     import rerun as rr
 
+    from .rerun_bodies import body_scene
+
     target = Path(path)
-    placement = observed_entities(trajectory.observed_names, groups)
+    if model is not None:
+        facts = model_facts(model)
+    else:  # the run's units of its state variables (the others are parameters')
+        facts = ModelFacts(units={n: u for n, u in trajectory.units.items() if n in trajectory.state_names})
+    layout = panels(trajectory.state_names, trajectory.observed_names, facts, groups)
+    scene = None
+    if model is not None and spatial is not False:
+        scene = body_scene(model, trajectory, owner_colours(trajectory.state_names, trajectory.observed_names,
+                                                            facts, groups))  # fmt: skip
     rec = rr.RecordingStream(
         application_id, recording_id=recording_id if recording_id is not None else uuid.uuid4()
     )
@@ -70,46 +83,22 @@ def write_rrd(
             f"cannot write `{target}`: rerun logging is disabled (RERUN=off in the environment); "
             "unset RERUN to write recordings"
         )
+    spatial_view = scene.view() if scene is not None else _plain_spatial_view() if spatial else None
     with atomic_path(target) as temporary:
         try:
-            rec.save(temporary, default_blueprint=_blueprint(trajectory, placement, spatial))
+            rec.save(temporary, default_blueprint=_blueprint(trajectory, layout, spatial_view))
             if hasattr(rec, "set_log_time_enabled"):
                 rec.set_log_time_enabled(False)  # a simulation has no meaningful wall-clock timeline
             _log_properties(rec, trajectory)
-            _log_series(rec, trajectory, placement)
+            _log_series(rec, trajectory, layout)
             _log_model_and_outcome(rec, trajectory)
+            if scene is not None:
+                scene.log(rec)
             if extra_logger is not None:
                 extra_logger(rec)
         finally:
             rec.disconnect()  # flushes and writes the footer; must precede the rename
     return target
-
-
-def observed_entities(
-    observed_names: tuple[str, ...], groups: Mapping[str, str] | None = None
-) -> dict[str, tuple[str, str]]:
-    """Observed name -> (group, entity name) for every observed quantity."""
-    groups = dict(groups or {})
-    unknown = sorted(set(groups) - set(observed_names))
-    if unknown:
-        raise ValueError(
-            f"groups names {unknown} that are not observed; the observed names are {list(observed_names)}"
-        )
-    placement = {}
-    for name in observed_names:
-        group = groups.get(name, "energy" if name in ENERGY_ENTITIES else "outputs")
-        if group not in GROUPS:
-            raise ValueError(
-                f"group of `{name}` must be one of {GROUPS}, got {group!r}; e.g. groups={{{name!r}: 'outputs'}}"
-            )
-        entity = ENERGY_ENTITIES.get(name, name) if group == "energy" else name
-        placement[name] = (group, entity)
-    return placement
-
-
-def _coordinates_and_rates(trajectory: Trajectory) -> tuple[tuple[str, ...], tuple[str, ...]]:
-    n = len(trajectory.state_names) // 2
-    return trajectory.state_names[:n], trajectory.state_names[n:]
 
 
 def _log_properties(rec: Any, trajectory: Trajectory) -> None:
@@ -145,7 +134,7 @@ def _any_values(values: Mapping[str, str | float | int]) -> Any:
     return properties
 
 
-def _log_series(rec: Any, trajectory: Trajectory, placement: Mapping[str, tuple[str, str]]) -> None:
+def _log_series(rec: Any, trajectory: Trajectory, layout: tuple[Panel, ...]) -> None:
     """Every column with one ``send_columns`` call per entity (never one ``log`` per row)."""
     import rerun as rr
 
@@ -155,15 +144,13 @@ def _log_series(rec: Any, trajectory: Trajectory, placement: Mapping[str, tuple[
         rr.TimeColumn("sim_time", duration=nanoseconds.astype("timedelta64[ns]")),
         rr.TimeColumn("step", sequence=np.arange(len(nanoseconds), dtype=np.int64)),
     ]
-    coordinates, rates = _coordinates_and_rates(trajectory)
-    series = [("coordinates", name, name) for name in coordinates]
-    series += [("rates", name, name) for name in rates]
-    series += [(group, entity, name) for name, (group, entity) in placement.items()]
-    for group, entity, name in series:
-        entity_path = rr.new_entity_path([group, entity])
-        rec.log(entity_path, rr.SeriesLines(names=name), static=True)
-        values = np.ascontiguousarray(trajectory.column(name), dtype=np.float64)
-        rec.send_columns(entity_path, indexes=times, columns=rr.Scalars.columns(scalars=values))
+    for panel in layout:
+        for series in panel.series:
+            entity_path = rr.new_entity_path(list(series.entity))
+            style = rr.SeriesLines(names=series.label, colors=[series.colour], widths=[series.width])
+            rec.log(entity_path, style, static=True)
+            values = np.ascontiguousarray(trajectory.column(series.column), dtype=np.float64)
+            rec.send_columns(entity_path, indexes=times, columns=rr.Scalars.columns(scalars=values))
 
 
 def _log_model_and_outcome(rec: Any, trajectory: Trajectory) -> None:
@@ -180,26 +167,71 @@ def _log_model_and_outcome(rec: Any, trajectory: Trajectory) -> None:
     rec.reset_time()
 
 
-def _blueprint(trajectory: Trajectory, placement: Mapping[str, tuple[str, str]], spatial: bool = False) -> Any:
-    """Time series of coordinates, rates, energy, inputs and outputs beside the model text."""
+def _blueprint(trajectory: Trajectory, layout: tuple[Panel, ...], spatial_view: Any = None) -> Any:
+    """The 3D view (with bodies) and the model text on the left, the plot panels in a grid on the right.
+
+    A series that is exactly zero over the whole run (the z of a planar motion) stays in the recording but is
+    left out of a panel that has other series; the panel's title names it (``tool_z ≡ 0``).
+    """
+    import rerun as rr
     import rerun.blueprint as rrb
 
-    coordinates, rates = _coordinates_and_rates(trajectory)
-    present = {group for group, _ in placement.values()}
+    share = PLOT_SHARE if spatial_view is not None else PLOT_SHARE_WITHOUT_3D
+    rows = panel_rows(len(layout))
     plots = []
-    if coordinates:
-        plots.append(rrb.TimeSeriesView(name="Coordinates", origin="/coordinates", contents=["/coordinates/**"]))
-    if rates:
-        plots.append(rrb.TimeSeriesView(name="Rates", origin="/rates", contents=["/rates/**"]))
-    for group in GROUPS:
-        if group in present:
-            plots.append(rrb.TimeSeriesView(name=_GROUP_TITLES[group], origin=f"/{group}", contents=[f"/{group}/**"]))
-    side = rrb.Vertical(
-        rrb.TextDocumentView(name="Model", origin="/model"),
-        rrb.TextLogView(name="Outcome", origin="/outcome"),
-        row_shares=[4, 1],
+    for panel, in_row in zip(layout, [n for n in rows for _ in range(n)]):
+        # The plot area of this panel on a 1920 x 1080 screen (titles, axes and the time panel taken off).
+        width, height = SCREEN[0] * share / in_row - 70, (SCREEN[1] - 90) / max(len(rows), 1) - 55
+        zero = [s for s in panel.series if _is_zero(trajectory.column(s.column))]
+        shown = [s for s in panel.series if s not in zero] or list(panel.series)
+        hidden = [s.label for s in panel.series if s not in shown]
+        title = f"{panel.title} · {', '.join(hidden)} ≡ 0" if hidden else panel.title
+        legend = place_legend(trajectory.times, [trajectory.column(s.column) for s in shown],
+                              [s.label for s in shown], width=width, height=height)  # fmt: skip
+        plots.append(rrb.TimeSeriesView(
+            name=title,
+            origin="/",
+            contents=[str(rr.new_entity_path(list(s.entity))) for s in shown],
+            plot_legend=rrb.PlotLegend(corner=getattr(rrb.Corner2D, legend.corner), visible=True),
+            axis_y=rrb.ScalarAxis(range=legend.value_range, zoom_lock=False) if legend.value_range else None,
+        ))  # fmt: skip
+    model = rrb.TextDocumentView(name="Model", origin="/model")
+    outcome = rrb.TextLogView(name="Outcome", origin="/outcome")
+    grid = None
+    if plots:
+        chunks, start = [], 0
+        for n in rows:
+            chunks.append(rrb.Horizontal(*plots[start:start + n]) if n > 1 else plots[start])
+            start += n
+        grid = rrb.Vertical(*chunks) if len(chunks) > 1 else chunks[0]
+    if spatial_view is not None:
+        left = rrb.Vertical(spatial_view, model, outcome, row_shares=[6, 3, 1])
+    else:
+        left = rrb.Vertical(model, outcome, row_shares=[8, 1])
+    plot_share = round(100 * share)
+    layout_view = rrb.Horizontal(left, grid, column_shares=[100 - plot_share, plot_share]) if grid is not None else left
+    return rrb.Blueprint(
+        layout_view,
+        rrb.BlueprintPanel(state="collapsed"),
+        rrb.SelectionPanel(state="collapsed"),
+        rrb.TimePanel(timeline="sim_time", state="collapsed"),
+        collapse_panels=False,
     )
-    layout = rrb.Horizontal(rrb.Vertical(*plots), side, column_shares=[3, 1]) if plots else side
-    if spatial:
-        layout = rrb.Horizontal(rrb.Spatial3DView(name="Bodies", origin="/world"), layout, column_shares=[2, 3])
-    return rrb.Blueprint(layout, rrb.TimePanel(timeline="sim_time"), collapse_panels=False)
+
+
+def panel_rows(count: int) -> list[int]:
+    """Panels per row: one per row up to 3, then rows of at most 3 filled evenly (7 -> 3, 2, 2)."""
+    if count <= 3:
+        return [1] * count
+    rows = -(-count // PLOTS_PER_ROW)
+    return [count // rows + (1 if k < count % rows else 0) for k in range(rows)]
+
+
+def _is_zero(values: np.ndarray) -> bool:
+    return values.size > 0 and not np.any(values)
+
+
+def _plain_spatial_view() -> Any:
+    import rerun.blueprint as rrb
+
+    return rrb.Spatial3DView(name="Bodies", origin="/world")
