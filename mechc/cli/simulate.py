@@ -31,6 +31,11 @@ def simulate(
     csv: Annotated[Optional[Path], typer.Option(help="Also write the table as CSV.")] = None,
     parquet: Annotated[Optional[Path], typer.Option(help="Also write the table as Parquet.")] = None,
     no_rrd: Annotated[bool, typer.Option("--no-rrd", help="Do not write the .rrd recording.")] = False,
+    body_columns: Annotated[
+        Optional[bool],
+        typer.Option("--body-columns/--no-body-columns",
+                     help="Body poses and angular velocities in the CSV/Parquet tables (default: up to 6 bodies)."),
+    ] = None,
     quiet: Annotated[bool, typer.Option("--quiet", "-q", help="Print only the summary.")] = False,
     project: Annotated[
         Optional[bool],
@@ -53,7 +58,7 @@ def simulate(
         compiled, run = _run(file, timer, set_ or [], duration, dt, integrator, step, rtol, atol, max_steps,
                              constraints)  # fmt: skip
         with timer.stage("write", "writing outputs"):
-            written = _write(compiled, run, out, csv, parquet, no_rrd)
+            written = _write(compiled, run, out, csv, parquet, no_rrd, body_columns)
     except MechcError as error:
         raise fail(error) from None
     _summary(out_console, run, written)
@@ -122,7 +127,7 @@ def _with_options(chosen, **options):
     return integrator_from_name(chosen.name, **{**asdict(chosen), **given}) if given else chosen
 
 
-def _write(compiled, run, out, csv, parquet, no_rrd) -> list[Path]:
+def _write(compiled, run, out, csv, parquet, no_rrd, body_columns=None) -> list[Path]:
     from ..log import write_csv, write_parquet, write_rrd
 
     written = []
@@ -130,9 +135,9 @@ def _write(compiled, run, out, csv, parquet, no_rrd) -> list[Path]:
         target = out if out is not None else Path(f"{run.model_name}.rrd")
         written.append(write_rrd(run, target, model=compiled))
     if csv is not None:
-        written.append(write_csv(run, csv))
+        written.append(write_csv(run, csv, model=compiled, body_columns=body_columns))
     if parquet is not None:
-        written.append(write_parquet(run, parquet))
+        written.append(write_parquet(run, parquet, model=compiled, body_columns=body_columns))
     return written
 
 

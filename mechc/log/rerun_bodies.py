@@ -123,9 +123,9 @@ class BodyScene:
         for point in self.mechanism.points:
             colour = self.colour(point.body)
             path = self.point_paths[point.name]
-            # The path in a light shade of the body's colour, the point itself in a dark one: both stand out.
-            rec.log(f"world/paths/{point.name}", rr.LineStrips3D([path], radii=PATH_RADIUS * scale,
-                                                                 colors=[shade(colour, 2, 3)]), static=True)  # fmt: skip
+            # The path thin in the body's colour, the point itself in a dark shade of it: both stand out.
+            rec.log(f"world/paths/{point.name}", rr.LineStrips3D([path], radii=PATH_RADIUS * scale, colors=[colour]),
+                    static=True)  # fmt: skip
             marker = f"world/points/{point.name}"
             rec.log(marker, rr.Points3D.from_fields(radii=MARKER_RADIUS * scale, colors=[shade(colour, 0, 3)]),
                     static=True)  # fmt: skip
@@ -182,7 +182,8 @@ def link_segments(mechanism: Any, body_name: str, values: Mapping[str, float]) -
     ends = [joint_position(child, values) for child in mechanism.bodies if child.parent == body_name]
     ends += [[_number(e, values) for e in point.position] if point.position else [0.0, 0.0, 0.0]
              for point in mechanism.points if point.body == body_name]  # fmt: skip
-    return [np.array([[0.0, 0.0, 0.0], end], dtype=np.float64) for end in ends]
+    unique = list(dict.fromkeys(tuple(end) for end in ends))  # a point at a child's joint: one segment
+    return [np.array([[0.0, 0.0, 0.0], end], dtype=np.float64) for end in unique]
 
 
 def joint_position(body: Any, values: Mapping[str, float]) -> list[float]:
@@ -194,22 +195,22 @@ def scene_framing(mechanism, names, poses, paths, values, up_is_y: bool) -> Scen
     """Bounds of everything drawn over the run, the plane of motion if there is one, camera and grid."""
     index = {name: b for b, name in enumerate(names)}
     moving = [poses[:, :, :3].reshape(-1, 3)] + [path for path in paths.values()]
-    solids_low, solids_high = [], []
+    solids, reaches = [], []
     for body in mechanism.bodies:
         pose = poses[:, index[body.name]]
         centre = pose[:, :3] + pose[:, 3:].reshape(-1, 3, 3) @ np.array(_centre_of_mass(body, values))
         moving.append(centre)
-        reach = _reach(body, values)
-        solids_low.append(centre - reach)
-        solids_high.append(centre + reach)
-    points = np.concatenate(moving + [np.zeros((1, 3))])
-    points = points[np.all(np.isfinite(points), axis=1)]
-    lower = np.min(np.concatenate([points] + solids_low), axis=0)
-    upper = np.max(np.concatenate([points] + solids_high), axis=0)
+        if _reach(body, values) > 0:
+            solids.append(centre)
+            reaches.append(np.full(len(centre), _reach(body, values)))
+    points = _finite(np.concatenate(moving + [np.zeros((1, 3))]))
+    solid_centres = _finite(np.concatenate(solids)) if solids else np.zeros((0, 3))
+    solid_reach = np.concatenate(reaches)[np.all(np.isfinite(np.concatenate(solids)), axis=1)] if solids else np.zeros(0)
+    lower = np.min(np.concatenate([points, solid_centres - solid_reach[:, None]]), axis=0)
+    upper = np.max(np.concatenate([points, solid_centres + solid_reach[:, None]]), axis=0)
     up = np.array([0.0, 1.0, 0.0]) if up_is_y else np.array([0.0, 0.0, 1.0])
     normal = _plane_normal(points)
     size = max(float(np.linalg.norm(upper - lower)), 1e-3)
-    centre = (lower + upper) / 2
     if normal is not None:
         if abs(normal @ up) > 1 - 1e-9:  # motion in a horizontal plane: seen from above, screen-up is y or -z
             normal = up.copy()
@@ -233,18 +234,34 @@ def scene_framing(mechanism, names, poses, paths, values, up_is_y: bool) -> Scen
     right = np.cross(forward, screen_up)
     right /= np.linalg.norm(right)
     true_up = np.cross(right, forward)
-    corners = np.array([[x, y, z] for x in (lower[0], upper[0]) for y in (lower[1], upper[1])
-                        for z in (lower[2], upper[2])]) - centre  # fmt: skip
-    half_width = float(np.max(np.abs(corners @ right)))
-    half_height = float(np.max(np.abs(corners @ true_up)))
-    # A planar motion is fitted in its plane (solids stick out of it only by their thickness).
-    half_depth = 0.0 if normal is not None else float(np.max(np.abs(corners @ forward)))
-    tangent = math.tan(FIELD_OF_VIEW / 2)
-    distance = MARGIN * max(half_height, half_width / VIEW_ASPECT, 1e-3) / tangent + half_depth
-    eye = centre - distance * forward
-    return SceneFraming(tuple(eye), tuple(centre), tuple(screen_up), tuple(lower), tuple(upper),
+    target, distance = _fit(points, solid_centres, solid_reach, right, true_up, forward)
+    eye = target - distance * forward
+    return SceneFraming(tuple(eye), tuple(target), tuple(screen_up), tuple(lower), tuple(upper),
                         None if normal is None else tuple(normal), tuple(grid_normal), grid_distance,
                         _nice_step(size / 8))  # fmt: skip
+
+
+def _fit(points, centres, reach, right, up, forward) -> tuple[np.ndarray, float]:
+    """Target and distance at which every point (and every solid's sphere of reach) is in the view.
+
+    Offsets across the view (a along ``right``, b along ``up``) are centred on the target; a point at depth z
+    towards the eye is seen if D - z >= MARGIN max(|a| / (tan(fov/2) aspect), |b| / tan(fov/2)).
+    """
+    every = np.concatenate([points, centres])
+    margin = np.concatenate([np.zeros(len(points)), reach])
+    a, b = every @ right, every @ up
+    mid_a = (np.max(a + margin) + np.min(a - margin)) / 2
+    mid_b = (np.max(b + margin) + np.min(b - margin)) / 2
+    mid_z = float(np.mean(every @ forward))
+    target = mid_a * right + mid_b * up + mid_z * forward
+    tangent = math.tan(FIELD_OF_VIEW / 2)
+    z = -(every - target) @ forward + margin  # towards the eye; a solid's near side
+    need = np.maximum((np.abs(a - mid_a) + margin) / (tangent * VIEW_ASPECT), (np.abs(b - mid_b) + margin) / tangent)
+    return target, max(float(np.max(z + MARGIN * need)), 1e-3)
+
+
+def _finite(points: np.ndarray) -> np.ndarray:
+    return points[np.all(np.isfinite(points), axis=1)]
 
 
 def _plane_normal(points: np.ndarray) -> np.ndarray | None:

@@ -1,39 +1,70 @@
-"""Tables of a trajectory: CSV (exact decimal floats) and Parquet (with run metadata)."""
+"""Tables of a trajectory: CSV (exact decimal floats) and Parquet (with run metadata).
+
+The columns are ``trajectory.names`` (``t``, the state, the observed quantities), with the multiplier λ
+of each constraint named ``lambda_<constraint>``; given the compiled ``model`` of a model with bodies,
+then each body's pose and angular velocity (``body_columns``): by default for up to
+``DEFAULT_BODY_LIMIT`` bodies, on request (``body_columns=True``) for more.
+"""
 
 from __future__ import annotations
 
 import json
 import os
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
 from ..simulate.trajectory import Trajectory
 from ._run_info import mechc_version, run_summary
 from .atomic import atomic_output, atomic_path
+from .body_columns import DEFAULT_BODY_LIMIT
+from .body_columns import body_columns as body_pose_columns
+from .series_layout import ModelFacts, constraint_names, lambda_label
 
 # 17 significant digits make every float64 round-trip exactly (IEEE 754 binary64).
 _EXACT_FLOAT = "%.17g"
 
 
-def write_csv(trajectory: Trajectory, path: str | os.PathLike[str]) -> Path:
-    """Write one row per time, columns ``trajectory.names``; floats read back bit-identical."""
+def table_columns(
+    trajectory: Trajectory, *, model: Any = None, body_columns: bool | None = None
+) -> dict[str, np.ndarray]:
+    """Column name -> float64 values, in table order (see the module docstring)."""
+    facts = ModelFacts(constraints=tuple(c.name for c in getattr(getattr(model, "model", None), "constraints", ())))
+    multipliers = set(constraint_names(trajectory.observed_names, facts if model is not None else ModelFacts()))
+    # Validation refuses a declared `lambda_<constraint>`, so the renamed columns are new names.
+    columns = {(lambda_label(name) if name in multipliers else name): trajectory.column(name)
+               for name in trajectory.names}  # fmt: skip
+    if model is not None and body_columns is not False:
+        bodies = tuple(getattr(model.module, "BODY_NAMES", ()))
+        if body_columns or len(bodies) <= DEFAULT_BODY_LIMIT:
+            columns.update(body_pose_columns(model, trajectory))  # `<body>.x`: a dot no declared name has
+    return {name: np.ascontiguousarray(values, dtype=np.float64) for name, values in columns.items()}
+
+
+def write_csv(
+    trajectory: Trajectory, path: str | os.PathLike[str], *, model: Any = None, body_columns: bool | None = None
+) -> Path:
+    """Write one row per time, with the columns of :func:`table_columns`; floats read back bit-identical."""
     target = Path(path)
+    columns = table_columns(trajectory, model=model, body_columns=body_columns)
     with atomic_output(target, "w", encoding="utf-8", newline="") as file:
         np.savetxt(
             file,
-            trajectory.table(),
+            np.column_stack(list(columns.values())),
             fmt=_EXACT_FLOAT,
             delimiter=",",
             newline="\n",
-            header=",".join(trajectory.names),
+            header=",".join(columns),
             comments="",
         )
     return target
 
 
-def write_parquet(trajectory: Trajectory, path: str | os.PathLike[str]) -> Path:
-    """Write one float64 column per name; the schema metadata records the run.
+def write_parquet(
+    trajectory: Trajectory, path: str | os.PathLike[str], *, model: Any = None, body_columns: bool | None = None
+) -> Path:
+    """Write one float64 column per name of :func:`table_columns`; the schema metadata records the run.
 
     Metadata keys (UTF-8 strings): ``mechc.model``, ``mechc.integrator``,
     ``mechc.version``, ``mechc.outcome`` (the :class:`Outcome` member name),
@@ -44,10 +75,8 @@ def write_parquet(trajectory: Trajectory, path: str | os.PathLike[str]) -> Path:
     import pyarrow.parquet as pq
 
     target = Path(path)
-    table = pa.table(
-        {name: pa.array(np.ascontiguousarray(trajectory.column(name), dtype=np.float64))
-         for name in trajectory.names}
-    )
+    columns = table_columns(trajectory, model=model, body_columns=body_columns)
+    table = pa.table({name: pa.array(values) for name, values in columns.items()})
     table = table.replace_schema_metadata(parquet_metadata(trajectory))
     with atomic_path(target) as temporary:
         pq.write_table(table, temporary)

@@ -100,6 +100,19 @@ def _name_is_new(reader: ExpressionReader, loc: tuple, name: str, names: dict[st
                 )
             )
             return False
+    force = f"lambda_{name}"  # the constraint force's column in tables and recordings
+    for section in ("coordinates", "inputs", "outputs"):
+        if force in names[section]:
+            line = reader.source.key_span((section, force)).line
+            reader.diagnostics.append(
+                Diagnostic(
+                    f"constraint `{name}` logs its force as `{force}`, which is declared as "
+                    f"{article(KIND[section])} on line {line}",
+                    span,
+                    f"rename the constraint or the {KIND[section]} `{force}`",
+                )
+            )
+            return False
     if name in seen:
         reader.diagnostics.append(
             Diagnostic(
