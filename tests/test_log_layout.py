@@ -150,3 +150,24 @@ def test_legend_hides_no_data(case):
         assert placement.value_range is not None and placement.value_range[1] > 1.05
     if case == "decaying":
         assert placement.corner.startswith("Right") and placement.value_range is None
+
+
+def test_points_of_one_body_get_turns_of_its_hue():
+    """The puck's centre keeps the puck's hue, its rim takes the hue turned by POINT_TURN: each point's path and
+    components are told apart while both read as the puck's."""
+    import colorsys
+
+    from mechc.log.colours import POINT_TURN
+    from mechc.log.series_layout import owner_colours
+
+    facts = ModelFacts(coordinates=("x", "theta"), bodies=("puck",), coordinate_body={"x": "puck", "theta": "puck"},
+                       point_body={"centre": "puck", "rim": "puck"})  # fmt: skip
+    observed = ("T", "V", "E", "H", "power", "power_residual") + tuple(
+        f"{p}_{k}" for p in ("centre", "rim") for k in ("x", "y", "z"))
+    colours = owner_colours(("x", "theta", "x_dot", "theta_dot"), observed, facts)
+    assert colours["centre"] == colours["puck"] == PALETTE[0]
+    hue = lambda c: colorsys.rgb_to_hls(*(v / 255 for v in c))[0] * 360  # noqa: E731
+    assert (hue(colours["rim"]) - hue(colours["puck"])) % 360 == pytest.approx(POINT_TURN, abs=1.0)
+    [positions] = [p for p in panels(("x", "theta", "x_dot", "theta_dot"), observed, facts) if p.title == "Positions"]
+    assert len({s.colour for s in positions.series}) == 6
+    assert [s.colour for s in positions.series][3:] == [shade(colours["rim"], k, 3) for k in range(3)]

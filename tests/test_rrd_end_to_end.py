@@ -49,3 +49,45 @@ def test_damped_pendulum_recording_holds_the_run(tmp_path):
     _, residual = _series(reader, "/energy/residual")
     assert np.max(np.abs(residual)) < 1e-9
     assert reader.blueprints(), "the recording carries a default blueprint"
+
+
+def _view_names(reader):
+    [blueprint] = reader.blueprints()
+    names = []
+    for chunk in reader.stream(store=blueprint).to_chunks():
+        table = pa.Table.from_batches([chunk.to_record_batch()])
+        if "ViewBlueprint:display_name" in table.column_names:
+            names += [n for row in table["ViewBlueprint:display_name"].to_pylist() for n in row]
+    return names
+
+
+def test_cartesian_pendulum_recording_groups_the_constraint_force(tmp_path):
+    """`mechc simulate` puts λ under /constraints/lambda_rod (not a bare /outputs/rod), with its residuals, and the
+    power-balance residual in a panel of its own; λ = −(m/l)(ẋ² + ẏ² + g y) (notes eq. 1.18)."""
+    path = tmp_path / "cartesian.rrd"
+    result = CliRunner().invoke(app, ["simulate", str(MODELS / "pendulum_cartesian.yaml"), "--duration", "2",
+                                      "--out", str(path), "-q"])
+    assert result.exit_code == 0, result.output
+    reader = RrdReader(path)
+    _, force = _series(reader, "/constraints/lambda_rod")
+    expected = compile_model(MODELS / "pendulum_cartesian.yaml").simulate(duration=2.0)
+    x_dot, y_dot, y = (expected.column(n) for n in ("x_dot", "y_dot", "y"))
+    np.testing.assert_allclose(force, -(1.0 / 1.0) * (x_dot**2 + y_dot**2 + 9.81 * y), rtol=1e-7)
+    assert read_entity(reader, "/constraints/lambda_rod", static=True)["SeriesLines:names"].to_pylist() == [["lambda_rod"]]
+    for absent in ("/outputs/rod", "/outputs/rod_position_residual"):
+        assert not reader.stream().filter(content=absent).to_chunks(), absent
+    names = _view_names(reader)
+    assert {"Coordinates (m)", "Rates (m/s)", "Constraint forces λ", "Constraint residuals", "Power balance residual",
+            "Outputs"} <= set(names)
+    assert "Bodies" not in names  # no bodies, no 3D view
+
+
+def test_bodies_recording_has_the_3d_view_beside_the_panels(tmp_path):
+    path = tmp_path / "arm.rrd"
+    result = CliRunner().invoke(app, ["simulate", str(MODELS / "planar_manipulator.yaml"), "--duration", "1",
+                                      "--out", str(path), "-q"])
+    assert result.exit_code == 0, result.output
+    names = _view_names(RrdReader(path))
+    assert names.count("Bodies") == 1
+    assert {"Coordinates (rad)", "Rates (rad/s)", "Energy", "Positions · tool_z ≡ 0", "Velocities · tool_vz ≡ 0",
+            "Accelerations · tool_az ≡ 0", "Model", "Outcome"} <= set(names)

@@ -121,7 +121,7 @@ class BodyScene:
                 rec.log(f"world/{body.name}/link", rr.LineStrips3D(segments, radii=LINK_RADIUS * scale,
                                                                    colors=[colour]), static=True)  # fmt: skip
         for point in self.mechanism.points:
-            colour = self.colour(point.body)
+            colour = tuple(self.colours.get(point.name, self.colour(point.body)))
             path = self.point_paths[point.name]
             # The path thin in the body's colour, the point itself in a dark shade of it: both stand out.
             rec.log(f"world/paths/{point.name}", rr.LineStrips3D([path], radii=PATH_RADIUS * scale, colors=[colour]),
@@ -132,7 +132,7 @@ class BodyScene:
             rec.send_columns(marker, indexes=times, columns=rr.Points3D.columns(positions=path))
 
     def _log_frame(self, rec, rr, scale: float) -> None:
-        length = _nice_step(0.25 * scale)
+        length = axes_length(scale)
         rec.log("world/frame/axes", rr.Arrows3D(vectors=np.eye(3) * length, radii=0.004 * scale, colors=AXES_COLOURS,
                                                 labels=["x", "y", "z"]), static=True)  # fmt: skip
         pivots = [joint_position(body, self.values) for body in self.mechanism.bodies
@@ -234,11 +234,17 @@ def scene_framing(mechanism, names, poses, paths, values, up_is_y: bool) -> Scen
     right = np.cross(forward, screen_up)
     right /= np.linalg.norm(right)
     true_up = np.cross(right, forward)
-    target, distance = _fit(points, solid_centres, solid_reach, right, true_up, forward)
+    axes = np.eye(3) * axes_length(size)  # the tips of the world axes are in the view too
+    target, distance = _fit(np.concatenate([points, axes]), solid_centres, solid_reach, right, true_up, forward)
     eye = target - distance * forward
     return SceneFraming(tuple(eye), tuple(target), tuple(screen_up), tuple(lower), tuple(upper),
                         None if normal is None else tuple(normal), tuple(grid_normal), grid_distance,
                         _nice_step(size / 8))  # fmt: skip
+
+
+def axes_length(size: float) -> float:
+    """Length of the drawn world axes: a round number about a quarter of the scene."""
+    return _nice_step(0.25 * size)
 
 
 def _fit(points, centres, reach, right, up, forward) -> tuple[np.ndarray, float]:

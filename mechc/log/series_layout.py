@@ -23,7 +23,7 @@ import re
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 
-from .colours import Colour, free_colours, owner_hue, shade
+from .colours import Colour, free_colours, owner_hue, point_turn, shade, turned
 
 ENERGY = ("T", "V", "E", "H", "H_d")
 POWER = ("power", "dH_dt", "supplied_power", "dissipated_power")
@@ -88,8 +88,8 @@ def panels(
 ) -> tuple[Panel, ...]:
     """Every column except ``t`` in exactly one panel, panels in the order of the module docstring."""
     placed = _place(state_names, observed_names, facts, groups or {})
-    owners = _owner_indices(placed, facts)
-    unowned = free_colours(len(owners))
+    owners = _owner_colours(placed, facts)
+    unowned = free_colours(_hue_count(placed, facts))
     keys = sorted(dict.fromkeys(p[0] for p in placed), key=_panel_order)  # stable: first appearance breaks ties
     result = []
     for key in keys:
@@ -101,7 +101,7 @@ def panels(
                 colour = next(free)
             else:
                 same = [m[1] for m in members if m[3] == owner]
-                colour = shade(owner_hue(owners[owner]), same.index(column), len(same))
+                colour = shade(owners[owner], same.index(column), len(same))
             if column == "E":  # wide and light under a thin H: equal for a conservative system, both visible
                 series.append(Series(column, entity, label, shade(colour, 2, 3), WIDE_LINE))
             else:
@@ -111,17 +111,28 @@ def panels(
 
 
 def owner_colours(state_names, observed_names, facts: ModelFacts, groups=None) -> dict[str, Colour]:
-    """The hue of each owner (bodies first, in the model's order): the 3D view draws bodies in it."""
-    placed = _place(state_names, observed_names, facts, groups or {})
-    return {owner: owner_hue(k) for owner, k in _owner_indices(placed, facts).items()}
+    """The colour of each owner: every body (in the model's order), and every point of a body with several
+    points; the 3D view draws bodies, paths and markers in it."""
+    return _owner_colours(_place(state_names, observed_names, facts, groups or {}), facts)
 
 
-def _owner_indices(placed, facts: ModelFacts) -> dict[str, int]:
-    owners = {body: k for k, body in enumerate(facts.bodies)}
-    for member in placed:
-        if member[3] is not None and member[3] not in owners:
-            owners[member[3]] = len(owners)
-    return owners
+def _owner_colours(placed, facts: ModelFacts) -> dict[str, Colour]:
+    """Bodies take the palette in order, then groups of outputs such as ``bob1_*``; the k-th point of a body
+    with several points takes the body's hue turned by ``point_turn(k)`` (the first keeps it)."""
+    colours = {body: owner_hue(k) for k, body in enumerate(facts.bodies)}
+    groups = [m[3] for m in placed if m[3] is not None and m[3] not in colours and m[3] not in facts.point_body]
+    for group in dict.fromkeys(groups):
+        colours[group] = owner_hue(len(colours))
+    for body in facts.bodies:
+        points = [p for p, b in facts.point_body.items() if b == body]
+        for k, point in enumerate(points if len(points) > 1 else ()):
+            colours[point] = turned(colours[body], point_turn(k))
+    return colours
+
+
+def _hue_count(placed, facts: ModelFacts) -> int:
+    """How many palette colours the owners take (points of one body share their body's)."""
+    return sum(1 for owner in _owner_colours(placed, facts) if owner not in facts.point_body)
 
 
 def _place(state_names, observed_names, facts: ModelFacts, groups: Mapping[str, str]) -> list[tuple]:
@@ -201,7 +212,11 @@ def _output_kind(name: str, coordinates, facts: ModelFacts) -> tuple[tuple, str 
     kind = None
     if match:
         group = match["owner"]
-        owner = facts.point_body.get(group, group if not facts.bodies else None)
+        body = facts.point_body.get(group)
+        if body is None:
+            owner = None if facts.bodies else group
+        else:  # a body's only point takes the body's colour, several points on one body one turn of it each
+            owner = group if sum(1 for b in facts.point_body.values() if b == body) > 1 else body
         kind = _VECTOR_KINDS[match["kind"]]
     unit = facts.units.get(name)
     if unit is not None:
