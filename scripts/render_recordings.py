@@ -35,9 +35,9 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 # The README pictures: (model, png name, time of the still in seconds).
 README_PICTURES = (
-    ("models/planar_manipulator.yaml", "planar_manipulator.png", 2.3),
-    ("models/double_pendulum_bodies.yaml", "double_pendulum_bodies.png", 6.0),
-    ("models/pendulum_cartesian.yaml", "pendulum_cartesian.png", 3.0),
+    ("models/double_pendulum_bodies.yaml", "double_pendulum_bodies.png", 2.5),
+    ("models/spherical_pendulum.yaml", "spherical_pendulum.png", 3.0),
+    ("models/pendulum_cartesian.yaml", "pendulum_cartesian.png", 2.0),
 )
 LOAD_TIMEOUT = 240.0  # s; a few MB load in ~30 s under software rendering on 2 shared cores
 SETTLE_INTERVAL = 4.0  # s between two captures that must agree before a picture counts as drawn
@@ -145,8 +145,6 @@ def capture(recording: Path, *, viewer: Viewer, width: int, height: int, when: f
     try:
         _wait_for_port(web_port, 30)
         source = f"rerun+http://127.0.0.1:{grpc_port}/proxy"
-        if when is not None:
-            source += f"#when=sim_time@{when:g}s"  # the time cursor: a fragment of the data URL
         url = f"http://127.0.0.1:{web_port}/?url={urllib.parse.quote(source, safe='')}"
         from websockets.sync.client import connect
 
@@ -156,11 +154,52 @@ def capture(recording: Path, *, viewer: Viewer, width: int, height: int, when: f
                       {"width": width, "height": height, "deviceScaleFactor": 1, "mobile": False})  # fmt: skip
             page.send("Page.navigate", {"url": url})
             try:
+                png = _settled(page, timeout)
+                if when is None or not _looks_drawn(png):
+                    return png
+                _move_time_cursor(page, png, when / end_time(recording))
                 return _settled(page, timeout)
             finally:
                 page.send("Page.navigate", {"url": "about:blank"})
     finally:
         stop(server)
+
+
+def end_time(recording: Path) -> float:
+    """The last ``sim_time`` of a mechc recording: the time of its ``/outcome`` entry (seconds)."""
+    import pyarrow as pa
+    from rerun.chunk import RrdReader
+
+    chunks = RrdReader(recording).stream().filter(content="/outcome").to_chunks()
+    times = [t for c in chunks for t in pa.Table.from_batches([c.to_record_batch()])["sim_time"].cast(pa.int64())
+             .to_pylist() if t is not None]  # fmt: skip
+    return max(times) / 1e9 if times else 1.0
+
+
+def _move_time_cursor(page: _DevTools, png: bytes, fraction: float) -> None:
+    """Click the time bar of the collapsed time panel at ``fraction`` of the run (the recipe's mouse click)."""
+    from PIL import Image
+
+    image = Image.open(io.BytesIO(png)).convert("L")
+    width, height = image.size
+    pixels = image.load()
+    best = (0, 0, 0, 0)  # run length, y, x0, x1 of the longest dark horizontal run near the bottom
+    for y in range(height - 60, height):
+        x = 0
+        while x < width:
+            if pixels[x, y] < 80:
+                start = x
+                while x < width and pixels[x, y] < 80:
+                    x += 1
+                best = max(best, (x - start, y, start, x - 1))
+            x += 1
+    length, y, x0, x1 = best
+    if length < width // 4:
+        raise RuntimeError("no time bar found at the bottom of the viewer")
+    x = x0 + min(max(fraction, 0.0), 1.0) * (x1 - x0)
+    for kind in ("mousePressed", "mouseReleased"):  # under 0.8 s apart: a click, not a drag
+        page.send("Input.dispatchMouseEvent", {"type": kind, "x": x, "y": y, "button": "left", "clickCount": 1},
+                  wait=False)  # fmt: skip
 
 
 def _wait_for_port(port: int, seconds: float) -> None:

@@ -214,7 +214,7 @@ def _blueprint(trajectory: Trajectory, layout: tuple[Panel, ...], spatial_view: 
         layout_view,
         rrb.BlueprintPanel(state="collapsed"),
         rrb.SelectionPanel(state="collapsed"),
-        rrb.TimePanel(timeline="sim_time", state="collapsed"),
+        rrb.TimePanel(timeline="sim_time", state="collapsed", play_state="paused"),
         collapse_panels=False,
     )
 
