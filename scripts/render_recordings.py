@@ -237,12 +237,12 @@ def _looks_drawn(png: bytes) -> bool:
 
 
 def shrink_for_readme(png: bytes, width: int = README_WIDTH) -> bytes:
-    """Scaled to ``width`` and quantised to a 64-colour palette: a UI screenshot well under 300 KB."""
+    """Scaled to ``width`` and quantised to a 256-colour palette: a UI screenshot well under 300 KB."""
     from PIL import Image
 
     image = Image.open(io.BytesIO(png)).convert("RGB")
     height = round(image.height * width / image.width)
-    image = image.resize((width, height), Image.LANCZOS).quantize(colors=64, method=Image.Quantize.MEDIANCUT)
+    image = image.resize((width, height), Image.LANCZOS).quantize(colors=256, method=Image.Quantize.MEDIANCUT)
     out = io.BytesIO()
     image.save(out, format="PNG", optimize=True)
     return out.getvalue()
@@ -254,7 +254,8 @@ def recording_of(source: Path, workdir: Path) -> Path:
         return source
     target = workdir / f"{source.stem}.rrd"
     subprocess.run([sys.executable, "-m", "mechc", "simulate", str(source), "--out", str(target), "--quiet"],
-                   check=True, cwd=ROOT, env={**os.environ, "PYTHONPATH": str(ROOT)})  # fmt: skip
+                   check=True, cwd=ROOT, env={**os.environ, "PYTHONPATH": str(ROOT)},
+                   stdout=subprocess.DEVNULL)  # fmt: skip
     return target
 
 
