@@ -1,11 +1,12 @@
 """Where a plot's legend goes so that it hides no data: the emptiest corner, else room made above the data.
 
 The legend is a box of ``LEGEND_PADDING + LEGEND_ROW · n`` pixels by ``LEGEND_SWATCH + LEGEND_CHAR · (longest
-label)`` in a plot of the size the default layout gives a panel. Samples are mapped into the unit square of the plot
-(time over the run, value over the automatic range: data minimum to maximum with ``AUTO_MARGIN`` on each side);
-the first corner (top left, top right, bottom left, bottom right) whose legend box no line between two samples
-enters takes the legend. When every corner is crossed, the value axis gets room above the data as tall as the
-legend, which then sits top left.
+label)`` in a plot of the size the default layout gives a panel. In the unit square of the plot (time over the
+run, value over the automatic range: data minimum to maximum with ``AUTO_MARGIN`` on each side) a corner's box
+is free when no line enters it: the lines are straight between rows, so over the rows whose times fall in the
+box's width (and the one row beyond) the values must all stay below a top box or above a bottom one. The first
+free corner (top left, top right, bottom left, bottom right) takes the legend; when none is, the value axis
+gets room above the data as tall as the legend, which then sits top left.
 """
 
 from __future__ import annotations
@@ -19,7 +20,6 @@ LEGEND_PADDING = 10.0
 LEGEND_CHAR = 7.0  # px per label character
 LEGEND_SWATCH = 32.0
 AUTO_MARGIN = 0.05  # of the data span, on each side of the automatic value range
-SAMPLES = 4000  # rows looked at per series (evenly spaced)
 CORNERS = ("LeftTop", "RightTop", "LeftBottom", "RightBottom")
 
 
@@ -38,8 +38,7 @@ def place_legend(
     times = np.asarray(times, dtype=np.float64)
     if times.size == 0 or not columns:
         return LegendPlacement("LeftTop", None)
-    pick = np.unique(np.linspace(0, times.size - 1, min(SAMPLES, times.size)).astype(np.int64))
-    values = np.stack([np.asarray(c, dtype=np.float64)[pick] for c in columns])
+    values = np.stack([np.asarray(c, dtype=np.float64) for c in columns])
     finite = np.isfinite(values)
     if not finite.any():
         return LegendPlacement("LeftTop", None)
@@ -47,26 +46,20 @@ def place_legend(
     span = high - low if high > low else max(abs(high), 1.0)
     bottom, top = low - AUTO_MARGIN * span, high + AUTO_MARGIN * span
     t0, t1 = float(times[0]), float(times[-1])
-    u = (times[pick] - t0) / (t1 - t0 if t1 > t0 else 1.0)
-    v = (values - bottom) / (top - bottom)
+    duration = t1 - t0 if t1 > t0 else 1.0
+    left_end = int(np.searchsorted(times, t0 + box_w * duration, side="right")) + 1  # rows [0, left_end)
+    right_start = max(int(np.searchsorted(times, t1 - box_w * duration, side="left")) - 1, 0)
+    windows = {"Left": values[:, :left_end], "Right": values[:, right_start:]}
     for corner in CORNERS:
-        left, right = (0.0, box_w) if corner.startswith("Left") else (1.0 - box_w, 1.0)
-        low_v, high_v = (1.0 - box_h, 1.0) if corner.endswith("Top") else (0.0, box_h)
-        if not _crosses(u, v, left, right, low_v, high_v):
+        side = "Left" if corner.startswith("Left") else "Right"
+        window = windows[side]
+        window = window[np.isfinite(window)]
+        if window.size == 0:
+            return LegendPlacement(corner, None)
+        if corner.endswith("Top") and (window.max() - bottom) / (top - bottom) < 1 - box_h:
+            return LegendPlacement(corner, None)
+        if corner.endswith("Bottom") and (window.min() - bottom) / (top - bottom) > box_h:
             return LegendPlacement(corner, None)
     # Room above the data: the legend's share of the plot height is left empty at the top.
     room = box_h / (1 - box_h) * (top - bottom)
     return LegendPlacement("LeftTop", (bottom, top + room))
-
-
-def _crosses(u: np.ndarray, v: np.ndarray, left: float, right: float, low: float, high: float) -> bool:
-    """Whether a line through consecutive samples (u, v[k]) may enter the box (by the segments' bounding boxes)."""
-    if u.size == 1:
-        inside = (left <= u[0] <= right) & (low <= v[:, 0]) & (v[:, 0] <= high)
-        return bool(np.any(inside))
-    u0, u1 = u[:-1], u[1:]
-    near = (np.minimum(u0, u1) <= right) & (np.maximum(u0, u1) >= left)
-    a, b = v[:, :-1][:, near], v[:, 1:][:, near]
-    finite = np.isfinite(a) & np.isfinite(b)
-    enters = (np.fmin(a, b) <= high) & (np.fmax(a, b) >= low) & finite
-    return bool(np.any(enters))

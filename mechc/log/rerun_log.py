@@ -147,7 +147,9 @@ def _log_series(rec: Any, trajectory: Trajectory, layout: tuple[Panel, ...]) -> 
     for panel in layout:
         for series in panel.series:
             entity_path = rr.new_entity_path(list(series.entity))
-            style = rr.SeriesLines(names=series.label, colors=[series.colour], widths=[series.width])
+            red, green, blue = series.colour
+            packed = np.array([(red << 24) | (green << 16) | (blue << 8) | 0xFF], dtype=np.uint32)  # RGBA
+            style = rr.SeriesLines(names=series.label, colors=packed, widths=np.array([series.width], np.float32))
             rec.log(entity_path, style, static=True)
             values = np.ascontiguousarray(trajectory.column(series.column), dtype=np.float64)
             rec.send_columns(entity_path, indexes=times, columns=rr.Scalars.columns(scalars=values))
