@@ -21,7 +21,10 @@ constraints:
   - name: rod
     holonomic: sqrt(x**2 + y**2) - l
 outputs:
-  theta: atan2(x, y)
+  theta:
+    expression: atan2(x, y)
+    unit: rad
+    description: angle of the rod from the downward vertical
 simulate:
   duration: 10.0
   dt: 0.01

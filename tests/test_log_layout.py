@@ -171,3 +171,34 @@ def test_points_of_one_body_get_turns_of_its_hue():
     [positions] = [p for p in panels(("x", "theta", "x_dot", "theta_dot"), observed, facts) if p.title == "Positions"]
     assert len({s.colour for s in positions.series}) == 6
     assert [s.colour for s in positions.series][3:] == [shade(colours["rim"], k, 3) for k in range(3)]
+
+
+def test_declared_output_units_reach_the_panels(tmp_path):
+    """`outputs: {stretch: {expression: 2*x, unit: m}}` validates to output_units and lands in `Positions (m)`;
+    the bare form keeps working."""
+    from types import SimpleNamespace
+
+    from mechc.log.model_facts import model_facts
+    from mechc.pipeline import load_model
+
+    path = tmp_path / "spring.yaml"
+    path.write_text("""mechc: 1
+name: spring
+parameters: {m: 1.0, k: 4.0}
+coordinates:
+  x: {initial: 0.2, unit: m}
+lagrangian: {kinetic: 0.5*m*x_dot**2, potential: 0.5*k*x**2}
+outputs:
+  stretch: {expression: 2*x, unit: m, description: twice the displacement}
+  pull: {expression: -k*x, unit: N}
+  square: x**2
+simulate: {duration: 1.0, dt: 0.01}
+""", encoding="utf-8")  # fmt: skip
+    model = load_model(path)
+    assert model.output_units == {"stretch": "m", "pull": "N"}
+    assert {name: e.text for name, e in model.outputs.items()} == {"stretch": "2*x", "pull": "-k*x", "square": "x**2"}
+    facts = model_facts(SimpleNamespace(model=model, coordinate_names=("x",), units={"x": "m", "m": "kg"}))
+    titles = _by_title(panels(("x", "x_dot"), ("T", "V", "E", "H", "power", "power_residual", "stretch", "pull",
+                                               "square"), facts))  # fmt: skip
+    assert titles["Positions (m)"] == ["stretch"] and titles["Forces (N)"] == ["pull"]
+    assert titles["Outputs"] == ["square"] and titles["Coordinates (m)"] == ["x"]

@@ -78,7 +78,7 @@ def test_cartesian_pendulum_recording_groups_the_constraint_force(tmp_path):
         assert not reader.stream().filter(content=absent).to_chunks(), absent
     names = _view_names(reader)
     assert {"Coordinates (m)", "Rates (m/s)", "Constraint forces λ", "Constraint residuals", "Power balance residual",
-            "Outputs"} <= set(names)
+            "Angles (rad)"} <= set(names)
     assert "Bodies" not in names  # no bodies, no 3D view
 
 
@@ -91,3 +91,21 @@ def test_bodies_recording_has_the_3d_view_beside_the_panels(tmp_path):
     assert names.count("Bodies") == 1
     assert {"Coordinates (rad)", "Rates (rad/s)", "Energy", "Positions · tool_z ≡ 0", "Velocities · tool_vz ≡ 0",
             "Accelerations · tool_az ≡ 0", "Model", "Outcome"} <= set(names)
+
+
+def test_declared_output_unit_places_the_angle_and_is_recorded(tmp_path):
+    """pendulum_cartesian declares `theta: {expression: atan2(x, y), unit: rad}`: an `Angles (rad)` panel, and the
+    unit among the recording's and the Parquet file's units."""
+    import json
+
+    import pyarrow.parquet as pq
+
+    path, table = tmp_path / "c.rrd", tmp_path / "c.parquet"
+    result = CliRunner().invoke(app, ["simulate", str(MODELS / "pendulum_cartesian.yaml"), "--duration", "1",
+                                      "--out", str(path), "--parquet", str(table), "-q"])
+    assert result.exit_code == 0, result.output
+    reader = RrdReader(path)
+    assert "Angles (rad)" in _view_names(reader) and "Outputs" not in _view_names(reader)
+    assert read_entity(reader, "/__properties/units").to_pylist()[0]["theta"] == ["rad"]
+    units = json.loads(pq.read_schema(table).metadata[b"mechc.units"])
+    assert units["theta"] == "rad" and units["x"] == "m"

@@ -9,10 +9,12 @@ from .series_layout import ModelFacts
 
 
 def model_facts(compiled: Any) -> ModelFacts:
-    """Coordinates and their units, inputs and controls, constraints, bodies and what they own."""
+    """Coordinates and outputs with their declared units, inputs and controls, constraints, bodies and what
+    they own."""
     model = getattr(compiled, "model", None)
     coordinates = tuple(getattr(compiled, "coordinate_names", ()) or ())
     units = {name: unit for name, unit in (getattr(compiled, "units", None) or {}).items() if name in coordinates}
+    units.update(getattr(model, "output_units", None) or {})  # outputs in their long form {expression, unit}
     inputs = set(getattr(model, "inputs", {}) or {})
     controller = getattr(getattr(model, "spec", None), "controller", None)
     if controller is not None:

@@ -89,7 +89,7 @@ def write_rrd(
             rec.save(temporary, default_blueprint=_blueprint(trajectory, layout, spatial_view))
             if hasattr(rec, "set_log_time_enabled"):
                 rec.set_log_time_enabled(False)  # a simulation has no meaningful wall-clock timeline
-            _log_properties(rec, trajectory)
+            _log_properties(rec, trajectory, getattr(getattr(model, "model", None), "output_units", {}))
             _log_series(rec, trajectory, layout)
             _log_model_and_outcome(rec, trajectory)
             if scene is not None:
@@ -101,13 +101,14 @@ def write_rrd(
     return target
 
 
-def _log_properties(rec: Any, trajectory: Trajectory) -> None:
+def _log_properties(rec: Any, trajectory: Trajectory, output_units: Mapping[str, str] | None = None) -> None:
     rec.send_recording_name(f"{trajectory.model_name} ({integrator_name(trajectory.integrator)})")
     rec.send_property("model", _any_values(run_summary(trajectory)))
     if trajectory.parameters:
         rec.send_property("parameters", _any_values({k: float(v) for k, v in trajectory.parameters.items()}))
-    if trajectory.units:
-        rec.send_property("units", _any_values({k: str(v) for k, v in trajectory.units.items()}))
+    units = {**trajectory.units, **(output_units or {})}
+    if units:
+        rec.send_property("units", _any_values({k: str(v) for k, v in units.items()}))
 
 
 def _any_values(values: Mapping[str, str | float | int]) -> Any:

@@ -77,14 +77,14 @@ def write_parquet(
     target = Path(path)
     columns = table_columns(trajectory, model=model, body_columns=body_columns)
     table = pa.table({name: pa.array(values) for name, values in columns.items()})
-    table = table.replace_schema_metadata(parquet_metadata(trajectory))
+    table = table.replace_schema_metadata(parquet_metadata(trajectory, model=model))
     with atomic_path(target) as temporary:
         pq.write_table(table, temporary)
     return target
 
 
-def parquet_metadata(trajectory: Trajectory) -> dict[str, str]:
-    """The schema metadata :func:`write_parquet` attaches."""
+def parquet_metadata(trajectory: Trajectory, *, model: Any = None) -> dict[str, str]:
+    """The schema metadata :func:`write_parquet` attaches (units: the run's, and the outputs' declared ones)."""
     summary = run_summary(trajectory)
     return {
         "mechc.model": trajectory.model_name,
@@ -93,5 +93,5 @@ def parquet_metadata(trajectory: Trajectory) -> dict[str, str]:
         "mechc.outcome": trajectory.outcome.name,
         "mechc.run": json.dumps(summary),
         "mechc.parameters": json.dumps({k: float(v) for k, v in trajectory.parameters.items()}),
-        "mechc.units": json.dumps(dict(trajectory.units)),
+        "mechc.units": json.dumps({**trajectory.units, **getattr(getattr(model, "model", None), "output_units", {})}),
     }

@@ -113,9 +113,11 @@ def _read_forces(reader: ExpressionReader, coordinates: set[str], visible: set[s
 def _read_outputs(reader: ExpressionReader, outputs: set[str], visible: set[str]) -> dict[str, Expression]:
     parsed: dict[str, Expression] = {}
     for name, value in _section(reader.source.data, "outputs").items():
-        expression = reader.read(("outputs", name), value, visible | outputs) if name in outputs else None
+        loc = ("outputs", name, "expression") if isinstance(value, dict) else ("outputs", name)  # the long form
+        value = value.get("expression") if isinstance(value, dict) else value
+        expression = reader.read(loc, value, visible | outputs) if name in outputs else None
         if expression is not None and not reader.refuse_names(
-            ("outputs", name), expression, outputs,
+            loc, expression, outputs,
             f"output `{name}` uses the output `{{name}}`; outputs cannot use other outputs",
             "move the shared expression to `definitions` and use it in both",
         ):  # fmt: skip

@@ -75,6 +75,19 @@ class CoordinateSpec(_Spec):
     description: Description = None
 
 
+class OutputSpec(_Spec):
+    """An output in its long form; a bare expression is the same with no unit."""
+
+    expression: Expression = Field(description="The logged expression; it may not use other outputs.")
+    unit: Unit = None
+    description: Description = None
+
+
+OutputForm = Annotated[
+    Union[Annotated[Expression, Tag("short")], Annotated[OutputSpec, Tag("mapping")]], Discriminator(_form)
+]
+
+
 class StopConditionSpec(_Spec):
     """An expression whose zero crossing ends the run."""
 
@@ -278,9 +291,10 @@ class ModelSpec(_Spec):
         description="Named signals (e.g. a drive torque), logged beside the state; may use other inputs "
         "(no cycles). " + _NAMES_IN_EXPRESSIONS,
     )
-    outputs: dict[str, Expression] = Field(
+    outputs: dict[str, OutputForm] = Field(
         default_factory=dict,
-        description="Named expressions logged beside the state; may not use other outputs. " + _NAMES_IN_EXPRESSIONS,
+        description="Named expressions logged beside the state, or {expression, unit, description}; may not use "
+        "other outputs. The unit places the output in the recording's panels. " + _NAMES_IN_EXPRESSIONS,
     )
     simulate: SimulateSpec = Field(description="Duration, output interval, integrator and stop conditions.")
     formulation: Literal["lagrange", "hamiltonian"] = Field(

@@ -16,7 +16,8 @@ from pydantic import BaseModel, ValidationError
 from ..errors import Diagnostic
 from ..source import SourceDocument
 from .locate import dotted, missing_span, split_loc, subject
-from .model import CoordinateSpec, LagrangianSpec, ModelSpec, ParameterSpec, SimulateSpec, StopConditionSpec
+from .model import (CoordinateSpec, LagrangianSpec, ModelSpec, OutputSpec, ParameterSpec, SimulateSpec,
+                    StopConditionSpec)
 from .names import did_you_mean
 
 _EXPECTED = {
@@ -40,6 +41,7 @@ _MISSING_HINTS = {
     "value": "write `{value: 1.0}`, or only the number",
     "expression": "add the expression whose zero crossing stops the run",
 }
+_OUTPUT_EXPRESSION = "add the logged expression, e.g. `{expression: 2*x, unit: m}`, or write only the expression"
 _SECTION_OF_FIELD = {field: "lagrangian" for field in LagrangianSpec.model_fields} | {
     field: "simulate" for field in SimulateSpec.model_fields
 }
@@ -78,7 +80,8 @@ def _diagnostic(detail: dict, source: SourceDocument) -> Diagnostic:
         field = missing[-1]
         where = f" in {_container(present)}" if present else ""
         message = f"missing required field `{field}`{where}"
-        return Diagnostic(message, missing_span(source, present), _MISSING_HINTS.get(field))
+        hint = _OUTPUT_EXPRESSION if field == "expression" and present[:1] == ("outputs",) else _MISSING_HINTS.get(field)
+        return Diagnostic(message, missing_span(source, present), hint)
     if kind == "extra_forbidden":
         return _unknown_field(present, source)
     if kind in _EXPECTED:
@@ -142,6 +145,8 @@ def _fields_at(loc: tuple) -> list[str]:
         model = ParameterSpec
     elif len(loc) == 2 and loc[0] == "coordinates":
         model = CoordinateSpec
+    elif len(loc) == 2 and loc[0] == "outputs":
+        model = OutputSpec
     return list(model.model_fields) if model else []
 
 

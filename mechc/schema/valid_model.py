@@ -6,7 +6,7 @@ errors that only they can find ("coordinate `theta` has no inertia").
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any, Literal
 
 from ..errors import SourceSpan
@@ -106,6 +106,7 @@ class ValidModel:
     hamiltonian_sections: HamiltonianSections | None = None
     constraints: tuple[Constraint, ...] = ()
     mechanism: Any = None  # a ``Mechanism`` (schema/mechanism.py) when the model has `bodies`
+    output_units: dict[str, str] = field(default_factory=dict)  # output -> declared unit (long form only)
 
     def location(self, loc: tuple) -> SourceSpan:
         """Where ``loc`` is in the model file.

@@ -12,7 +12,7 @@ from pydantic import ValidationError
 from ..errors import Diagnostic, ModelError
 from ..source import SourceDocument
 from .cross_reference import References, cross_reference
-from .model import FORMAT_VERSION, CoordinateSpec, ModelSpec, ParameterSpec
+from .model import FORMAT_VERSION, CoordinateSpec, ModelSpec, OutputSpec, ParameterSpec
 from .pydantic_errors import diagnostics_from_validation_error
 from .valid_model import Coordinate, Parameter, SimulationSettings, ValidModel
 
@@ -82,6 +82,8 @@ def _valid_model(spec: ModelSpec, source: SourceDocument, references: References
         hamiltonian_sections=references.hamiltonian_sections,
         constraints=tuple(references.constraints),
         mechanism=references.mechanism,
+        output_units={name: value.unit for name, value in spec.outputs.items()
+                      if isinstance(value, OutputSpec) and value.unit},  # fmt: skip
     )
 
 

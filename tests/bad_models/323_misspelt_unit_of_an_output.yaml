@@ -1,0 +1,17 @@
+# expect: 14:25: unknown field `unitt` in output `pull`
+# hint: did you mean `unit`?
+mechc: 1
+name: spring_outputs
+parameters:
+  m: 1.0
+  k: 4.0
+coordinates:
+  x: {initial: 0.2, unit: m}
+lagrangian:
+  kinetic: 0.5*m*x_dot**2
+  potential: 0.5*k*x**2
+outputs:
+  pull: {expression: x, unitt: N}
+simulate:
+  duration: 1.0
+  dt: 0.01
