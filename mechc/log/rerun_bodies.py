@@ -36,8 +36,8 @@ FIELD_OF_VIEW = math.radians(55.0)  # rerun's default vertical field of view of 
 VIEW_ASPECT = 1.25  # width / height the framing assumes for the 3D view (about what the layout gives it)
 MARGIN = 1.08  # the box fills 1 / MARGIN of the view, in its tighter direction
 ROD_RADIUS = 0.035  # × length: a rod shape's radius (it has none of its own)
-LINK_RADIUS = 0.012  # × scene size: segments joint -> child joint / point
-MARKER_RADIUS = 0.025  # × scene size: point markers, pivots, mass balls
+LINK_RADIUS = 0.012  # × scene size (at most 0.15 × the bodies' median size): segments to child joints / points
+MARKER_RADIUS = 0.025  # × scene size (at most 0.35 × the bodies' median size): markers, pivots, mass balls
 PATH_RADIUS = 0.0015  # × scene size
 AXES_COLOURS = ((220, 50, 47), (60, 160, 60), (38, 110, 210))
 
@@ -102,7 +102,8 @@ class BodyScene:
         up = rr.ViewCoordinates.RIGHT_HAND_Y_UP if self.up_is_y else rr.ViewCoordinates.RIGHT_HAND_Z_UP
         rec.log("world", up, static=True)
         scale = self.framing.size
-        self._log_frame(rec, rr, scale)
+        marker, link = self._radii(scale)
+        self._log_frame(rec, rr, scale, marker)
         for b, name in enumerate(self.names):
             rotation = self.poses[:, b, 3:].reshape(-1, 3, 3)
             rec.send_columns(f"world/{name}", indexes=times, columns=rr.Transform3D.columns(
@@ -114,32 +115,39 @@ class BodyScene:
                 rec.log(f"world/{body.name}/shape", shape, static=True)
             elif _number(body.mass, self.values) > 0:
                 centre = _centre_of_mass(body, self.values)
-                rec.log(f"world/{body.name}/mass", rr.Points3D([centre], radii=MARKER_RADIUS * 1.4 * scale,
-                                                               colors=[colour]), static=True)  # fmt: skip
+                rec.log(f"world/{body.name}/mass", rr.Points3D([centre], radii=1.4 * marker, colors=[colour]),
+                        static=True)  # fmt: skip
             segments = [s for s in link_segments(self.mechanism, body.name, self.values) if _length(s) > 1e-12 * scale]
             if segments:
-                rec.log(f"world/{body.name}/link", rr.LineStrips3D(segments, radii=LINK_RADIUS * scale,
-                                                                   colors=[colour]), static=True)  # fmt: skip
+                rec.log(f"world/{body.name}/link", rr.LineStrips3D(segments, radii=link, colors=[colour]), static=True)
         for point in self.mechanism.points:
             colour = tuple(self.colours.get(point.name, self.colour(point.body)))
             path = self.point_paths[point.name]
             # The path thin in the body's colour, the point itself in a dark shade of it: both stand out.
             rec.log(f"world/paths/{point.name}", rr.LineStrips3D([path], radii=PATH_RADIUS * scale, colors=[colour]),
                     static=True)  # fmt: skip
-            marker = f"world/points/{point.name}"
-            rec.log(marker, rr.Points3D.from_fields(radii=MARKER_RADIUS * scale, colors=[shade(colour, 0, 3)]),
-                    static=True)  # fmt: skip
-            rec.send_columns(marker, indexes=times, columns=rr.Points3D.columns(positions=path))
+            entity = f"world/points/{point.name}"
+            rec.log(entity, rr.Points3D.from_fields(radii=marker, colors=[shade(colour, 0, 3)]), static=True)
+            rec.send_columns(entity, indexes=times, columns=rr.Points3D.columns(positions=path))
 
-    def _log_frame(self, rec, rr, scale: float) -> None:
+    def _radii(self, scale: float) -> tuple[float, float]:
+        """Marker and link radii: a share of the scene, but never fatter than a share of the bodies themselves
+        (a small box falling 50 m stays a box, not a ball)."""
+        sizes = [_reach(body, self.values) for body in self.mechanism.bodies]
+        sizes += [_length(s) for body in self.mechanism.bodies for s in link_segments(self.mechanism, body.name,
+                                                                                      self.values)]  # fmt: skip
+        sizes = [x for x in sizes if x > 1e-12 * scale]
+        body = float(np.median(sizes)) if sizes else scale
+        return min(MARKER_RADIUS * scale, 0.35 * body), min(LINK_RADIUS * scale, 0.15 * body)
+
+    def _log_frame(self, rec, rr, scale: float, marker: float) -> None:
         length = axes_length(scale)
         rec.log("world/frame/axes", rr.Arrows3D(vectors=np.eye(3) * length, radii=0.004 * scale, colors=AXES_COLOURS,
                                                 labels=["x", "y", "z"]), static=True)  # fmt: skip
         pivots = [joint_position(body, self.values) for body in self.mechanism.bodies
                   if body.parent is None and body.joint.kind == "revolute"]  # fmt: skip
         if pivots:
-            rec.log("world/frame/pivots", rr.Points3D(pivots, radii=MARKER_RADIUS * scale, colors=[(60, 60, 60)]),
-                    static=True)  # fmt: skip
+            rec.log("world/frame/pivots", rr.Points3D(pivots, radii=marker, colors=[(60, 60, 60)]), static=True)
 
 
 def body_scene(compiled: Any, run: Any, colours: Mapping[str, Colour] | None = None) -> BodyScene | None:
