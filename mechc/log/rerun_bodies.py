@@ -38,6 +38,7 @@ MARGIN = 1.08  # the box fills 1 / MARGIN of the view, in its tighter direction
 ROD_RADIUS = 0.035  # × length: a rod shape's radius (it has none of its own)
 LINK_RADIUS = 0.012  # × scene size (at most 0.15 × the bodies' median size): segments to child joints / points
 MARKER_RADIUS = 0.025  # × scene size (at most 0.35 × the bodies' median size): markers, pivots, mass balls
+MIN_MARKER = 0.008  # × scene size: a marker is never smaller (about 5 px in the default view)
 PATH_RADIUS = 0.0015  # × scene size
 AXES_COLOURS = ((220, 50, 47), (60, 160, 60), (38, 110, 210))
 
@@ -131,14 +132,15 @@ class BodyScene:
             rec.send_columns(entity, indexes=times, columns=rr.Points3D.columns(positions=path))
 
     def _radii(self, scale: float) -> tuple[float, float]:
-        """Marker and link radii: a share of the scene, but never fatter than a share of the bodies themselves
-        (a small box falling 50 m stays a box, not a ball)."""
+        """Marker and link radii: a share of the scene, but not much fatter than a share of the bodies themselves
+        (a small box falling 50 m is a dot where the box is, not a ball hiding it)."""
         sizes = [_reach(body, self.values) for body in self.mechanism.bodies]
         sizes += [_length(s) for body in self.mechanism.bodies for s in link_segments(self.mechanism, body.name,
                                                                                       self.values)]  # fmt: skip
         sizes = [x for x in sizes if x > 1e-12 * scale]
         body = float(np.median(sizes)) if sizes else scale
-        return min(MARKER_RADIUS * scale, 0.35 * body), min(LINK_RADIUS * scale, 0.15 * body)
+        marker = min(MARKER_RADIUS * scale, max(0.35 * body, MIN_MARKER * scale))  # always a visible dot
+        return marker, min(LINK_RADIUS * scale, max(0.15 * body, MIN_MARKER / 3 * scale))
 
     def _log_frame(self, rec, rr, scale: float, marker: float) -> None:
         length = axes_length(scale)
