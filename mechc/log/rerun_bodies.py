@@ -208,16 +208,26 @@ def scene_framing(mechanism, names, poses, paths, values, up_is_y: bool) -> Scen
     solids, reaches = [], []
     for body in mechanism.bodies:
         pose = poses[:, index[body.name]]
-        centre = pose[:, :3] + pose[:, 3:].reshape(-1, 3, 3) @ np.array(_centre_of_mass(body, values))
-        moving.append(centre)
-        if _reach(body, values) > 0:
+        local = np.array(_centre_of_mass(body, values))
+        centre = pose[:, :3] + pose[:, 3:].reshape(-1, 3, 3) @ local if np.any(local) else pose[:, :3]
+        if np.any(local):
+            moving.append(centre)  # (a centre at the origin is already among the origins)
+        reach = _reach(body, values)
+        if reach > 0:
             solids.append(centre)
-            reaches.append(np.full(len(centre), _reach(body, values)))
-    points = _finite(np.concatenate(moving + [np.zeros((1, 3))]))
-    solid_centres = _finite(np.concatenate(solids)) if solids else np.zeros((0, 3))
-    solid_reach = np.concatenate(reaches)[np.all(np.isfinite(np.concatenate(solids)), axis=1)] if solids else np.zeros(0)
-    lower = np.min(np.concatenate([points, solid_centres - solid_reach[:, None]]), axis=0)
-    upper = np.max(np.concatenate([points, solid_centres + solid_reach[:, None]]), axis=0)
+            reaches.append(np.full(len(centre), reach))
+    points = _finite(np.concatenate(_distinct_tracks(moving) + [np.zeros((1, 3))]))
+    if solids:
+        stacked = np.concatenate(solids)
+        kept = np.all(np.isfinite(stacked), axis=1)
+        solid_centres, solid_reach = stacked[kept], np.concatenate(reaches)[kept]
+    else:
+        solid_centres, solid_reach = np.zeros((0, 3)), np.zeros(0)
+    columns, solid_columns = np.ascontiguousarray(points.T), np.ascontiguousarray(solid_centres.T)  # fast reductions
+    lower, upper = columns.min(axis=1), columns.max(axis=1)
+    if solid_reach.size:
+        lower = np.minimum(lower, (solid_columns - solid_reach).min(axis=1))
+        upper = np.maximum(upper, (solid_columns + solid_reach).max(axis=1))
     up = np.array([0.0, 1.0, 0.0]) if up_is_y else np.array([0.0, 0.0, 1.0])
     normal = _plane_normal(points)
     size = max(float(np.linalg.norm(upper - lower)), 1e-3)
@@ -263,17 +273,31 @@ def _fit(points, centres, reach, right, up, forward) -> tuple[np.ndarray, float]
     Offsets across the view (a along ``right``, b along ``up``) are centred on the target; a point at depth z
     towards the eye is seen if D - z >= MARGIN max(|a| / (tan(fov/2) aspect), |b| / tan(fov/2)).
     """
-    every = np.concatenate([points, centres])
+    basis = np.stack([right, up, forward])
+    a, b, depth = basis @ np.concatenate([points, centres]).T  # one product: offsets along right, up, forward
     margin = np.concatenate([np.zeros(len(points)), reach])
-    a, b = every @ right, every @ up
     mid_a = (np.max(a + margin) + np.min(a - margin)) / 2
     mid_b = (np.max(b + margin) + np.min(b - margin)) / 2
-    mid_z = float(np.mean(every @ forward))
+    mid_z = float(np.mean(depth))
     target = mid_a * right + mid_b * up + mid_z * forward
     tangent = math.tan(FIELD_OF_VIEW / 2)
-    z = -(every - target) @ forward + margin  # towards the eye; a solid's near side
+    z = mid_z - depth + margin  # towards the eye; a solid's near side
     need = np.maximum((np.abs(a - mid_a) + margin) / (tangent * VIEW_ASPECT), (np.abs(b - mid_b) + margin) / tangent)
     return target, max(float(np.max(z + MARGIN * need)), 1e-3)
+
+
+def _distinct_tracks(tracks: list[np.ndarray]) -> list[np.ndarray]:
+    """The tracks (rows, 3) with repeats dropped: a track equal to an earlier one (a child's joint is its parent's
+    point and centre of mass) and all but one row of a track that never moves (a joint fixed to the world)."""
+    kept: list[np.ndarray] = []
+    for track in tracks:
+        if len(track) and np.array_equal(track, np.broadcast_to(track[0], track.shape)):
+            track = track[:1]
+        scale = float(np.max(np.abs(track), initial=0.0))
+        if not any(k.shape == track.shape and np.allclose(k, track, rtol=0, atol=1e-12 * max(scale, 1.0))
+                   for k in kept):  # fmt: skip
+            kept.append(track)
+    return kept
 
 
 def _finite(points: np.ndarray) -> np.ndarray:
@@ -283,10 +307,11 @@ def _finite(points: np.ndarray) -> np.ndarray:
 def _plane_normal(points: np.ndarray) -> np.ndarray | None:
     """The normal of the plane all ``points`` lie in (snapped to an axis when within rounding), or None."""
     spread = points - points.mean(axis=0)
-    _, singular, basis = np.linalg.svd(spread, full_matrices=False)
-    if singular[0] == 0 or singular[-1] > PLANAR_TOLERANCE * singular[0]:
+    # Eigen-decomposition of the 3 x 3 scatter (cheap for many rows): eigenvalues are the squared singular values.
+    squares, vectors = np.linalg.eigh(spread.T @ spread)
+    if squares[-1] <= 0 or np.sqrt(max(squares[0], 0.0)) > PLANAR_TOLERANCE * np.sqrt(squares[-1]):
         return None
-    normal = basis[-1]
+    normal = vectors[:, 0]
     axis = int(np.argmax(np.abs(normal)))
     if abs(normal[axis]) > 1 - 1e-9:
         normal = np.eye(3)[axis] * np.sign(normal[axis])
