@@ -21,7 +21,7 @@ from pathlib import Path
 
 import pytest
 
-from mechc.errors import ModelError
+from mechc.errors import ModelError, printable
 from mechc.schema import validate
 from mechc.source import load_source, load_source_text
 
@@ -96,7 +96,8 @@ def test_bad_model_is_reported_where_its_header_says(path: Path):
     text = diagnostic.format()
     assert text.startswith(f"{path}:{expected.line}:{expected.column}: error:")
     source_line, caret_line = text.splitlines()[1:3]
-    assert source_line.strip() and source_line.strip() in path.read_text(encoding="utf-8")
+    shown_file = "".join(printable(c) for c in path.read_text(encoding="utf-8"))  # as messages escape it
+    assert source_line.strip() and source_line.strip() in shown_file
     assert set(caret_line.strip()) == {"^"}
     assert caret_line.index("^") == len("    ") + expected.column - 1
 

@@ -17,6 +17,7 @@ from yaml.nodes import MappingNode, Node, ScalarNode, SequenceNode
 
 from ..errors import Diagnostic, ModelError, SourceSpan
 from .document import NodeLocation, SourceDocument, split_lines
+from .model_file import read_model_file
 from .yaml_errors import diagnostic_from_yaml_error
 
 _TAG = "tag:yaml.org,2002:"
@@ -66,12 +67,13 @@ ModelLoader.add_implicit_resolver(_TAG + "float", _FLOAT_WITH_EXPONENT, list("-+
 
 
 def load_source(path: str | Path) -> SourceDocument:
-    """Read a model file; ``ModelError`` for unreadable, non-UTF-8 or invalid YAML."""
+    """Read a model file; ``ModelError`` for unreadable, non-UTF-8 or invalid YAML.
+
+    Every command reads models through here; ``read_model_file`` refuses links out of
+    the model root, files that are not regular and files beyond the size limit.
+    """
     file = str(path)
-    try:
-        raw = Path(path).read_bytes()
-    except OSError as error:
-        raise ModelError(f"cannot read {file}: {error.strerror or error}") from None
+    raw = read_model_file(path)
     try:
         text = raw.decode("utf-8-sig")
     except UnicodeDecodeError as error:
