@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import pytest
 from hypothesis import given
 from hypothesis import strategies as st
@@ -15,7 +17,7 @@ mechc: 1
 parameters:
   m: 1.0
   l: {value: 2.0, unit: m}
-on: yes
+on: true
 tolerances: [1e-8, 1E6, 1.0e+3, 2.5e4, .5e-2, 7]
 lagrangian:
   kinetic: 0.5*m*x_dot**2
@@ -145,6 +147,61 @@ def test_bad_yaml_is_a_model_error(text, message):
         load_source_text(text, file="bad.yaml")
     assert message in raised.value.diagnostics[0].message
     assert raised.value.format().startswith("bad.yaml:")
+
+
+@pytest.mark.parametrize(
+    "value, read",
+    [
+        ("0x1F", 31),  # YAML 1.1 and 1.2 agree
+        ("0o17", 15),  # YAML 1.2 core octal (text in YAML 1.1, which no one means)
+        ("09", 9),
+        ("1e5", 1e5),
+        ("-1.5E-3", -1.5e-3),
+        ("5.", 5.0),
+        ("TRUE", True),
+        ("~", None),
+        ("y", "y"),  # a coordinate's name, never a boolean
+        ("'010'", "010"),  # quoted: text
+        ("!!str 1:30", "1:30"),  # an explicit tag is not reinterpreted
+    ],
+)
+def test_numbers_and_booleans_follow_yaml_1_2(value, read):
+    data = load_source_text(f"a: {value}\n").data["a"]
+    assert data == read and type(data) is type(read)
+
+
+def test_non_finite_floats_are_read_for_the_schema_to_refuse():
+    data = load_source_text("a: [.inf, -.Inf, .nan]\n").data["a"]
+    assert data[0] == math.inf and data[1] == -math.inf and math.isnan(data[2])
+
+
+@pytest.mark.parametrize(
+    "value, message, hint",
+    [
+        ("1:30", "`1:30` is the number 90 in YAML 1.1 (base 60) but text in YAML 1.2", "write `90`"),
+        ("010", "`010` is the number 8 in YAML 1.1 (octal) but the number 10 in YAML 1.2", "write `10` or `8`"),
+        ("-010", "is the number -8 in YAML 1.1 (octal) but the number -10", "write `-10` or `-8`"),
+        ("0b101", "`0b101` is the number 5 in YAML 1.1 (binary) but text", "write `5`"),
+        ("1_000", "`1_000` is the number 1000 in YAML 1.1 (digits grouped with `_`) but text", "write `1000`"),
+        ("1_000.5", "the number 1000.5 in YAML 1.1", "write `1000.5`"),
+        ("-0x1F", "the number -31 in YAML 1.1 (hexadecimal) but text", "write `-31`"),
+        ("yes", "`yes` is the boolean `true` in YAML 1.1 but text in YAML 1.2", "write `true`"),
+        ("No", "`No` is the boolean `false` in YAML 1.1", "write `false`"),
+        ("on", "`on` is the boolean `true`", "or quote `'on'` if it is text"),
+        ("OFF", "`OFF` is the boolean `false`", "write `false`"),
+        ("1e400", "`1e400` is beyond the range of a float", "within ±1.8e308"),
+    ],
+)
+def test_yaml_1_1_surprises_are_refused_where_they_are(value, message, hint):
+    with pytest.raises(ModelError) as raised:
+        load_source_text(f"mechc: 1\nparameters:\n  m: {value}\n", file="m.yaml")
+    (diagnostic,) = raised.value.diagnostics
+    assert message in diagnostic.message and hint in diagnostic.hint
+    assert (diagnostic.span.line, diagnostic.span.column, diagnostic.span.length) == (3, 6, len(value))
+
+
+def test_a_yaml_1_1_boolean_as_a_key_is_a_name():
+    assert load_source_text("on: 1\nno: 2\n").data == {"on": 1, "no": 2}
 
 
 def test_dates_stay_text_and_merge_keys_are_plain_keys():

@@ -44,7 +44,7 @@ _SECTION_OF_FIELD = {field: "lagrangian" for field in LagrangianSpec.model_field
     field: "simulate" for field in SimulateSpec.model_fields
 }
 _NUMBER_TEXT = re.compile(r"\s*[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?\s*")
-_YAML_BOOLEANS = "YAML reads `yes`, `no`, `on`, `off`, `true` and `false` as true/false"
+_YAML_BOOLEANS = "YAML reads `true` and `false` as booleans: write a number (1 or 0), or quote text"
 
 
 def diagnostics_from_validation_error(error: ValidationError, source: SourceDocument) -> list[Diagnostic]:

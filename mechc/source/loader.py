@@ -9,7 +9,6 @@ ever reaches a constructor that can build arbitrary objects.
 
 from __future__ import annotations
 
-import re
 from pathlib import Path
 
 import yaml
@@ -18,9 +17,10 @@ from yaml.nodes import MappingNode, Node, ScalarNode, SequenceNode
 from ..errors import Diagnostic, ModelError, SourceSpan
 from .document import NodeLocation, SourceDocument, split_lines
 from .model_file import read_model_file
+from .yaml_core_schema import TAG, construct_float, construct_int, install_core_schema, yaml11_disagreement
 from .yaml_errors import diagnostic_from_yaml_error
 
-_TAG = "tag:yaml.org,2002:"
+_TAG = TAG
 _SCALAR_CONSTRUCTORS = {
     _TAG + "str": "construct_yaml_str",
     _TAG + "int": "construct_yaml_int",
@@ -28,12 +28,6 @@ _SCALAR_CONSTRUCTORS = {
     _TAG + "bool": "construct_yaml_bool",
     _TAG + "null": "construct_yaml_null",
 }
-# Implicit resolvers dropped from YAML 1.1: dates and merge/value keys would
-# silently turn text into objects or splice mappings together.
-_DROPPED_TAGS = {_TAG + "timestamp", _TAG + "merge", _TAG + "value"}
-# YAML 1.1 floats need a dot and a signed exponent; YAML 1.2 (and every model
-# author) also write 1e-8 and 1E6.
-_FLOAT_WITH_EXPONENT = re.compile(r"^[-+]?(?:[0-9][0-9_]*(?:\.[0-9_]*)?|\.[0-9_]+)[eE][-+]?[0-9]+$")
 MAX_DEPTH = 50
 """Nesting of mappings and lists; a model needs four levels."""
 MAX_CHARACTERS = 2_000_000
@@ -47,23 +41,39 @@ class _AliasRefused(Exception):
 
 
 class ModelLoader(yaml.SafeLoader):
-    """Safe loader with YAML 1.2 floats, no timestamps or merge keys, and no aliases.
+    """Safe loader with the YAML 1.2 core schema (``yaml_core_schema.py``) and no aliases.
 
     Aliases are refused outright: expanding them is the "billion laughs" attack
     and a model never needs to share a subtree.
     """
+
+    untagged_scalars: set[int]
+    """``id`` of each scalar node whose tag was resolved from its text (no `!!tag` written)."""
+
+    def __init__(self, stream):
+        super().__init__(stream)
+        self.untagged_scalars = set()
 
     def compose_node(self, parent, index):
         if self.check_event(yaml.AliasEvent):
             raise _AliasRefused(self.peek_event())
         return super().compose_node(parent, index)
 
+    def compose_scalar_node(self, anchor):
+        untagged = self.peek_event().tag is None
+        node = super().compose_scalar_node(anchor)
+        if untagged:
+            self.untagged_scalars.add(id(node))
+        return node
 
-ModelLoader.yaml_implicit_resolvers = {
-    first: [(tag, regexp) for tag, regexp in resolvers if tag not in _DROPPED_TAGS]
-    for first, resolvers in yaml.SafeLoader.yaml_implicit_resolvers.items()
-}
-ModelLoader.add_implicit_resolver(_TAG + "float", _FLOAT_WITH_EXPONENT, list("-+0123456789."))
+    def construct_yaml_int(self, node):
+        return construct_int(node)
+
+    def construct_yaml_float(self, node):
+        return construct_float(node)
+
+
+install_core_schema(ModelLoader)
 
 
 def load_source(path: str | Path) -> SourceDocument:
@@ -193,11 +203,19 @@ class _Converter:
             self._refuse_tag(node)
             return node.value
         try:
-            return getattr(self.loader, method)(node)
-        except (ValueError, yaml.YAMLError):
-            tag = node.tag.removeprefix(_TAG)
-            self.problem(node, f"`{node.value}` is not a valid !!{tag}", "remove the tag")
+            value = getattr(self.loader, method)(node)
+        except (ValueError, yaml.YAMLError) as error:
+            if node.style is None and node.tag == _TAG + "float":  # a plain float beyond the float range
+                self.problem(node, str(error), "write a number within ±1.8e308")
+            else:
+                tag = node.tag.removeprefix(_TAG)
+                self.problem(node, f"`{node.value}` is not a valid !!{tag}", "remove the tag")
             return node.value
+        plain = node.style is None and id(node) in self.loader.untagged_scalars
+        disagreement = yaml11_disagreement(self.loader, node, value) if plain else None
+        if disagreement is not None:
+            self.problem(node, *disagreement)
+        return value
 
     def _refuse_tag(self, node: Node) -> None:
         tag = node.tag.replace(_TAG, "!!")

@@ -1,5 +1,5 @@
 # expect: 11:20: expected a number, got the boolean `true`
-# hint: YAML reads `yes`, `no`, `on`, `off`, `true` and `false` as true/false
+# hint: YAML reads `true` and `false` as booleans
 mechc: 1
 name: pendulum
 parameters:
@@ -8,7 +8,7 @@ parameters:
   l: {value: 1.0, unit: m}
   c: 0.1
 coordinates:
-  theta: {initial: yes, rate: 0.0, unit: rad}
+  theta: {initial: true, rate: 0.0, unit: rad}
 lagrangian:
   kinetic: 0.5*m*l**2*theta_dot**2
   potential: m*g*l*(1 - cos(theta))
