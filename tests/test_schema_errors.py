@@ -60,6 +60,8 @@ def test_the_base_model_is_valid():
         ({"mechc": _DELETE}, "missing required field `mechc`", "add `mechc: 1` as the first line"),
         ({"parameters.k": "abc"}, "parameter `k`: expected a number, got the text `abc`", "definitions"),
         ({"parameters.k": "2*m"}, "expected a number, got the text `2*m`", "compute derived values"),
+        ({"parameters.k": "2.0 N/m"}, "expected a number, got the text `2.0 N/m`", "`k: {value: 2.0, unit: N/m}`"),
+        ({"parameters.m.value": "1kg"}, "got the text `1kg`", "`m: {value: 1, unit: kg}`"),
         ({"coordinates.x.rate": True}, "`rate` of coordinate `x`: expected a number, got the boolean `true`", "YAML"),
         ({"simulate.integrator": "RK4"}, "unknown integrator `RK4`", "rk4, dopri5"),
         ({"simulate.rtol": 1.5}, "`simulate.rtol` must be less than 1, got 1.5", None),

@@ -204,6 +204,27 @@ def test_a_yaml_1_1_boolean_as_a_key_is_a_name():
     assert load_source_text("on: 1\nno: 2\n").data == {"on": 1, "no": 2}
 
 
+@pytest.mark.parametrize(
+    "text, where, message, hint",
+    [
+        ("a:\n  b: 1\n c: 2\n", (3, 2), "indentation of this line (1 space) matches no level above it",
+         "indent it by 0 spaces like `a:` (line 1) or by 2 spaces like `b:` (line 2)"),
+        ("a:\n    b:\n        c: 1\n\n      # a comment\n      d: 2\n", (6, 7), "(6 spaces) matches no level",
+         "by 4 spaces like `b:` (line 2) or by 8 spaces like `c:` (line 3)"),
+        ("a:\n  - 1\n - 2\n", (3, 2), "(1 space) matches no level", "by 0 spaces like `a:` (line 1) or by 2"),
+        ("a:\n  b: 1\n  - 2\n", (3, 3), "a list item `-` cannot stand among the keys of a mapping",
+         "put the list under a key of its own"),
+    ],
+)  # fmt: skip
+def test_bad_indentation_says_which_indentations_would_fit(text, where, message, hint):
+    with pytest.raises(ModelError) as raised:
+        load_source_text(text, file="m.yaml")
+    (diagnostic,) = raised.value.diagnostics
+    assert (diagnostic.span.line, diagnostic.span.column) == where
+    assert message in diagnostic.message and "<block end>" not in diagnostic.message
+    assert hint in diagnostic.hint
+
+
 def test_dates_stay_text_and_merge_keys_are_plain_keys():
     document = load_source_text("a: 2020-01-01\n<<: {b: 1}\n")
     assert document.data == {"a": "2020-01-01", "<<": {"b": 1}}

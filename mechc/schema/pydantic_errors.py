@@ -44,6 +44,8 @@ _SECTION_OF_FIELD = {field: "lagrangian" for field in LagrangianSpec.model_field
     field: "simulate" for field in SimulateSpec.model_fields
 }
 _NUMBER_TEXT = re.compile(r"\s*[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?\s*")
+# `1.0 kg`, `9.81 m/s^2`, `2N`: a number, then a unit starting with a letter (not `2*m`, `2 pi`)
+_NUMBER_AND_UNIT = re.compile(r"\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*((?!(?:pi|e)\s*$)(?:[^\W\d_]|[°%]).*?)\s*")
 _YAML_BOOLEANS = "YAML reads `true` and `false` as booleans: write a number (1 or 0), or quote text"
 
 
@@ -158,6 +160,10 @@ def _type_hint(loc: tuple, kind: str, value: Any) -> str | None:
     if kind == "float_type" and isinstance(value, str):
         if _NUMBER_TEXT.fullmatch(value):
             return "remove the quotes"
+        with_unit = _NUMBER_AND_UNIT.fullmatch(value)
+        if with_unit and loc and loc[0] == "parameters":
+            number, unit = with_unit.groups()
+            return f"a unit goes in the long form: `{loc[1]}: {{value: {number}, unit: {unit}}}`"
         if loc and loc[0] == "parameters":
             return "a parameter is a plain number; compute derived values in `definitions`"
         return "write a plain number"

@@ -39,6 +39,8 @@ def diagnostic_from_yaml_error(error: yaml.YAMLError, file: str, lines: tuple[st
     line = min(line, max(0, len(lines) - 1))
     text = lines[line] if lines else ""
     hint = _hint(message)
+    if "expected <block end>" in message:
+        message, hint = _misindented(lines, line, getattr(error, "problem", "") or "")
     context = getattr(error, "context", None) or ""
     if context.startswith("while parsing a flow") and error.context_mark is not None:
         opened = error.context_mark
@@ -48,6 +50,49 @@ def diagnostic_from_yaml_error(error: yaml.YAMLError, file: str, lines: tuple[st
         else:
             hint = f"close the `{bracket}` opened at column {opened.column + 1}"
     return Diagnostic(message, SourceSpan(file, line + 1, column + 1, 1, text), hint)
+
+
+def _misindented(lines: tuple[str, ...], line: int, problem: str) -> tuple[str, str]:
+    """PyYAML's "expected <block end>, but found ...": a line whose indentation fits no open block.
+
+    The blocks still open at ``line`` are the indentations met going up from it, each
+    shallower than the last; a new key must sit at one of them.
+    """
+    if "'-'" in problem:
+        return ("invalid YAML: a list item `-` cannot stand among the keys of a mapping",
+                "put the list under a key of its own (`key:`, then `- item` lines indented below it), "
+                "or remove the `-`")  # fmt: skip
+    column = _indentation(lines[line]) if 0 <= line < len(lines) else 0
+    levels: list[tuple[int, int]] = []  # (indentation, line) of each enclosing block, innermost first
+    for number in range(line - 1, -1, -1):
+        above = lines[number]
+        if not above.strip() or above.lstrip().startswith("#"):
+            continue
+        indent = _indentation(above)
+        if not levels or indent < levels[-1][0]:
+            levels.append((indent, number))
+    message = f"invalid YAML: the indentation of this line ({_spaces(column)}) matches no level above it"
+    choices = [min(((i, n) for i, n in levels if i < column), default=None, key=lambda level: column - level[0]),
+               min(((i, n) for i, n in levels if i > column), default=None, key=lambda level: level[0] - column)]
+    options = [f"by {_spaces(indent)} like `{_lead(lines[number])}` (line {number + 1})"
+               for indent, number in filter(None, choices)]  # fmt: skip
+    hint = "indent it " + " or ".join(options) if options else "indent it like the other keys of its section"
+    return message, hint + "; YAML nests by indentation"
+
+
+def _indentation(text: str) -> int:
+    return len(text) - len(text.lstrip(" "))
+
+
+def _spaces(count: int) -> str:
+    return f"{count} space" + ("" if count == 1 else "s")
+
+
+def _lead(text: str) -> str:
+    """The start of a line as a message quotes it: its key, or its first 30 characters."""
+    stripped = text.strip()
+    key = stripped.split(":", 1)[0] + ":" if ":" in stripped else stripped
+    return key if len(key) <= 30 else key[:27] + "..."
 
 
 def _line(lines: tuple[str, ...], number: int) -> str:

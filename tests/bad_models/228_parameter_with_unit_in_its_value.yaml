@@ -1,0 +1,19 @@
+# expect: 6:6: parameter `m`: expected a number, got the text `1.0 kg`
+# hint: a unit goes in the long form: `m: {value: 1.0, unit: kg}`
+mechc: 1
+name: pendulum
+parameters:
+  m: 1.0 kg
+  g: 9.81
+  l: {value: 1.0, unit: m}
+  c: 0.1
+coordinates:
+  theta: {initial: 0.5, rate: 0.0, unit: rad}
+lagrangian:
+  kinetic: 0.5*m*l**2*theta_dot**2
+  potential: m*g*l*(1 - cos(theta))
+forces:
+  theta: -c*theta_dot
+simulate:
+  duration: 10.0
+  dt: 0.01
