@@ -47,6 +47,18 @@ class CompiledModel:
             values[self.parameter_names.index(name)] = float(value)
         return values
 
+    def initial_state_at(self, p: np.ndarray) -> np.ndarray:
+        """x(0) at the parameter vector ``p``: ``initial_state`` unless an initial value is an
+        expression of parameters that ``p`` changes (``initial: pi/2 - alpha`` with ``alpha`` set)."""
+        if self.model is None or not getattr(self.model, "initial_expressions", None):
+            return self.initial_state
+        p = np.asarray(p, dtype=np.float64)
+        if np.array_equal(p, self.parameter_defaults):
+            return self.initial_state
+        from .initial_state import initial_state
+
+        return initial_state(self.model, self.module, p)
+
     def simulate(self, **overrides):
         """Simulate this model; keyword arguments as ``mechc.simulate.simulate`` (parameters, duration, ...)."""
         from ..simulate import simulate

@@ -14,7 +14,7 @@ import numpy as np
 from .. import __version__
 from .cache import content_hash, module_name_for
 from .compiled_model import CompiledModel
-from .initial_state import hamiltonian_initial_state
+from .initial_state import initial_state
 from .module_loader import GENERATED_HEADER, default_cache_dir, import_module_file, load_generated_module, module_path
 
 
@@ -82,12 +82,9 @@ def _compiled(module, model, digest: str, eom) -> CompiledModel:
     units = {name: p.unit for name, p in model.parameters.items() if p.unit}
     units.update({name: c.unit for name, c in coordinates.items() if c.unit})
     defaults = np.array([p.value for p in model.parameters.values()], dtype=np.float64)
-    initial = hamiltonian_initial_state(model, module, defaults)
-    if initial is None:
-        initial = [c.initial for c in coordinates.values()] + [c.rate for c in coordinates.values()]
     directions = np.array(module.EVENT_DIRECTIONS, dtype=np.int64)
     defaults.setflags(write=False)
-    state = np.array(initial, dtype=np.float64)
+    state = initial_state(model, module, defaults)
     state.setflags(write=False)
     directions.setflags(write=False)
     return CompiledModel(

@@ -1,23 +1,45 @@
-"""The initial state of models whose state is not (q, q̇): no symbolic imports (used on warm starts)."""
+"""The initial state x(0) of a compiled model at a run's parameters (no symbolic imports: used on warm starts).
+
+Initial values written as expressions of the parameters (``initial: pi/2``,
+``rate: sqrt(g/l)``) are evaluated again at the run's parameters; the Legendre
+momenta p0 = M(q0) q̇0 come from the generated ``initial_momenta`` kernel at them.
+"""
 
 from __future__ import annotations
 
 import numpy as np
 
+from ..schema.initial_values import initial_values_at
+from ..schema.names import rate_name
 
-def hamiltonian_initial_state(model, module, defaults: np.ndarray):
-    """x(0) of a Hamiltonian, port-Hamiltonian or Legendre-transformed model; None for Lagrange."""
+
+def initial_values(model, p: np.ndarray) -> dict[str, float]:
+    """Every initial value of ``model`` by name (``q``, ``q_dot``, ``p_q``, states) at the parameter vector ``p``."""
+    values: dict[str, float] = {}
+    for q, coordinate in model.coordinates.items():
+        values[q], values[rate_name(q)] = coordinate.initial, coordinate.rate
     sections = getattr(model, "hamiltonian_sections", None)
-    if sections is None:
-        return None
-    if sections.port_hamiltonian is not None:
-        return list(sections.port_hamiltonian.states.values())
-    q0 = [c.initial for c in model.coordinates.values()]
-    if sections.hamiltonian is not None:
-        return q0 + [sections.hamiltonian.momenta.get(q, 0.0) for q in model.coordinates]
-    if sections.formulation == "hamiltonian" and getattr(module, "HAS_INITIAL_MOMENTA", False):
-        lagrange_state = np.array(q0 + [c.rate for c in model.coordinates.values()], dtype=np.float64)
+    if sections is not None and sections.hamiltonian is not None:
+        values.update({"p_" + q: sections.hamiltonian.momenta.get(q, 0.0) for q in model.coordinates})
+    if sections is not None and sections.port_hamiltonian is not None:
+        values.update(sections.port_hamiltonian.states)
+    if getattr(model, "initial_expressions", None):
+        values.update(initial_values_at(model, dict(zip(model.parameters, (float(v) for v in p)))))
+    return values
+
+
+def initial_state(model, module, p: np.ndarray) -> np.ndarray:
+    """x(0) at the parameter vector ``p``, in the layout of the generated module."""
+    values = initial_values(model, p)
+    sections = getattr(model, "hamiltonian_sections", None)
+    if sections is not None and sections.port_hamiltonian is not None:
+        return np.array([values[x] for x in sections.port_hamiltonian.states], dtype=np.float64)
+    q0 = [values[q] for q in model.coordinates]
+    if sections is not None and sections.hamiltonian is not None:
+        return np.array(q0 + [values["p_" + q] for q in model.coordinates], dtype=np.float64)
+    rates = [values[rate_name(q)] for q in model.coordinates]
+    if sections is not None and sections.formulation == "hamiltonian" and getattr(module, "HAS_INITIAL_MOMENTA", False):
         momenta = np.zeros(len(q0))
-        module.initial_momenta(0.0, lagrange_state, defaults, momenta)
-        return q0 + list(momenta)
-    return None
+        module.initial_momenta(0.0, np.array(q0 + rates, dtype=np.float64), np.asarray(p, dtype=np.float64), momenta)
+        return np.array(q0 + list(momenta), dtype=np.float64)
+    return np.array(q0 + rates, dtype=np.float64)

@@ -11,7 +11,7 @@ from typing import Annotated, Literal, Union
 
 from pydantic import Discriminator, Field, Tag
 
-from .model import Description, Expression, Number, _Spec
+from .model import Description, Expression, _Spec
 
 _KINEMATIC = "Expressions of parameters, coordinates and `t` (no rates)."
 
@@ -23,7 +23,11 @@ class JointSpec(_Spec):
         description="`revolute` (axis, coordinate), `prismatic` (axis, coordinate), `fixed`, `free` "
         "(coordinates [x, y, z, phi, theta, psi], ZYX Euler angles) or `planar` (coordinates [x, y, theta])."
     )
-    axis: list[Number] | None = Field(None, description="Joint axis in the joint frame (numbers; normalised).")
+    axis: list[Expression] | None = Field(
+        None,
+        description="Joint axis in the joint frame: numbers or expressions of the parameters, e.g. "
+        "`[0, sin(tilt), cos(tilt)]` (normalised).",
+    )
     coordinate: Expression | None = Field(
         None, description="The joint angle or displacement: a coordinate, or an expression of coordinates and `t`."
     )
@@ -33,7 +37,9 @@ class JointSpec(_Spec):
 class OrientationSpec(_Spec):
     """The constant orientation of the joint frame in the parent frame: axis-angle or ZYX Euler angles."""
 
-    axis: list[Number] | None = Field(None, description="Rotation axis (numbers), with `angle` (eq. 2.56).")
+    axis: list[Expression] | None = Field(
+        None, description="Rotation axis (numbers or expressions of the parameters), with `angle` (eq. 2.56)."
+    )
     angle: Expression | None = Field(None, description="Rotation angle about `axis`, in radians.")
     zyx: list[Expression] | None = Field(None, description="ZYX Euler angles [phi, theta, psi] (eq. 2.64).")
 

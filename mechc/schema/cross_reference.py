@@ -18,6 +18,7 @@ from .dependencies import find_cycles, topological_order
 from .derived_quantities import refuse_derived_quantity_names
 from .expressions import ExpressionReader
 from .hamiltonian_sections import HamiltonianSections, read_hamiltonian_sections, visible_names
+from .initial_values import InitialValues, read_initial_values
 from .mechanism import Mechanism, read_mechanism
 from .names import KIND, NAMED_SECTIONS, RATE_SUFFIX, article, did_you_mean, name_problem, rate_name
 from .constraints import read_constraints
@@ -38,6 +39,7 @@ class References:
     hamiltonian_sections: HamiltonianSections | None = None
     constraints: list[Constraint] = field(default_factory=list)
     mechanism: Mechanism | None = None
+    initial_values: InitialValues = field(default_factory=InitialValues)
 
 
 def cross_reference(source: SourceDocument, diagnostics: list[Diagnostic]) -> References:
@@ -52,6 +54,7 @@ def cross_reference(source: SourceDocument, diagnostics: list[Diagnostic]) -> Re
     signals = visible_names(source.data, signals, rates)
 
     references = References()
+    references.initial_values = read_initial_values(reader, names, signals)
     references.definitions = _read_definitions(reader, names, signals)
     references.inputs = _named_expressions(reader, "inputs", names["inputs"], signals)
     references.energies = _read_energies(reader, signals)
@@ -62,7 +65,8 @@ def cross_reference(source: SourceDocument, diagnostics: list[Diagnostic]) -> Re
     simulate = _section(source.data, "simulate")
     references.stop_conditions = read_stop_conditions(reader, simulate.get("stop_when"), signals)
     _check_simulation(source, simulate, diagnostics)
-    references.hamiltonian_sections = read_hamiltonian_sections(reader, names, signals)
+    references.hamiltonian_sections = read_hamiltonian_sections(reader, names, signals,
+                                                                references.initial_values.values)  # fmt: skip
     references.constraints = read_constraints(reader, names, signals, rate_use=_rates_used(references, rates))
     carriers = rates | {name for name, used in _rates_used(references, rates).items() if used}
     references.mechanism = read_mechanism(reader, names, signals, carriers)

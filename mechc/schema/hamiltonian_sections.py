@@ -117,9 +117,13 @@ def visible_names(data: dict, signals: set[str], rates: set[str]) -> set[str]:
 
 
 def read_hamiltonian_sections(
-    reader: ExpressionReader, names: dict[str, set[str]], visible: set[str]
+    reader: ExpressionReader, names: dict[str, set[str]], visible: set[str], initial: dict[str, float]
 ) -> HamiltonianSections | None:
-    """Check and parse the Hamiltonian sections; ``None`` when the model has none of them."""
+    """Check and parse the Hamiltonian sections; ``None`` when the model has none of them.
+
+    ``initial`` holds the initial values (momenta, states) evaluated at the default
+    parameters (``initial_values.read_initial_values``).
+    """
     source, data = reader.source, reader.source.data
     given = [key for key in ENERGY_SOURCES if data.get(key) is not None]
     _check_energy_sources(reader, given)
@@ -147,11 +151,12 @@ def read_hamiltonian_sections(
                 ))  # fmt: skip
         H = reader.read(("hamiltonian", "H"), raw.get("H"), visible)
         damping = _matrix(reader, ("hamiltonian", "D"), raw.get("D"), visible, (n, n), "n x n (n coordinates)")
-        momenta = {q: float(v) for q, v in _mapping(raw, "momenta").items() if isinstance(v, (int, float))}
+        momenta = {q: initial[momentum_name(q)] for q in _mapping(raw, "momenta") if momentum_name(q) in initial}
         if H is not None:
             sections = _replace(sections, hamiltonian=HamiltonianSection(H, momenta, damping))
     if isinstance(data.get("port_hamiltonian"), dict):
-        sections = _replace(sections, port_hamiltonian=_read_port_hamiltonian(reader, names, declared, visible))
+        sections = _replace(sections,
+                            port_hamiltonian=_read_port_hamiltonian(reader, names, declared, visible, initial))
     if isinstance(data.get("controller"), dict):
         sections = _replace(sections, ida_pbc=_read_ida_pbc(reader, declared, visible, coordinates, names))
     return sections
@@ -205,7 +210,7 @@ def _refuse_momentum_collisions(reader: ExpressionReader, declared: set[str], co
             ))  # fmt: skip
 
 
-def _read_port_hamiltonian(reader, names, declared, visible) -> PortHamiltonianSection | None:
+def _read_port_hamiltonian(reader, names, declared, visible, initial) -> PortHamiltonianSection | None:
     source, raw = reader.source, reader.source.data["port_hamiltonian"]
     states = _mapping(raw, "states")
     for x in states:
@@ -239,7 +244,7 @@ def _read_port_hamiltonian(reader, names, declared, visible) -> PortHamiltonianS
         ))  # fmt: skip
     if H is None or J is None:
         return None
-    return PortHamiltonianSection({str(k): float(v) for k, v in states.items() if isinstance(v, (int, float))},
+    return PortHamiltonianSection({str(x): initial[str(x)] for x in states if str(x) in initial},
                                   H, J, R, g, tuple(inputs))  # fmt: skip
 
 

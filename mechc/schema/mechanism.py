@@ -16,7 +16,8 @@ from typing import Any
 from ..errors import Diagnostic
 from ..expr import Expression
 from .dependencies import find_cycles
-from .expressions import ExpressionReader
+from .expressions import ExpressionReader, is_expression_value
+from .initial_values import default_parameter_values, evaluated
 from .names import did_you_mean, name_problem
 
 WORLD = "world"
@@ -27,10 +28,14 @@ _SHAPE_FIELDS = {"box": ("size",), "cylinder": ("radius", "length"), "sphere": (
                  "point": ()}  # fmt: skip
 
 
+Axis = tuple[Any, Any, Any]
+"""Three components, each a float or an ``Expression`` of the parameters."""
+
+
 @dataclass(frozen=True)
 class JointDecl:
     kind: str
-    axis: tuple[float, float, float] | None
+    axis: Axis | None
     coordinates: tuple[Expression, ...]
 
 
@@ -48,7 +53,7 @@ class BodyDecl:
     parent: str | None
     joint: JointDecl
     offset: tuple | None
-    orientation_axis: tuple[float, float, float] | None
+    orientation_axis: Axis | None
     orientation_angle: Expression | None
     orientation_zyx: tuple | None
     mass: Expression
@@ -96,6 +101,7 @@ class _Reader:
         self.reader, self.signals, self.rates, self.parameters = reader, signals, rate_carriers, parameters
         self.diagnostics = reader.diagnostics
         self.source = reader.source
+        self.defaults = default_parameter_values(reader.source.data)
 
     def problem(self, loc: tuple, message: str, hint: str | None = None, *, key: bool = False) -> None:
         span = self.source.key_span(loc) if key else self.source.span(self.source.deepest(loc))
@@ -129,16 +135,48 @@ class _Reader:
         parts = tuple(self.expression(loc + (k,), v, kinematic=kinematic, constant=constant) for k, v in enumerate(value))
         return None if any(p is None for p in parts) else parts
 
-    def axis(self, loc: tuple, value) -> tuple[float, float, float] | None:
-        if not isinstance(value, list) or not all(isinstance(c, (int, float)) and not isinstance(c, bool) for c in value):
-            return None
+    def axis(self, loc: tuple, value) -> Axis | None:
+        """Three numbers or constant expressions of the parameters; not zero at the default parameters.
+
+        Numbers stay floats (an exact axis for derivation); expressions stay symbolic, so
+        ``--set`` of a parameter they use turns the axis without recompiling.
+        """
+        if not isinstance(value, list) or not all(is_expression_value(c) for c in value):
+            return None  # pydantic reports the type
         if len(value) != 3:
             self.problem(loc, f"`axis` needs 3 components [x, y, z], got {len(value)}", "e.g. `axis: [0, 0, 1]`")
             return None
-        if math.hypot(*value) == 0:
-            self.problem(loc, "`axis` is the zero vector", "give a direction, e.g. `axis: [0, 0, 1]`")
+        components: list = []
+        for k, c in enumerate(value):
+            if isinstance(c, (int, float)):
+                components.append(float(c))
+                continue
+            expression = self.reader.read(loc + (k,), c, self.signals | self.parameters)
+            if expression is None or self.reader.refuse_names(
+                loc + (k,), expression, set(expression.names) - self.parameters,
+                "`axis` may use only parameters and the constants `pi` and `e`, not `{name}`",
+                "a joint axis is fixed in its frame: the motion belongs in the joint coordinate",
+            ):  # fmt: skip
+                return None
+            components.append(expression)
+        numbers = []
+        for k, c in enumerate(components):
+            if isinstance(c, float):
+                numbers.append(c)
+                continue
+            if not set(c.names) <= self.defaults.keys():
+                return None  # a parameter without a valid default: pydantic reports it
+            try:
+                numbers.append(evaluated(c, self.defaults))
+            except ValueError as error:
+                self.problem(loc + (k,), f"component {k + 1} of `axis`, `{c.text}`, is not a finite number at the "
+                             f"default parameters: {error}", "give a finite direction, e.g. `axis: [0, 0, 1]`")  # fmt: skip
+                return None
+        if math.hypot(*numbers) == 0:
+            at = " at the default parameters" if len(numbers) != sum(isinstance(c, float) for c in components) else ""
+            self.problem(loc, f"`axis` is the zero vector{at}", "give a direction, e.g. `axis: [0, 0, 1]`")
             return None
-        return tuple(float(c) for c in value)  # type: ignore[return-value]
+        return tuple(components)  # type: ignore[return-value]
 
 
 def read_mechanism(reader: ExpressionReader, names: dict[str, set[str]], signals: set[str],

@@ -28,6 +28,14 @@ def _expression(value: Any) -> str | float | int:
     return value
 
 
+def _initial_value(value: Any) -> str | float | int:
+    if isinstance(value, bool) or not isinstance(value, (str, int, float)):
+        raise PydanticCustomError("initial_value_type", "expected a number or an expression of the parameters")
+    if isinstance(value, float) and not math.isfinite(value):
+        raise PydanticCustomError("finite_number", "expected a finite number")
+    return value
+
+
 def _version(value: Any) -> int:
     if isinstance(value, bool) or value != FORMAT_VERSION or not isinstance(value, int):
         raise PydanticCustomError("format_version", "unsupported format version")
@@ -48,6 +56,12 @@ Expression = Annotated[
     PlainValidator(_expression),
     WithJsonSchema({"type": ["string", "number"]}),
 ]
+InitialValue = Annotated[
+    Union[str, float],
+    PlainValidator(_initial_value),
+    WithJsonSchema({"type": ["string", "number"]}),
+]
+"""A number, or a constant expression of the parameters and `pi`, `e` (evaluated per run)."""
 Number = Annotated[float, Field(strict=True, allow_inf_nan=False)]
 Positive = Annotated[float, Field(strict=True, allow_inf_nan=False, gt=0)]
 Unit = Annotated[str | None, Field(description="Unit, for plots and logs only (e.g. `m`, `rad/s`); not checked.")]
@@ -69,8 +83,12 @@ class ParameterSpec(_Spec):
 class CoordinateSpec(_Spec):
     """A generalised coordinate `q`; its rate is written `q_dot` in expressions."""
 
-    initial: Number = Field(0.0, description="Initial value q(0) (default 0).")
-    rate: Number = Field(0.0, description="Initial rate q_dot(0) (default 0).")
+    initial: InitialValue = Field(
+        0.0, description="Initial value q(0): a number or an expression of the parameters, e.g. `pi/2` (default 0)."
+    )
+    rate: InitialValue = Field(
+        0.0, description="Initial rate q_dot(0): a number or an expression of the parameters (default 0)."
+    )
     unit: Unit = None
     description: Description = None
 
@@ -91,7 +109,7 @@ ParameterForm = Annotated[
     Union[Annotated[Number, Tag("short")], Annotated[ParameterSpec, Tag("mapping")]], Discriminator(_form)
 ]
 CoordinateForm = Annotated[
-    Union[Annotated[Number, Tag("short")], Annotated[CoordinateSpec, Tag("mapping")]], Discriminator(_form)
+    Union[Annotated[InitialValue, Tag("short")], Annotated[CoordinateSpec, Tag("mapping")]], Discriminator(_form)
 ]
 StopConditionForm = Annotated[
     Union[Annotated[Expression, Tag("short")], Annotated[StopConditionSpec, Tag("mapping")]], Discriminator(_form)
@@ -170,8 +188,9 @@ class HamiltonianSpec(_Spec):
         description="The Hamiltonian H(t, q, p); the momentum of coordinate `q` is written `p_q`. Names: parameters, "
         "coordinates, momenta `p_<q>`, definitions, inputs, `t`, `pi`, `e`."
     )
-    momenta: dict[str, Number] = Field(
-        default_factory=dict, description="Initial momenta: coordinate name -> p(0) (default 0)."
+    momenta: dict[str, InitialValue] = Field(
+        default_factory=dict,
+        description="Initial momenta: coordinate name -> p(0), a number or an expression of the parameters (default 0).",
     )
     D: Matrix | None = Field(
         None, description="Damping matrix D(q, p), n x n, symmetric >= 0: p_dot gets -D dH/dp (eq. 4.177)."
@@ -181,7 +200,9 @@ class HamiltonianSpec(_Spec):
 class PortHamiltonianSpec(_Spec):
     """x_dot = (J(x) - R(x)) dH/dx + g(x) u, y = g(x)^T dH/dx (eqs. 4.172-4.173)."""
 
-    states: dict[str, Number] = Field(description="State variables x: name -> initial value.")
+    states: dict[str, InitialValue] = Field(
+        description="State variables x: name -> initial value, a number or an expression of the parameters."
+    )
     H: Expression = Field(description="The stored energy H(x). Names: parameters, states, definitions, inputs, `t`.")
     J: Matrix = Field(description="Interconnection matrix J(x), square, skew-symmetric.")
     R: Matrix | None = Field(None, description="Dissipation matrix R(x), square, symmetric >= 0 (default 0).")
@@ -256,7 +277,8 @@ class ModelSpec(_Spec):
     coordinates: dict[str, CoordinateForm] = Field(
         default_factory=dict,
         description="Generalised coordinates q: name -> {initial, rate, unit, description}, or name -> initial "
-        "value (rate 0). The rate of `q` is written `q_dot` in expressions."
+        "value (rate 0); initial values may be expressions of the parameters. The rate of `q` is written `q_dot` "
+        "in expressions."
     )
     definitions: dict[str, Expression] = Field(
         default_factory=dict,

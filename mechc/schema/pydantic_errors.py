@@ -28,6 +28,7 @@ _EXPECTED = {
     "model_attributes_type": "a mapping",
     "list_type": "a list",
     "expression_type": "an expression (text or a number)",
+    "initial_value_type": "a number or an expression of the parameters",
 }
 _MISSING_HINTS = {
     "mechc": "add `mechc: 1` as the first line",
@@ -45,7 +46,9 @@ _SECTION_OF_FIELD = {field: "lagrangian" for field in LagrangianSpec.model_field
 }
 _NUMBER_TEXT = re.compile(r"\s*[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?\s*")
 # `1.0 kg`, `9.81 m/s^2`, `2N`: a number, then a unit starting with a letter (not `2*m`, `2 pi`)
-_NUMBER_AND_UNIT = re.compile(r"\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*((?!(?:pi|e)\s*$)(?:[^\W\d_]|[°%]).*?)\s*")
+_NUMBER_AND_UNIT = re.compile(
+    r"\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*((?![eE][-+]?\d)(?!(?:pi|e)\s*$)(?:[^\W\d_]|[°%])[^()]*?)\s*"
+)
 _YAML_BOOLEANS = "YAML reads `true` and `false` as booleans: write a number (1 or 0), or quote text"
 
 
@@ -160,9 +163,9 @@ def _type_hint(loc: tuple, kind: str, value: Any) -> str | None:
     if kind == "float_type" and isinstance(value, str):
         if _NUMBER_TEXT.fullmatch(value):
             return "remove the quotes"
-        with_unit = _NUMBER_AND_UNIT.fullmatch(value)
+        with_unit = number_and_unit(value)
         if with_unit and loc and loc[0] == "parameters":
-            number, unit = with_unit.groups()
+            number, unit = with_unit
             return f"a unit goes in the long form: `{loc[1]}: {{value: {number}, unit: {unit}}}`"
         if loc and loc[0] == "parameters":
             return "a parameter is a plain number; compute derived values in `definitions`"
@@ -172,6 +175,12 @@ def _type_hint(loc: tuple, kind: str, value: Any) -> str | None:
     if kind == "list_type" and loc[-1:] == ("stop_when",):
         return 'write a list: `stop_when: ["x - 1"]`'
     return None
+
+
+def number_and_unit(text: str) -> tuple[str, str] | None:
+    """(number, unit) of a value written with its unit, ``1.0 kg`` -> ("1.0", "kg"); else None."""
+    match = _NUMBER_AND_UNIT.fullmatch(text)
+    return (match[1], match[2]) if match else None
 
 
 def describe(value: Any) -> str:

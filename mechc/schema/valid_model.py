@@ -6,7 +6,8 @@ errors that only they can find ("coordinate `theta` has no inertia").
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from collections.abc import Mapping
+from dataclasses import dataclass, field
 from typing import Any, Literal
 
 from ..errors import SourceSpan
@@ -31,7 +32,7 @@ class Parameter:
 
 @dataclass(frozen=True)
 class Coordinate:
-    """A generalised coordinate with its initial value and initial rate."""
+    """A generalised coordinate with its initial value and initial rate (at the default parameters)."""
 
     initial: float = 0.0
     rate: float = 0.0
@@ -106,6 +107,13 @@ class ValidModel:
     hamiltonian_sections: HamiltonianSections | None = None
     constraints: tuple[Constraint, ...] = ()
     mechanism: Any = None  # a ``Mechanism`` (schema/mechanism.py) when the model has `bodies`
+    initial_expressions: Mapping[str, Expression] = field(default_factory=dict)
+    """Initial values written as expressions of the parameters, by name (``q``, ``q_dot``, ``p_q``, a state).
+
+    Their values at the default parameters are in ``coordinates`` (and the Hamiltonian
+    sections); a run evaluates them at its own parameters (``schema.initial_values``).
+    They are runtime inputs, like the parameter values: they never shape generated code.
+    """
 
     def location(self, loc: tuple) -> SourceSpan:
         """Where ``loc`` is in the model file.

@@ -13,6 +13,7 @@ from ..errors import Diagnostic, ModelError
 from ..source import SourceDocument
 from .cross_reference import References, cross_reference
 from .model import FORMAT_VERSION, CoordinateSpec, ModelSpec, ParameterSpec
+from .names import rate_name
 from .pydantic_errors import diagnostics_from_validation_error
 from .valid_model import Coordinate, Parameter, SimulationSettings, ValidModel
 
@@ -58,7 +59,8 @@ def _valid_model(spec: ModelSpec, source: SourceDocument, references: References
         name=spec.name,
         description=spec.description or "",
         parameters={name: _parameter(value) for name, value in spec.parameters.items()},
-        coordinates={name: _coordinate(value) for name, value in spec.coordinates.items()},
+        coordinates={name: _coordinate(name, value, references.initial_values.values)
+                     for name, value in spec.coordinates.items()},  # fmt: skip
         definitions=references.definitions,
         inputs=references.inputs,
         kinetic=references.energies.get("kinetic"),
@@ -82,6 +84,7 @@ def _valid_model(spec: ModelSpec, source: SourceDocument, references: References
         hamiltonian_sections=references.hamiltonian_sections,
         constraints=tuple(references.constraints),
         mechanism=references.mechanism,
+        initial_expressions=dict(references.initial_values.expressions),
     )
 
 
@@ -91,7 +94,7 @@ def _parameter(value: float | ParameterSpec) -> Parameter:
     return Parameter(float(value))
 
 
-def _coordinate(value: float | CoordinateSpec) -> Coordinate:
-    if isinstance(value, CoordinateSpec):
-        return Coordinate(float(value.initial), float(value.rate), value.unit, value.description)
-    return Coordinate(float(value))
+def _coordinate(name: str, value: float | str | CoordinateSpec, initial: dict[str, float]) -> Coordinate:
+    """The coordinate with its initial values at the default parameters (expressions evaluated)."""
+    unit, description = (value.unit, value.description) if isinstance(value, CoordinateSpec) else (None, None)
+    return Coordinate(initial.get(name, 0.0), initial.get(rate_name(name), 0.0), unit, description)

@@ -3,8 +3,8 @@
 A ``lagrangian`` model with ``formulation: hamiltonian`` is integrated in x = (q, p), but
 its file gives q0 and q̇0. The momenta are p0 = ∂L/∂q̇ = M(q0) q̇0 + p₀(q0) (notes eq.
 4.142), which depend on the parameters: they are computed per run, with the overridden
-parameters, coordinates and rates (``<q>_dot``), by the generated ``initial_momenta``
-kernel. An explicit ``p_<q>`` still sets the momentum itself (and excludes ``<q>_dot``).
+parameters, coordinates and rates (``<q>_dot``; those written as expressions of the
+parameters evaluated at the run's parameters), by the generated ``initial_momenta`` kernel. An explicit ``p_<q>`` still sets the momentum itself (and excludes ``<q>_dot``).
 """
 
 from __future__ import annotations
@@ -15,6 +15,7 @@ from typing import Any
 
 import numpy as np
 
+from ..codegen.initial_state import initial_values
 from ..errors import SimulationError
 from ..schema.names import rate_name
 
@@ -50,8 +51,9 @@ def legendre_initial_state(compiled: Any, override: Any, p: np.ndarray, by_name)
                 f"initial state: give `{rate_name(q)}` or the momentum `{name}`, not both "
                 f"(p0 = M(q0) q̇0 is computed from the rates)."
             )
-    q0 = [float(override.get(q, c.initial)) for q, c in coordinates.items()]
-    qd0 = [float(rates.get(name, c.rate)) for name, c in zip(rate_names, coordinates.values())]
+    defaults = initial_values(compiled.model, p)  # expressions of the parameters evaluated at p
+    q0 = [float(override.get(q, defaults[q])) for q in coordinates]
+    qd0 = [float(rates.get(name, defaults[name])) for name in rate_names]
     momenta = np.zeros(n)
     compiled.module.initial_momenta(0.0, np.array(q0 + qd0, dtype=np.float64), np.asarray(p, dtype=np.float64),
                                     momenta)  # fmt: skip

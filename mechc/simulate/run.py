@@ -52,7 +52,7 @@ def simulate(
     values = _parameter_values(compiled, parameters or {})
     p = np.array(list(values.values()), dtype=np.float64)
     x0 = legendre_initial_state(compiled, initial_state, p, _initial_state)  # p0 = M(q0) q̇0 at these p
-    x0 = _initial_state(compiled, initial_state) if x0 is None else x0
+    x0 = _initial_state(compiled, initial_state, p) if x0 is None else x0
     projection = bool(constraint_projection if constraint_projection is not None
                       else getattr(settings, "constraint_projection", False))  # fmt: skip
     project_initial = bool(project_initial if project_initial is not None else getattr(settings, "project_initial", False))
@@ -125,9 +125,13 @@ def _parameter_values(compiled: Any, overrides: Mapping[str, float]) -> dict[str
     return values
 
 
-def _initial_state(compiled: Any, override: Mapping[str, float] | Sequence[float] | None) -> np.ndarray:
+def _initial_state(compiled: Any, override: Mapping[str, float] | Sequence[float] | None,
+                   p: np.ndarray | None = None) -> np.ndarray:  # fmt: skip
+    """x0: the model's initial state at the parameters ``p`` (its initial values may be
+    expressions of them), with ``override`` applied."""
     names = tuple(compiled.state_names)
-    values = _by_name(names, compiled.initial_state)
+    at_p = getattr(compiled, "initial_state_at", None)
+    values = _by_name(names, at_p(p) if at_p is not None and p is not None else compiled.initial_state)
     if isinstance(override, Mapping):
         for name, value in override.items():
             if name not in values:

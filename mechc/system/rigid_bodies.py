@@ -32,9 +32,14 @@ SINGULARITY_SUFFIX = "_euler_singularity"
 EULER_SINGULARITY_COS = se.Rational(1, 1000)
 
 
-def exact_axis(axis) -> tuple:
-    """A unit axis of exact numbers: ±e_k stays integer, others are divided by their exact norm."""
-    parts = [se.Rational(Fraction(str(c)).numerator, Fraction(str(c)).denominator) for c in axis]
+def exact_axis(axis, build=None) -> tuple:
+    """A unit axis, exact: ±e_k stays integer, others are divided by their exact norm.
+
+    Numbers become rationals; expressions of the parameters (``build`` turns them into
+    symengine) stay symbolic, so the axis follows the run's parameter values.
+    """
+    parts = [se.Rational(Fraction(str(c)).numerator, Fraction(str(c)).denominator) if isinstance(c, (int, float))
+             else build(c) for c in axis]  # fmt: skip
     norm_squared = sum((c * c for c in parts), se.Integer(0))
     if norm_squared == 1:
         return tuple(parts)
@@ -52,7 +57,7 @@ def mechanism_bodies(mechanism, symbols) -> tuple[list[Body], dict]:
         centre = vec(decl.centre_of_mass)
         orientation = IDENTITY
         if decl.orientation_axis is not None:
-            orientation = about_axis(exact_axis(decl.orientation_axis), build(decl.orientation_angle))
+            orientation = about_axis(exact_axis(decl.orientation_axis, build), build(decl.orientation_angle))
         elif decl.orientation_zyx is not None:
             orientation = zyx(*vec(decl.orientation_zyx))
         shape = None
@@ -61,7 +66,7 @@ def mechanism_bodies(mechanism, symbols) -> tuple[list[Body], dict]:
             shape = (decl.shape.kind, dims)
             shapes[decl.name] = shape
         inertia = _inertia(decl.inertia, mass, centre, shape, build)
-        joint = Joint(decl.joint.kind, exact_axis(decl.joint.axis) if decl.joint.axis else None,
+        joint = Joint(decl.joint.kind, exact_axis(decl.joint.axis, build) if decl.joint.axis else None,
                       tuple(build(c) for c in decl.joint.coordinates))  # fmt: skip
         bodies.append(Body(decl.name, decl.parent, joint, vec(decl.offset), orientation, mass, centre, inertia))
     return bodies, shapes

@@ -1,4 +1,4 @@
-# expect: 11:20: expected a number, got the boolean `true`
+# expect: 11:20: expected a number or an expression of the parameters, got the boolean `true`
 # hint: YAML reads `true` and `false` as booleans
 mechc: 1
 name: pendulum
