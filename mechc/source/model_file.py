@@ -42,7 +42,10 @@ _KINDS = (
 def read_model_file(path: str | Path) -> bytes:
     """The bytes of the model file at ``path``; ``ModelError`` for anything the rules above refuse."""
     file = str(path)
-    real, root = _real_path_in_root(path)
+    try:
+        real, root = _real_path_in_root(path)
+    except (OSError, ValueError) as error:  # the current directory is gone; a NUL in the path
+        raise ModelError(f"cannot read {file}: {getattr(error, 'strerror', None) or error}") from None
     if not _inside(real, root):
         raise _refused(
             file,
