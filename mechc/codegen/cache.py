@@ -1,10 +1,23 @@
 """Keys of the on-disk cache of generated modules.
 
-A key covers what changes the generated code: the mechc version and a digest of
-the source of the stages that shape generated code (so an upgrade, or a local
-edit, never reuses a stale module), the names and order of coordinates and
-parameters, and the text of every expression. Parameter values, initial conditions and
-simulation settings are runtime inputs, so changing them reuses the module.
+A key covers everything that shapes the generated code:
+
+* the whole canonical model (``runtime_fields.canonical_data``: the validated
+  ``ModelSpec`` with its defaults, as plain data) with the runtime
+  fields declared in ``mechc.schema.runtime_fields`` replaced by a placeholder. The
+  key is computed from the model, not from a hand-kept list of sections, so a new
+  section or field of the format is in the key until it is declared runtime;
+* the generator: the mechc version, ``CODEGEN_FORMAT`` and a digest of every source
+  file of the ``mechc`` package. Any edit of mechc invalidates the cache. Hashing the
+  whole package is the one choice that cannot miss a module that writes generated
+  text (the loops pasted from ``simulate``, the printer, the schema that parses the
+  expressions ...); the price, a recompile after editing e.g. the CLI, is paid by
+  mechc developers only;
+* the version of symengine, which does the CSE and the simplifications behind the text.
+
+Parameter values, initial conditions, simulation settings, units and descriptions are
+runtime inputs (unless a derivation checks them, see ``runtime_fields``), so changing
+them reuses the module.
 """
 
 from __future__ import annotations
@@ -13,52 +26,56 @@ import functools
 import hashlib
 import json
 import re
+from importlib import metadata
 from pathlib import Path
 
 from .. import __version__
+from ..schema.runtime_fields import canonical_data, code_shaping_content
 
-CODEGEN_FORMAT = 1
-_STAGES_THAT_SHAPE_CODE = ("expr", "kinematics", "system", "derive", "codegen", "simulate/integrators")
+CODEGEN_FORMAT = 2
+_PACKAGE = Path(__file__).resolve().parent.parent
+_TOOLCHAIN = ("symengine",)
+
+
+def generator_files() -> list[Path]:
+    """Every source file of the mechc package, in a fixed order."""
+    return sorted(p for p in _PACKAGE.rglob("*.py") if "__pycache__" not in p.parts)
 
 
 @functools.lru_cache(maxsize=1)
-def _generator_digest() -> str:
-    """SHA-256 over the source files of the stages that shape generated code."""
-    root = Path(__file__).resolve().parent.parent
+def generator_digest() -> str:
+    """SHA-256 over the relative path and the bytes of every file of ``generator_files``."""
     digest = hashlib.sha256()
-    for stage in _STAGES_THAT_SHAPE_CODE:
-        for path in sorted((root / stage).glob("*.py")):
-            digest.update(path.name.encode())
-            digest.update(path.read_bytes())
+    for path in generator_files():
+        name = path.relative_to(_PACKAGE).as_posix().encode()
+        data = path.read_bytes()
+        digest.update(b"%d:%s%d:" % (len(name), name, len(data)))
+        digest.update(data)
     return digest.hexdigest()
 
 
-def _text(expression) -> str | None:
-    return None if expression is None else expression.text
+@functools.lru_cache(maxsize=1)
+def _toolchain() -> dict[str, str | None]:
+    versions: dict[str, str | None] = {}
+    for name in _TOOLCHAIN:
+        try:
+            versions[name] = metadata.version(name)
+        except metadata.PackageNotFoundError:
+            versions[name] = None
+    return versions
 
 
 def content_hash(model) -> str:
-    """SHA-256 of the canonical, code-relevant content of a validated model."""
+    """SHA-256 of what shapes the generated module of the validated ``model`` (see the module docstring)."""
     canonical = {
         "mechc": __version__,
         "codegen_format": CODEGEN_FORMAT,
-        "generator": _generator_digest(),
-        "parameters": list(model.parameters),
-        "coordinates": list(model.coordinates),
-        "definitions": {k: _text(v) for k, v in model.definitions.items()},
-        "inputs": {k: _text(v) for k, v in model.inputs.items()},
-        "kinetic": _text(model.kinetic),
-        "potential": _text(model.potential),
-        "lagrangian": _text(model.lagrangian),
-        "forces": {k: _text(v) for k, v in model.forces.items()},
-        "outputs": {k: _text(v) for k, v in model.outputs.items()},
-        "stop_conditions": [[s.name, _text(s.expression), s.direction] for s in model.stop_conditions],
-        "constraints": [[c.name, c.kind, _text(c.expression), c.alpha, c.beta]
-                        for c in getattr(model, "constraints", ())],  # fmt: skip
+        "generator": generator_digest(),
+        "toolchain": _toolchain(),
+        "model": code_shaping_content(canonical_data(model.spec)),
     }
-    if getattr(model, "hamiltonian_sections", None) is not None:
-        canonical["hamiltonian_sections"] = model.hamiltonian_sections.cache_key()
-    blob = json.dumps(canonical, sort_keys=True, separators=(",", ":")).encode()
+    # No sort_keys: the order of the names is the layout of the state and parameter vectors.
+    blob = json.dumps(canonical, separators=(",", ":"), ensure_ascii=True, allow_nan=False).encode()
     return hashlib.sha256(blob).hexdigest()
 
 
