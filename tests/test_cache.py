@@ -77,3 +77,33 @@ def test_changed_initial_condition_reuses_the_module(tmp_path):
     _probe(tmp_path / "cache", model)
     warm = _probe(tmp_path / "cache", moved)
     assert not warm["derived"] and warm["cache_misses"] == 0
+
+
+WARNED = """mechc: 1
+name: energy_with_a_maximum
+parameters: {k: 1.0}
+coordinates:
+  x: {initial: 0.1}
+hamiltonian:
+  momenta: {x: 0.0}
+  H: -(p_x**2/2 + k*x**2/2)
+simulate: {duration: 0.1, dt: 0.05, integrator: rk4}
+"""
+
+
+def test_warnings_of_a_warm_start_point_into_the_current_file(tmp_path):
+    """The key leaves out comments and the file name, but the warnings kept in the module name both."""
+    from mechc.pipeline import compile_model
+
+    cache = tmp_path / "cache"
+    first, moved, other = tmp_path / "a.yaml", tmp_path / "b.yaml", tmp_path / "c.yaml"
+    first.write_text(WARNED)
+    moved.write_text("# two lines of comments\n#\n" + WARNED)
+    other.write_text(WARNED)
+    (warning,) = compile_model(first, cache_dir=cache).warnings
+    assert f"{first}:8:" in warning and "negative definite" in warning
+    (warning,) = compile_model(moved, cache_dir=cache).warnings
+    assert f"{moved}:10:" in warning
+    (warning,) = compile_model(other, cache_dir=cache).warnings
+    assert f"{other}:8:" in warning
+    assert len(list(cache.glob("mechc_*.py"))) == 1, "the same key: one module, rebuilt for its warnings"

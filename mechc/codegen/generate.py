@@ -7,6 +7,7 @@ module-level global, so the loops must live in the same module as ``rhs``.
 
 from __future__ import annotations
 
+import hashlib
 from pathlib import Path
 
 import numpy as np
@@ -15,7 +16,7 @@ from .. import __version__
 from .cache import content_hash, module_name_for
 from .compiled_model import CompiledModel
 from .initial_state import hamiltonian_initial_state
-from .module_loader import GENERATED_HEADER, default_cache_dir, import_module_file, load_generated_module, module_path
+from .module_loader import GENERATED_HEADER, load_cached_module, load_generated_module
 
 
 def _loop_sources() -> str:
@@ -25,8 +26,14 @@ def _loop_sources() -> str:
     return loop_sources()
 
 
-def module_source(eom, digest: str) -> str:
-    """The whole generated module for ``eom``: layout constants, kernels, loops."""
+def module_source(eom, digest: str, *, warnings_for: str | None = None) -> str:
+    """The whole generated module for ``eom``: layout constants, kernels, loops.
+
+    ``warnings_for`` is the ``located_in`` fingerprint of the model file the warnings
+    were located in (their text holds its name, lines and columns, which the cache key
+    leaves out: a warm start from another file or after an edit outside the key
+    derives again instead of showing stale places).
+    """
     from .kernels import kernel_sources, observed_names  # symengine: only on a cache miss
     from .structure_kernels import structure_constants, structure_kernel_sources
 
@@ -40,6 +47,7 @@ def module_source(eom, digest: str) -> str:
         f"SOLVE_POSITIVE_DEFINITE = {bool(eom.solve is not None and eom.solve.positive_definite)!r}",
         f"COORDINATE_NAMES = {tuple(eom.coordinate_names)!r}",
         f"WARNINGS = {tuple(w.format() for w in eom.warnings)!r}",
+        f"WARNINGS_FOR = {warnings_for if eom.warnings else None!r}",
         f"N_PARAM = {len(eom.parameters)}",
         f"N_EVENT = {len(eom.stop_conditions)}",
         f"N_OBSERVED = {len(names)}",
@@ -60,21 +68,30 @@ def generate(eom, model, *, cache_dir: Path | None = None) -> CompiledModel:
     """Write, import and wrap the generated module of ``eom`` (numba compiles lazily, cached)."""
     digest = content_hash(model)
     name = module_name_for(model, digest)
-    module = load_generated_module(module_source(eom, digest), cache_dir=cache_dir, module_name=name)
+    source = module_source(eom, digest, warnings_for=located_in(model))
+    module = load_generated_module(source, cache_dir=cache_dir, module_name=name)
     return _compiled(module, model, digest, eom)
 
 
 def load_cached(model, *, cache_dir: Path | None = None) -> CompiledModel | None:
-    """The compiled model from the cache, without deriving anything, or None on a miss."""
+    """The compiled model from the cache, without deriving anything, or None on a miss.
+
+    A miss also when the module found was written for another key (a prefix
+    collision), or holds warnings located in another file or text than ``model``'s.
+    """
     digest = content_hash(model)
-    name = module_name_for(model, digest)
-    path = module_path(Path(cache_dir) if cache_dir is not None else default_cache_dir(), name)
-    if not path.exists():
+    module = load_cached_module(cache_dir, module_name_for(model, digest))
+    if module is None or getattr(module, "CONTENT_HASH", None) != digest:
         return None
-    module = import_module_file(path, name)
-    if getattr(module, "CONTENT_HASH", None) != digest:
+    if getattr(module, "WARNINGS", ()) and getattr(module, "WARNINGS_FOR", None) != located_in(model):
         return None
     return _compiled(module, model, digest, None)
+
+
+def located_in(model) -> str:
+    """Fingerprint of the file name and text that diagnostics of ``model`` point into."""
+    source = model.source
+    return hashlib.sha256(f"{source.file}\0{source.text}".encode("utf-8")).hexdigest()
 
 
 def _compiled(module, model, digest: str, eom) -> CompiledModel:
