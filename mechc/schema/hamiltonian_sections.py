@@ -75,27 +75,6 @@ class HamiltonianSections:
     ida_pbc: IdaPbcSection | None = None
     inputs_used: dict[str, Any] = field(default_factory=dict)
 
-    def cache_key(self) -> dict:
-        """The code-relevant content (expression texts and names, no initial values)."""
-
-        def text(e):
-            return None if e is None else e.text
-
-        def matrix(m):
-            return None if m is None else [[text(e) for e in row] for row in m]
-
-        key: dict = {"formulation": self.formulation}
-        if self.hamiltonian is not None:
-            key["hamiltonian"] = [text(self.hamiltonian.H), matrix(self.hamiltonian.damping)]
-        if self.port_hamiltonian is not None:
-            s = self.port_hamiltonian
-            key["port_hamiltonian"] = [list(s.states), text(s.H), matrix(s.J), matrix(s.R), matrix(s.g), list(s.inputs)]
-        if self.ida_pbc is not None:
-            c = self.ida_pbc
-            key["ida_pbc"] = [matrix(c.G), list(c.controls), text(c.V_d), text(c.H_d), matrix(c.D_d),
-                              {k: text(v) for k, v in c.equilibrium.items()}]  # fmt: skip
-        return key
-
 
 def _mapping(data: Any, key: str) -> dict:
     value = data.get(key) if isinstance(data, dict) else None
