@@ -140,13 +140,18 @@ def test_a_cache_directory_below_a_directory_others_can_write_is_not_used(tmp_pa
     assert result["rows"] == 6
 
 
-@pytest.mark.parametrize("kind", ["a file", "below a file"])
-def test_an_unusable_cache_directory_gives_one_warning_and_the_run_works(tmp_path, kind):
+@pytest.mark.parametrize("kind, why", [
+    ("a file", "it exists and is not a directory"),
+    ("below a file", "a part of its path is not a directory"),
+    ("not creatable", "it cannot be created"),
+])  # fmt: skip
+def test_an_unusable_cache_directory_gives_one_warning_and_the_run_works(tmp_path, kind, why):
     blocker = tmp_path / "not_a_directory"
     blocker.write_text("x")
-    cache = blocker if kind == "a file" else blocker / "cache"
+    cache = {"a file": blocker, "below a file": blocker / "cache", "not creatable": Path("/proc/mechc/cache")}[kind]
     result, stderr = _probe(cache)
     assert stderr.count("warning: mechc does not use the cache directory") == 1
+    assert f"does not use the cache directory {cache}: {why}" in stderr
     assert result["rows"] == 6 and result["outcome"] == "finished"
 
 
@@ -337,4 +342,26 @@ def test_a_planted_pycache_link_is_replaced_by_a_private_directory(warm_cache, t
     result, _ = _probe(cache)
     pycache = cache / "__pycache__"
     assert not pycache.is_symlink() and stat.S_IMODE(os.stat(pycache).st_mode) == 0o700
+    assert result["cache_hits"] == 0 and result["rows"] == 6
+
+
+@needs_root
+def test_numba_files_under_numba_cache_dir_are_checked_too(tmp_path):
+    """With $NUMBA_CACHE_DIR numba keeps the pickles there, away from the module: they are found and checked."""
+    numba_dir = tmp_path / "numba"
+    numba_dir.mkdir(mode=0o700)
+    settings = {"env": {"NUMBA_CACHE_DIR": str(numba_dir)}}
+    cache = tmp_path / "cache"
+    _probe(cache, **settings)
+    assert not list((cache / "__pycache__").glob("*.nbi"))
+    indexes = sorted(numba_dir.rglob("mechc_pendulum_*.rk4_loop-*.nbi"))
+    assert indexes
+    warm, _ = _probe(cache, **settings)
+    assert warm["cache_hits"] == 1
+    marker = tmp_path / "pickle_ran"
+    for planted in indexes:
+        planted.write_bytes(pickle.dumps(_Planted(str(marker))))
+        os.chown(planted, OTHER_UID, OTHER_UID)
+    result, stderr = _probe(cache, **settings)
+    assert not marker.exists() and "removed numba's cached file" in stderr
     assert result["cache_hits"] == 0 and result["rows"] == 6
