@@ -71,7 +71,8 @@ def cross_reference(source: SourceDocument, diagnostics: list[Diagnostic]) -> Re
     references.constraints = read_constraints(reader, names, signals, rate_use=_rates_used(references, rates))
     carriers = rates | {name for name, used in _rates_used(references, rates).items() if used}
     references.mechanism = read_mechanism(reader, names, signals, carriers)
-    if references.mechanism is not None:
+    if references.mechanism is not None and not diagnostics:
+        # Physics checks read numbers from fields that pydantic may have refused (a rod `axis: 1.0`).
         refuse_impossible_mass_properties(reader, references.mechanism, (references.definitions, references.inputs))
     refuse_derived_quantity_names(source, diagnostics)
     return references
