@@ -20,7 +20,7 @@ import symengine as se
 
 from ..derive import EquationsOfMotion
 from .pose_kernel import body_poses_source
-from .printer import PythonPrinter
+from .printer import PythonPrinter, bounded_statements
 
 SINGULAR_MASS_MATRIX = 5
 SINGULAR_CONSTRAINTS = 6
@@ -130,6 +130,7 @@ class _KernelWriter:
         """
         renamed = [_basic(e).xreplace(self.rename) for e in expressions]
         replacements, reduced = se.cse(renamed) if renamed else ([], [])
+        replacements, reduced = bounded_statements(replacements, reduced)  # source that compiles
         names = {**self.names, **(known or {})}
         used = set()
         for expression in renamed:
@@ -148,6 +149,7 @@ class _KernelWriter:
         source of each of ``results`` (expressions of the steps' symbols).
 
         No CSE: each step is a few operations on earlier ones, and LLVM merges repeats."""
+        steps, results = bounded_statements(list(steps), list(results))  # source that compiles
         names = dict(self.names)
         printer = PythonPrinter(names, arrays=self.arrays)
         lines = []
