@@ -29,3 +29,41 @@ Powers of coordinates in mechanics are small (``x**2``, ``x**4``)."""
 MAX_NUMBER_LENGTH = 100
 """Characters in one numeric literal: a float holds 17 significant digits, and
 the exact rational built from the text should stay small."""
+
+MAX_NESTING = 200
+"""Nesting of an expression with its definitions written out (a run of ``+``/``-`` or
+``*``/``/`` counts once, as symengine flattens it): 5,000 definitions that each wrap
+the previous one in a function nest 5,000 deep, which no derivation or printing of
+code should have to follow. Hand-written mechanics nests a few dozen levels at most."""
+
+MAX_EXPRESSION_SIZE = 250_000
+"""The default budget on the size of a model's equations, in operations: each
+expression with its definitions written out, the estimate of its derivative, and
+the derived equations counted once per distinct subexpression (what common-
+subexpression elimination leaves). The largest models we ship or benchmark stay
+below 60,000 (a 12-link spatial chain of bodies: 58,000). Raise it with the
+environment variable ``MECHC_MAX_EXPRESSION_SIZE``; the model file cannot, so that
+a model from a pull request cannot lift the limit that protects the CI machine."""
+
+EXPRESSION_SIZE_VARIABLE = "MECHC_MAX_EXPRESSION_SIZE"
+
+
+def expression_size_budget() -> int:
+    """The budget in operations: ``$MECHC_MAX_EXPRESSION_SIZE`` or ``MAX_EXPRESSION_SIZE``.
+
+    Raises ``MechcError`` (reported without a traceback) when the variable is set
+    to anything but a positive whole number.
+    """
+    import os
+
+    from ..errors import MechcError
+
+    text = os.environ.get(EXPRESSION_SIZE_VARIABLE, "").strip().replace("_", "")
+    if not text:
+        return MAX_EXPRESSION_SIZE
+    if not text.isdigit() or int(text) < 1 or len(text) > 18:
+        raise MechcError(
+            f"{EXPRESSION_SIZE_VARIABLE} must be a positive whole number of operations "
+            f"(default {MAX_EXPRESSION_SIZE}), got {os.environ[EXPRESSION_SIZE_VARIABLE][:40]!r}"
+        )
+    return int(text)

@@ -16,6 +16,7 @@ from ..expr import Expression
 from ..source import SourceDocument
 from .dependencies import find_cycles, topological_order
 from .derived_quantities import refuse_derived_quantity_names
+from .expression_checks import ExpressionChecks, parameter_defaults
 from .expressions import ExpressionReader
 from .hamiltonian_sections import HamiltonianSections, read_hamiltonian_sections, visible_names
 from .mechanism import Mechanism, read_mechanism
@@ -54,6 +55,10 @@ def cross_reference(source: SourceDocument, diagnostics: list[Diagnostic]) -> Re
     references = References()
     references.definitions = _read_definitions(reader, names, signals)
     references.inputs = _named_expressions(reader, "inputs", names["inputs"], signals)
+    checks = ExpressionChecks(reader, parameter_defaults(source.data))  # size, nesting, constants
+    checks.named("definitions", references.definitions)
+    checks.named("inputs", references.inputs)
+    reader.after_read = checks.check
     references.energies = _read_energies(reader, signals)
     if "potential" in references.energies:
         _refuse_rates_in_potential(reader, references, rates)

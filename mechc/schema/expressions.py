@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import math
-from typing import Any, Collection, Iterable
+from typing import Any, Callable, Collection, Iterable
 
 from ..errors import Diagnostic, SourceSpan
 from ..expr import Expression, ExpressionError, Name, parse_expression, walk
@@ -23,6 +23,8 @@ class ExpressionReader:
     def __init__(self, source: SourceDocument, diagnostics: list[Diagnostic]):
         self.source = source
         self.diagnostics = diagnostics
+        # Called with (loc, expression) for each expression read (see expression_checks.py).
+        self.after_read: Callable[[tuple, Expression], None] | None = None
 
     def read(
         self, loc: tuple, value: Any, names: Collection[str], *, allow_comparisons: bool = False
@@ -31,11 +33,14 @@ class ExpressionReader:
         if not is_expression_value(value):
             return None
         try:
-            return parse_expression(value, names=names, allow_comparisons=allow_comparisons)
+            expression = parse_expression(value, names=names, allow_comparisons=allow_comparisons)
         except ExpressionError as error:
             span = self.source.text_span(loc, error.offset, error.length)
             self.diagnostics.append(Diagnostic(error.message, span, error.hint))
             return None
+        if self.after_read is not None:
+            self.after_read(loc, expression)
+        return expression
 
     def name_span(self, loc: tuple, expression: Expression, name: str) -> SourceSpan:
         """Where ``name`` is first used in the expression at ``loc``."""
