@@ -9,7 +9,7 @@ or as the whole expression when the caller asks for a condition.
 from __future__ import annotations
 
 import ast
-from typing import NoReturn
+from typing import Collection, NoReturn
 
 from . import refusals
 from .constants import check_power, read_number
@@ -31,12 +31,12 @@ class TreeBuilder:
         text: str,
         positions: SourcePositions,
         *,
-        declared: frozenset[str],
+        declared: Collection[str],
         allow_comparisons: bool,
     ):
         self._text = text
         self._positions = positions
-        self._variables = declared | {TIME}
+        self._variables = _Variables(declared)
         self._allow_comparisons = allow_comparisons
         self._ascii = text.isascii()
         self._count = 0
@@ -148,7 +148,7 @@ class TreeBuilder:
         if name in FUNCTIONS:
             example = "where(x > 0, x, 0)" if name == CONDITIONAL else f"{name}(x)"
             self._fail(node, f"`{name}` is a function; call it with arguments", f"e.g. `{example}`")
-        known = self._variables | set(CONSTANTS) | set(FUNCTIONS)
+        known = set(self._variables.declared) | {TIME} | set(CONSTANTS) | set(FUNCTIONS)
         self._fail(node, f"unknown name `{name}`", refusals.did_you_mean(name, known))
 
     def _require_ascii(self, node: ast.AST) -> None:
@@ -247,3 +247,17 @@ def _is_condition(node: ast.expr) -> bool:
 
 def _end(node: Node) -> int:
     return node.offset + node.length
+
+
+class _Variables:
+    """The declared names and ``t``, without copying the declared names.
+
+    A model with thousands of definitions parses thousands of expressions against
+    the same names: a copy per expression would make validation quadratic.
+    """
+
+    def __init__(self, declared: Collection[str]):
+        self.declared = declared
+
+    def __contains__(self, name: object) -> bool:
+        return name == TIME or name in self.declared

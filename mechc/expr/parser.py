@@ -55,9 +55,8 @@ def parse_expression(
     source = _OPEN + text + _CLOSE
     positions = SourcePositions(source, prefix=len(_OPEN), text_length=len(text))
     body = _parse(source, positions, len(text))
-    builder = TreeBuilder(
-        text, positions, declared=frozenset(names), allow_comparisons=allow_comparisons
-    )
+    declared = names if isinstance(names, (set, frozenset, dict)) else frozenset(names)  # not copied per call
+    builder = TreeBuilder(text, positions, declared=declared, allow_comparisons=allow_comparisons)
     root = builder.build(body)
     return Expression(text, root, frozenset(builder.used))
 

@@ -15,25 +15,32 @@ def find_cycles(uses: Mapping[str, frozenset[str]]) -> list[list[str]]:
     cycles: list[list[str]] = []
     reported: set[frozenset[str]] = set()
     finished: set[str] = set()
+    index = {name: position for position, name in enumerate(uses)}
+
+    def ordered(names: frozenset[str]) -> list[str]:
+        return sorted((name for name in names if name in index), key=index.__getitem__)
 
     for start in uses:
         if start in finished:
             continue
-        path = [start]
-        pending = [iter(_ordered(uses, uses[start]))]
+        path, on_path = [start], {start}
+        pending = [iter(ordered(uses[start]))]
         while pending:  # depth-first, with an explicit stack: chains may be long
             used = next(pending[-1], None)
             if used is None:
-                finished.add(path.pop())
+                done = path.pop()
+                on_path.discard(done)
+                finished.add(done)
                 pending.pop()
-            elif used in path:
+            elif used in on_path:
                 cycle = path[path.index(used) :] + [used]
                 if used != path[-1] and frozenset(cycle) not in reported:
                     reported.add(frozenset(cycle))
                     cycles.append(cycle)
             elif used not in finished:
                 path.append(used)
-                pending.append(iter(_ordered(uses, uses[used])))
+                on_path.add(used)
+                pending.append(iter(ordered(uses[used])))
     return cycles
 
 
@@ -62,6 +69,3 @@ def topological_order(uses: Mapping[str, frozenset[str]]) -> list[str]:
     placed = set(order)
     return order + [name for name in uses if name not in placed]
 
-
-def _ordered(uses: Mapping[str, frozenset[str]], names: frozenset[str]) -> list[str]:
-    return [name for name in uses if name in names]

@@ -82,15 +82,18 @@ def build_system(model) -> MechanicalSystem:
 def _resolve_named(expressions: dict, symbols: dict) -> dict:
     """Build definitions and inputs in dependency order, each inlined into ``symbols``.
 
-    Validation has already refused cycles, so every pass resolves at least one name.
+    Validation orders them so that each comes after those it uses, so one pass in
+    that order resolves every name (thousands of definitions cost linear time); a
+    later pass picks up any that came too early. Validation has refused cycles.
     """
     pending = dict(expressions)
     resolved: dict[str, se.Basic] = {}
     while pending:
-        ready = [name for name, expr in pending.items() if all(n in symbols for n in expr.names)]
-        if not ready:  # pragma: no cover - validation refuses cycles
+        progressed = False
+        for name, expression in list(pending.items()):
+            if all(n in symbols for n in expression.names):
+                resolved[name] = symbols[name] = to_symengine(pending.pop(name), symbols)
+                progressed = True
+        if not progressed:  # pragma: no cover - validation refuses cycles
             raise AssertionError(f"unresolvable definitions: {sorted(pending)}")
-        for name in ready:
-            resolved[name] = to_symengine(pending.pop(name), symbols)
-            symbols[name] = resolved[name]
     return resolved
