@@ -25,12 +25,15 @@ def load_model(path: str | Path) -> ValidModel:
 
 
 def derive_model(model: ValidModel):
-    """Stages 3–4: the equations of motion of a validated model."""
+    """Stages 3–4: the equations of motion of a validated model, within the size budget."""
     from .derive import derive
+    from .derive.size_budget import check_derived_size
     from .system import build_system
 
     system = build_system(model)
-    return derive(system, location=model.location)
+    eom = derive(system, location=model.location)
+    check_derived_size(eom, model)
+    return eom
 
 
 def compile_model(path_or_model, *, cache_dir: Path | None = None, use_cache: bool = True):
