@@ -67,6 +67,9 @@ def _refusal(extra: str):
         ("atan2(0, 0)", "atan2(0, 0)", "undefined"),
         ("theta*1e300*1e300", "theta*1e300*1e300", "beyond the float range"),  # symengine: 1e600*theta
         ("where(theta > 0, log(0), 1)", "log(0)", "logarithm of zero"),  # folded in either branch
+        ("(2e300*theta)*(3e300*theta)", "(2e300*theta)*(3e300*theta)", "beyond the float range"),  # 6e600*theta**2
+        ("0**theta", "0**theta", "logarithm of zero"),  # its derivative
+        ("(-10)**theta", "(-10)**theta", "logarithm of a negative number"),
     ],
 )
 def test_a_non_finite_constant_is_refused_where_it_is_written(extra, offending, reason):
@@ -158,6 +161,22 @@ def test_constants_print_as_correctly_rounded_floats():
     x = se.Symbol("x")
     source = _printed(se.sqrt(3) * x + se.pi)
     assert repr(math.sqrt(3)) in source and repr(math.pi) in source
+
+
+def test_a_huge_exact_rational_prints_as_its_float():
+    # symengine's own float() divides the rounded numerator by the rounded denominator: inf/inf.
+    x = se.Symbol("x")
+    assert "(-64.0 + x)" in _printed(x - 64 - se.Rational(49, 10**325))
+    assert "1.7976931348623157e+308" in _printed(x + se.Rational(17976931348623157 * 10**293 + 1, 10))
+
+
+def test_atan2_of_equal_arguments_differentiates_without_a_derivative_left():
+    # symengine rewrites atan2(x, x) with its sign(x), whose derivative it leaves unevaluated.
+    from mechc.codegen.generate import module_source
+    from mechc.pipeline import derive_model
+
+    source = module_source(derive_model(_model("atan2(theta, theta) + atan2(sin(2), sin(2))")), "digest")
+    compile(source, "atan2.py", "exec")
 
 
 def test_a_model_whose_equations_simplify_to_complex_infinity_is_refused_before_the_cache(tmp_path):

@@ -26,6 +26,7 @@ several statements. Printing recurses once per level of an expression, which
 from __future__ import annotations
 
 import math
+from fractions import Fraction
 
 import symengine as se
 
@@ -100,12 +101,19 @@ def real_constant(expr) -> float:
     for special in (se.zoo, se.nan, se.oo, -se.oo):
         if expr.has(special):
             raise _refuse(f"{_SPECIAL_VALUES[type(special).__name__]} in `{_shown(expr)}`")
-    try:
-        real = float(expr)  # symengine's real evaluation: correctly rounded where complex() is not
-    except (RuntimeError, TypeError, ValueError, OverflowError):
-        real = math.nan
-    if math.isfinite(real):
-        return real
+    if expr.is_Rational:  # exactly, correctly rounded: symengine divides rounded numerator and denominator
+        numerator, denominator = expr.get_num_den()
+        try:
+            return float(Fraction(int(numerator), int(denominator)))
+        except OverflowError:
+            raise _refuse(f"a constant beyond the float range (`{_shown(expr)}`)") from None
+    for evaluate in (float, lambda e: float(e.n(113))):  # doubles (correctly rounded), then MPFR where
+        try:  # a huge rational part overflows doubles: (64 + 49/10**325)*pi is NaN in doubles
+            real = evaluate(expr)
+        except (RuntimeError, TypeError, ValueError, OverflowError):
+            real = math.nan
+        if math.isfinite(real):
+            return real
     try:  # NaN from float() may be a complex value (acos(2)): tell them apart
         value = complex(expr)
     except (RuntimeError, TypeError, ValueError, OverflowError):

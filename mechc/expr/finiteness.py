@@ -106,6 +106,7 @@ class _Evaluator:
     def __init__(self, lookup: Callable[[str], Value | None], text: str):
         self.lookup = lookup
         self.text = text
+        self.coefficients: dict[int, tuple[str, Fraction]] = {}  # id of a varying run -> its exact number
 
     def source(self, node: Node, limit: int = 40) -> str:
         source = self.text[node.offset : node.offset + node.length].strip()
@@ -155,8 +156,11 @@ class _Evaluator:
             return self.chain(node, reachable)
         if isinstance(node, Unary):
             operand = self.value(node.operand, reachable=reachable)
-            if operand is None or node.op == "+":
+            if node.op == "+":
                 return operand
+            if operand is None:  # -x is (-1)*x: a product's coefficient changes sign
+                self.coefficients[id(node)] = ("product", -self.coefficient(node.operand, None, "product"))
+                return None
             return Value(operand.kind, -operand.number, operand.error, operand.parameters)
         if isinstance(node, Call):
             return self.call(node, reachable)
@@ -179,17 +183,31 @@ class _Evaluator:
             link_family = _FAMILY[link.op]
             if link_family != family:
                 family = link_family
-                coefficient = value.number if value is not None and value.kind == EXACT else _IDENTITY.get(family)
+                coefficient = self.coefficient(left_node, value, family)
             right = self.value(link.right, reachable=reachable)
-            if coefficient is not None and right is not None and right.kind == EXACT:
-                coefficient = _gathered(link.op, coefficient, right.number)
+            if coefficient is not None:
+                number = self.coefficient(link.right, right, family)
+                coefficient = None if number is None else _gathered(link.op, coefficient, number)
             value = self.binary(link, link.op, (left_node, value), (link.right, right), reachable)
             if value is None and coefficient is not None:
                 self.approximate(link, Value(EXACT, coefficient))
                 if family == "product" and coefficient == 0:
                     value = Value(EXACT, coefficient)  # 0*x is 0 for symengine: 1/(0*x) divides by zero
+                else:
+                    self.coefficients[id(link)] = (family, coefficient)
             left_node = link
         return value
+
+    def coefficient(self, node: Node, value: Value | None, family: str | None) -> Fraction | None:
+        """The exact number ``node`` adds to a run of ``family``: itself if exact, the coefficient
+        of a varying run of the same family (symengine merges (2e300*x)*(3e300*y) into 6e600*x*y),
+        the identity for anything else, or None where no exact number is followed."""
+        if family is None:
+            return None
+        if value is not None:
+            return value.number if value.kind == EXACT else _IDENTITY[family]
+        merged = self.coefficients.get(id(node))
+        return merged[1] if merged is not None and merged[0] == family else _IDENTITY[family]
 
     def binary(self, node, op, left, right, reachable) -> Value | None:
         (left_node, a), (right_node, b) = left, right
@@ -199,6 +217,11 @@ class _Evaluator:
                     self.approximate(child, value)
             if op == "/" and b is not None and abs(b.as_float) <= b.error:  # exactly zero at the defaults
                 self.fail(node, self.division(right_node), (b,), reachable)
+            if op == "**" and a is not None and a.as_float <= a.error:
+                # d(a**x) = a**x*log(a)*dx: complex infinity for a = 0, complex for a < 0
+                base = "zero" if abs(a.as_float) <= a.error else "a negative number"
+                reason = f"raises {base} to a power that varies (its derivative holds the logarithm of {base})"
+                self.fail(node, reason, (a,), reachable)
             return None
         if a.kind == EXACT and b.kind == EXACT:
             return self.exact_binary(node, op, a, b, right_node)

@@ -45,6 +45,22 @@ def _extremum(relation: Callable[[Basic, Basic], Basic]) -> Callable[..., Basic]
     return extremum
 
 
+def _atan2(y: Basic, x: Basic) -> Basic:
+    # symengine rewrites atan2(x, x) (and ±x, ±x) with its own sign(x), whose derivative stays an
+    # unevaluated Derivative and whose constant value it cannot evaluate: use the Piecewise sign.
+    value = symengine.atan2(y, x)
+    signs, stack, seen = {}, [value], set()
+    while stack:
+        node = stack.pop()
+        if node in seen:
+            continue
+        seen.add(node)
+        if type(node).__name__ == "sign":
+            signs[node] = _sign(node.args[0])
+        stack.extend(node.args)
+    return value.xreplace(signs) if signs else value
+
+
 SYMENGINE_FUNCTIONS: dict[str, Callable[..., Basic]] = {
     "sin": symengine.sin,
     "cos": symengine.cos,
@@ -52,7 +68,7 @@ SYMENGINE_FUNCTIONS: dict[str, Callable[..., Basic]] = {
     "asin": symengine.asin,
     "acos": symengine.acos,
     "atan": symengine.atan,
-    "atan2": symengine.atan2,
+    "atan2": _atan2,
     "sinh": symengine.sinh,
     "cosh": symengine.cosh,
     "tanh": symengine.tanh,
