@@ -111,8 +111,8 @@ class ExpressionChecks:
             return (
                 f"the derivative of this expression would have about {_shown(measured.derivative)} "
                 f"operations; the budget is {self.budget:,}{product}{chain}",
-                "the derivative of a product of k varying factors has k terms of k factors: "
-                f"write it as a power or an exponential of a sum (exp(log(a) + log(b) + ...)), {raise_it}",
+                "the derivative of a product of k varying factors has k terms of k factors each: "
+                f"write repeated factors as powers, split the expression, {raise_it}",
             )
         return None
 

@@ -1,0 +1,18 @@
+# expect: 13:39: `1e300*1e300` is about 1.0e+600, beyond the float range
+mechc: 1
+name: pendulum
+parameters:
+  m: 1.0
+  g: 9.81
+  l: {value: 1.0, unit: m}
+  c: 0.1
+coordinates:
+  theta: {initial: 0.5, rate: 0.0, unit: rad}
+lagrangian:
+  kinetic: 0.5*m*l**2*theta_dot**2
+  potential: m*g*l*(1 - cos(theta)) + 1e300*1e300*theta**4
+forces:
+  theta: -c*theta_dot
+simulate:
+  duration: 10.0
+  dt: 0.01
