@@ -51,7 +51,7 @@ def test_thirty_definitions_that_square_each_other_are_refused_where_they_grow_t
 def test_five_thousand_chained_definitions_are_refused_at_the_nesting_limit_not_by_recursion():
     chain = [("d1", "theta")] + [(f"d{k}", f"sin(d{k - 1})") for k in range(2, 5001)]
     (diagnostic,) = _refused(_pendulum("m*g*d5000", chain))
-    assert diagnostic.span.line == 6 + MAX_NESTING + 1  # d201, the first nested too deep
+    assert diagnostic.span.line == 6 + MAX_NESTING + 1  # d101, the first nested too deep
     assert f"nested {MAX_NESTING + 1} deep; the limit is {MAX_NESTING}" in diagnostic.message
     assert f"`d{MAX_NESTING}` -> `d{MAX_NESTING - 1}`" in diagnostic.message
 
@@ -142,13 +142,44 @@ def _module_source(text: str) -> str:
     return module_source(derive_model(validate(load_source_text(text))), "digest")
 
 
-def test_a_deep_chain_of_definitions_within_the_limit_compiles():
-    # An output is not differentiated, so nothing shares its levels and CSE leaves it whole:
-    # 66 levels of 1/(1 + theta*d) print 200 brackets deep unsplit, beyond what Python parses.
-    chain = [("d1", "theta")] + [(f"d{k}", f"1/(1 + theta*d{k - 1})") for k in range(2, 67)]
-    text = _pendulum("m*g*cos(theta)", chain).replace("simulate:", "outputs: {deep: d66}\nsimulate:")
-    source = _module_source(text)
-    compile(source, "deep.py", "exec")
+def test_a_chain_of_definitions_at_the_nesting_limit_compiles_and_prints():
+    # 33 levels of 1/(1 + theta*d) nest 99 deep written out; an output is not differentiated,
+    # so CSE leaves the chain whole. `mechc equations` follows it through sympy as well.
+    from mechc.cli.equations import format_equations
+    from mechc.pipeline import derive_model
+
+    chain = [("d1", "theta")] + [(f"d{k}", f"1/(1 + theta*d{k - 1})") for k in range(2, 34)]
+    text = _pendulum("m*g*cos(theta)", chain).replace("simulate:", "outputs: {deep: d33}\nsimulate:")
+    compile(_module_source(text), "deep.py", "exec")
+    assert format_equations(derive_model(validate(load_source_text(text))), latex=True)
+
+
+def test_expressions_deeper_than_python_parses_are_split_into_statements():
+    # What differentiation or simplification could nest beyond the model's own limit: 300 levels
+    # of 1/(1 + x*f) print 900 brackets deep unsplit (Python refuses more than 200).
+    import symengine as se
+
+    from mechc.codegen.printer import MAX_STATEMENT_BRACKETS, PythonPrinter, bounded_statements
+
+    x = se.Symbol("x")
+    deep = x
+    for _ in range(300):
+        deep = 1 / (1 + x * deep)
+    statements, (result,) = bounded_statements([], [deep])
+    names = {x: "x"}
+    printer = PythonPrinter(names)
+    lines = []
+    for k, (symbol, value) in enumerate(statements):
+        names[symbol] = f"_h{k}"
+        lines.append(f"_h{k} = {printer(value)}")
+    lines.append(f"result = {printer(result)}")
+    assert len(statements) >= 3 and all(line.count("(") <= MAX_STATEMENT_BRACKETS for line in lines)
+    namespace = {"x": 0.5}
+    exec(compile("\n".join(lines), "split.py", "exec"), namespace)  # our own generated code, not model text
+    reference = 0.5
+    for _ in range(300):
+        reference = 1 / (1 + 0.5 * reference)
+    assert abs(namespace["result"] - reference) <= 1e-15
 
 
 def test_a_sum_of_three_thousand_terms_compiles():

@@ -30,11 +30,12 @@ MAX_NUMBER_LENGTH = 100
 """Characters in one numeric literal: a float holds 17 significant digits, and
 the exact rational built from the text should stay small."""
 
-MAX_NESTING = 200
-"""Nesting of an expression with its definitions written out (a run of ``+``/``-`` or
-``*``/``/`` counts once, as symengine flattens it): 5,000 definitions that each wrap
-the previous one in a function nest 5,000 deep, which no derivation or printing of
-code should have to follow. Hand-written mechanics nests a few dozen levels at most."""
+MAX_NESTING = 100
+"""Nesting of an expression with its definitions written out, the same limit as for one
+expression (``MAX_DEPTH``); a run of ``+``/``-`` or ``*``/``/`` counts once, as symengine
+flattens it. 5,000 definitions that each wrap the previous one in a function nest 5,000
+deep; the symbolic stages (symengine, and sympy for ``mechc equations``) follow such a
+chain by recursion, which must not run out. The shipped models nest at most 20 deep."""
 
 MAX_EXPRESSION_SIZE = 250_000
 """The default budget on the size of a model's equations, in operations: each
