@@ -10,8 +10,8 @@ compilation, whose cost grows faster than the size.
 
 The budget is ``MECHC_MAX_EXPRESSION_SIZE`` (default ``MAX_EXPRESSION_SIZE``
 operations). Counting walks each distinct subexpression once and stops past the
-budget, so it costs at most that many steps (0.3 s for the 58,000 operations of a
-12-link spatial chain, a tenth of its code generation).
+budget, so it costs at most that many steps: for the 58,000 operations of a 12-link
+spatial chain 0.8 s against 9 s for generating its code (measured on a loaded machine).
 """
 
 from __future__ import annotations
