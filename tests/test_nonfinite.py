@@ -103,12 +103,14 @@ def test_a_part_of_parameters_is_checked_at_the_default_values():
     assert "`log(m - 1)` is the logarithm of zero at the default parameter values (m = 1)" in diagnostic.message
     assert diagnostic.span.column == len(PREFIX) + 1
     assert "where(" in diagnostic.hint
-    assert "`theta/c` divides by `c`, which is zero at the default parameter values (c = 0)" in _refusal("theta/c").message
+    message = _refusal("theta/c").message
+    assert "`theta/c` divides by `c`, which is zero at the default parameter values (c = 0)" in message
     assert "(c = 0)" in _refusal("where(theta > 0, 1/c, 0)").message  # a state decides: either branch runs
 
 
 def test_a_definition_is_reported_once_where_it_is_defined():
-    text = PENDULUM.format(extra="bad + bad*theta").replace("lagrangian:", "definitions:\n  bad: log(pi - pi)\nlagrangian:")
+    text = PENDULUM.format(extra="bad + bad*theta")
+    text = text.replace("lagrangian:", "definitions:\n  bad: log(pi - pi)\nlagrangian:")
     with pytest.raises(ModelError) as raised:
         validate(load_source_text(text, file="p.yaml"))
     (diagnostic,) = raised.value.diagnostics

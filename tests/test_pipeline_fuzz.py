@@ -24,9 +24,11 @@ from mechc.source import load_source_text
 FUZZ_EXAMPLES = 150
 FUZZ_DEADLINE = timedelta(seconds=20)  # derive + source of one small model: ~0.1 s idle, far more under load
 
-NUMBERS = ["0", "1", "2", "3", "0.5", "0.1", "10", "64", "100", "1e-300", "4.9e-324", "1e300", "1e308", "1.7976931348623157e308"]
+NUMBERS = ["0", "1", "2", "3", "0.5", "0.1", "10", "64", "100"]
+NUMBERS += ["1e-300", "4.9e-324", "1e300", "1e308", "1.7976931348623157e308"]  # the float limits
 CONFIGURATION = ["theta", "m", "l", "g", "t", "pi", "e"]
-ONE_ARGUMENT = ["sin", "cos", "tan", "asin", "acos", "atan", "sinh", "cosh", "tanh", "exp", "log", "sqrt", "abs", "sign"]
+ONE_ARGUMENT = ["sin", "cos", "tan", "asin", "acos", "atan", "sinh", "cosh", "tanh"]
+ONE_ARGUMENT += ["exp", "log", "sqrt", "abs", "sign"]
 COMPARISONS = ["<", "<=", ">", ">=", "==", "!="]
 
 MODEL = """\
@@ -50,13 +52,17 @@ def expressions(names: list[str]) -> st.SearchStrategy[str]:
 
     def extend(children: st.SearchStrategy[str]) -> st.SearchStrategy[str]:
         return st.one_of(
-            st.tuples(children, st.sampled_from(["+", "-", "*", "/", "**"]), children).map(lambda t: f"({t[0]} {t[1]} {t[2]})"),
+            st.tuples(children, st.sampled_from(["+", "-", "*", "/", "**"]), children).map(
+                lambda t: f"({t[0]} {t[1]} {t[2]})"
+            ),
             st.lists(children, min_size=3, max_size=6).flatmap(
                 lambda items: st.sampled_from([" + ", " * ", " - "]).map(lambda op: "(" + op.join(items) + ")")
             ),
             children.map(lambda c: f"(-{c})"),
             st.tuples(st.sampled_from(ONE_ARGUMENT), children).map(lambda t: f"{t[0]}({t[1]})"),
-            st.tuples(st.sampled_from(["atan2", "min", "max"]), children, children).map(lambda t: f"{t[0]}({t[1]}, {t[2]})"),
+            st.tuples(st.sampled_from(["atan2", "min", "max"]), children, children).map(
+                lambda t: f"{t[0]}({t[1]}, {t[2]})"
+            ),
             st.tuples(children, st.sampled_from(COMPARISONS), children, children, children).map(
                 lambda t: f"where({t[0]} {t[1]} {t[2]}, {t[3]}, {t[4]})"
             ),

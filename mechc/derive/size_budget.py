@@ -125,7 +125,8 @@ def _largest_definitions(model, budget: int) -> list[tuple[str, int]]:
 
     for name, expression in {**model.definitions, **model.inputs}.items():  # dependency order
         measures[name] = measure(expression, lookup)
-    ranked = sorted(((m.derivative, name) for name, m in measures.items() if 100 * m.derivative >= budget), reverse=True)
+    large = [(m.derivative, name) for name, m in measures.items() if 100 * m.derivative >= budget]
+    ranked = sorted(large, reverse=True)
     return [(name, size) for size, name in ranked[:_LARGEST_SHOWN]]
 
 

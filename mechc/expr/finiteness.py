@@ -31,7 +31,7 @@ import operator
 from dataclasses import dataclass
 from decimal import Decimal, localcontext
 from fractions import Fraction
-from typing import Callable, Mapping
+from typing import Callable
 
 from .tree import Binary, Call, Compare, Expression, Logical, Name, Node, Not, Number, Unary, left_spine
 

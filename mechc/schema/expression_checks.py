@@ -163,7 +163,8 @@ class ExpressionChecks:
                 "constant parts are evaluated exactly when the equations are derived, and the "
                 "equations cannot hold infinite or complex values: rewrite this part",
             )
-        defaults = ", ".join(f"{p} = {self.values[p].as_float:g}" for p in sorted(problem.parameters) if self.values.get(p))
+        values = {p: self.values[p] for p in sorted(problem.parameters) if self.values.get(p) is not None}
+        defaults = ", ".join(f"{p} = {value.as_float:g}" for p, value in values.items())
         return Diagnostic(
             f"`{shown}` {problem.reason} at the default parameter values ({defaults})",
             span,
