@@ -97,7 +97,8 @@ def test_bad_model_is_reported_where_its_header_says(path: Path):
     assert text.startswith(f"{path}:{expected.line}:{expected.column}: error:")
     source_line, caret_line = text.splitlines()[1:3]
     shown_file = "".join(printable(c) for c in path.read_text(encoding="utf-8"))  # as messages escape it
-    assert source_line.strip() and source_line.strip() in shown_file
+    shown_line = source_line.strip().strip("…")  # a long line is shown cut around the column
+    assert shown_line and shown_line in shown_file
     assert set(caret_line.strip()) == {"^"}
     assert caret_line.index("^") == len("    ") + expected.column - 1
 
