@@ -11,7 +11,7 @@ from .observe_source import OBSERVE_ALL_SOURCE
 
 
 def loop_sources() -> str:
-    """The time loop of every registered integrator, as one text (each function ``@njit(cache=True)``).
+    """The time loop of every registered integrator, as one text (each function under ``LOOP_DECORATOR``).
 
     Paste it after the model's globals ``N_STATE``, ``N_EVENT``, ``rhs``, ``events`` and
     ``project`` (constraints; a no-op returning 0 without them), and the structure

@@ -66,8 +66,12 @@ def structure(t, x, p, S, f):  # pragma: no cover - stand-in
     raise NotImplementedError("structure is defined by the generated module")
 
 
+# nogil: the loops run in a worker thread so that Ctrl-C reaches the main thread (integrators/_interruptible.py).
+LOOP_DECORATOR = "@njit(cache=True, nogil=True)"
+
+
 def njit_source(*functions: Callable, rename: Mapping[str, str] | None = None) -> str:
-    """The source of ``functions``, each preceded by ``@njit(cache=True)``, ready to paste.
+    """The source of ``functions``, each preceded by ``LOOP_DECORATOR``, ready to paste.
 
     ``rename`` maps a function's name to the name it gets in the pasted text; shared
     helpers get an integrator prefix there so that pasting several integrators'
@@ -81,5 +85,5 @@ def njit_source(*functions: Callable, rename: Mapping[str, str] | None = None) -
             raise ValueError(f"{function.__name__} must be a plain function; njit_source adds the decorator")
         new_name = rename.get(function.__name__, function.__name__)
         text = re.sub(rf"^def {function.__name__}\(", f"def {new_name}(", text, count=1)
-        pieces.append("@njit(cache=True)\n" + text)
+        pieces.append(LOOP_DECORATOR + "\n" + text)
     return "\n\n".join(pieces) + "\n"

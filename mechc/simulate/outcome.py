@@ -19,6 +19,7 @@ class Outcome(Enum):
     singular_constraints = "The constraint equations became singular (dependent rows of the augmented system) at this configuration."
     no_hamiltonian_structure = "This integrator needs a Hamiltonian structure that the model does not have."
     newton_not_converged = "The implicit step's Newton iteration did not converge; use a smaller step."
+    interrupted = "Interrupted (Ctrl-C); the rows computed up to here are kept."
 
     @property
     def code(self) -> int:
@@ -44,5 +45,6 @@ _CODES = {
     Outcome.singular_constraints: 6,
     Outcome.no_hamiltonian_structure: 7,
     Outcome.newton_not_converged: 8,
+    Outcome.interrupted: 9,
 }
 _BY_CODE = {code: outcome for outcome, code in _CODES.items()}

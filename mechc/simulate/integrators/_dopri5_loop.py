@@ -14,6 +14,7 @@ import numpy as np
 from ..loop_source import N_EVENT, N_STATE, events, project, rhs
 from ._events import first_crossing as _dopri5_first_crossing
 from ._events import first_non_finite as _dopri5_first_non_finite
+from ._events import interrupted as _dopri5_interrupted
 from ._events import write_info as _dopri5_write_info
 from ._events import write_row as _dopri5_write_row
 
@@ -134,7 +135,7 @@ def _dopri5_dense(rcont, theta, out):
         )
 
 
-def dopri5_loop(x0, p, t_out, rtol, atol, h0, max_steps, event_dir, xs, ts, info, controller, projection):
+def dopri5_loop(x0, p, t_out, rtol, atol, h0, max_steps, event_dir, xs, ts, info, controller, projection, interrupt):
     """Adaptive Dormand–Prince from t_out[0] to t_out[-1]; rows at t_out from the dense output.
 
     ``controller`` = [safety, min_factor, max_factor, max_step, beta]: the new step is
@@ -142,6 +143,7 @@ def dopri5_loop(x0, p, t_out, rtol, atol, h0, max_steps, event_dir, xs, ts, info
     [min_factor, max_factor] h (PI control, HNW II, IV.2; beta = 0 is the standard one).
     ``projection`` != 0 moves every accepted step's end, and every row from the dense output,
     back onto the constraints (``project``); the next step then starts from f(t, x) anew.
+    ``interrupt[0]`` != 0, set by another thread, ends the run (code 9) before the next step.
     """
     safety = controller[0]
     min_factor = controller[1]
@@ -192,6 +194,9 @@ def dopri5_loop(x0, p, t_out, rtol, atol, h0, max_steps, event_dir, xs, ts, info
     while n_out > 1 and status == 0:
         if steps + rejected >= max_steps:
             status = 2
+            break
+        if _dopri5_interrupted(interrupt):
+            status = 9
             break
         if h < max(16.0 * 2.220446049250313e-16 * abs(t), 1e-300):
             # Failed trials all the way down to no step at all: the failure is the solution's own.

@@ -1,4 +1,4 @@
-"""Loop pieces shared by the integrators: stop-condition crossings and finiteness.
+"""Loop pieces shared by the integrators: stop-condition crossings, finiteness and interrupts.
 
 These are pasted into each integrator's ``LOOP_SOURCE`` under a prefixed name
 (``_rk4_first_crossing``, ``_dopri5_first_crossing``, ...) so that the sources of
@@ -36,6 +36,11 @@ def first_non_finite(x):
     return -1
 
 
+def interrupted(flag):
+    """True once the caller has asked the loop to stop (Ctrl-C): ``flag[0]`` != 0, read once per step."""
+    return flag[0] != 0
+
+
 def write_row(ts, xs, row, t, x):
     """Store the state ``x`` at time ``t`` as row ``row``; returns the next row index."""
     ts[row] = t
@@ -56,7 +61,7 @@ def write_info(info, status, rows, steps, rejected, event_index, bad_variable, t
     info[7] = last_step
 
 
-SHARED_HELPERS = (first_crossing, first_non_finite, write_row, write_info)
+SHARED_HELPERS = (first_crossing, first_non_finite, interrupted, write_row, write_info)
 
 
 def prefixed_names(prefix: str) -> dict[str, str]:

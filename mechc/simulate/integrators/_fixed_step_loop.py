@@ -24,6 +24,7 @@ from ..loop_source import N_EVENT, N_STATE, _solve_general, events, njit_source,
 from ._events import SHARED_HELPERS, prefixed_names
 from ._events import first_crossing as _fs_first_crossing
 from ._events import first_non_finite as _fs_first_non_finite
+from ._events import interrupted as _fs_interrupted
 from ._events import write_info as _fs_write_info
 from ._events import write_row as _fs_write_row
 
@@ -70,10 +71,11 @@ def newton_update(A, residual, work_matrix, y, tol):
     return 0 if size <= tol * scale else 1
 
 
-def fixed_step_loop(x0, p, t_out, h, max_steps, event_dir, xs, ts, info, tol, projection):
+def fixed_step_loop(x0, p, t_out, h, max_steps, event_dir, xs, ts, info, tol, projection, interrupt):
     """Fixed step h from t_out[0] to t_out[-1], landing exactly on every output time.
 
-    ``projection`` != 0 moves every step's end back onto the constraints (``project``).
+    ``projection`` != 0 moves every step's end back onto the constraints (``project``);
+    ``interrupt[0]`` != 0, set by another thread, ends the run (code 9) before the next step.
     """
     n_out = t_out.shape[0]
     x = x0.copy()
@@ -97,6 +99,9 @@ def fixed_step_loop(x0, p, t_out, h, max_steps, event_dir, xs, ts, info, tol, pr
     while next_out < n_out:
         if steps >= max_steps:
             status = 2
+            break
+        if _fs_interrupted(interrupt):
+            status = 9
             break
         target = t_out[next_out]
         step = h
@@ -170,11 +175,13 @@ def fixed_step_loop_source(prefix: str, step) -> str:
 def run_fixed_step(module, loop_name, step, tolerance, x0, p, t_out, max_steps, event_directions, projection=False):
     """Call the pasted loop ``loop_name`` with the arrays in the dtypes it is compiled for."""
     from ._buffers import allocate, loop_arguments, read_result
+    from ._interruptible import run_interruptibly
 
     x0, p, t_out, event_dir = loop_arguments(x0, p, t_out, event_directions)
     xs, ts, info = allocate(t_out, x0.shape[0])
     if step is None:
         step = float(t_out[1] - t_out[0]) if t_out.shape[0] > 1 else 1.0
     loop = getattr(module, loop_name)
-    loop(x0, p, t_out, float(step), int(max_steps), event_dir, xs, ts, info, float(tolerance), int(projection))
+    run_interruptibly(loop, x0, p, t_out, float(step), int(max_steps), event_dir, xs, ts, info, float(tolerance),
+                      int(projection))  # fmt: skip
     return read_result(xs, ts, info)

@@ -12,6 +12,7 @@ import numpy as np
 from ..loop_source import N_EVENT, N_STATE, events, project, rhs
 from ._events import first_crossing as _rk4_first_crossing
 from ._events import first_non_finite as _rk4_first_non_finite
+from ._events import interrupted as _rk4_interrupted
 from ._events import write_info as _rk4_write_info
 from ._events import write_row as _rk4_write_row
 
@@ -41,10 +42,11 @@ def _rk4_step(t, x, p, h, k1, k2, k3, k4, stage, x_new):
     return 0
 
 
-def rk4_loop(x0, p, t_out, h, max_steps, event_dir, xs, ts, info, projection):
+def rk4_loop(x0, p, t_out, h, max_steps, event_dir, xs, ts, info, projection, interrupt):
     """Fixed-step RK4 from t_out[0] to t_out[-1], landing exactly on every output time.
 
-    ``projection`` != 0 moves every step's end back onto the constraints (``project``).
+    ``projection`` != 0 moves every step's end back onto the constraints (``project``);
+    ``interrupt[0]`` != 0, set by another thread, ends the run (code 9) before the next step.
     """
     n_out = t_out.shape[0]
     x = x0.copy()
@@ -71,6 +73,9 @@ def rk4_loop(x0, p, t_out, h, max_steps, event_dir, xs, ts, info, projection):
     while next_out < n_out:
         if steps >= max_steps:
             status = 2
+            break
+        if _rk4_interrupted(interrupt):
+            status = 9
             break
         target = t_out[next_out]
         step = h

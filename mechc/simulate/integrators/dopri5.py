@@ -19,6 +19,7 @@ from . import _dopri5_loop
 from ..loop_source import njit_source
 from ._buffers import LoopResult, allocate, loop_arguments, read_result
 from ._events import SHARED_HELPERS, prefixed_names
+from ._interruptible import run_interruptibly
 from ._validate import require_positive, require_range
 from .base import AbstractIntegrator
 
@@ -87,8 +88,8 @@ class Dopri5(AbstractIntegrator):
         x0, p, t_out, event_dir = loop_arguments(x0, p, t_out, event_directions)
         xs, ts, info = allocate(t_out, x0.shape[0])
         h0 = float(self.first_step) if self.first_step is not None else 0.0
-        module.dopri5_loop(
-            x0, p, t_out, float(self.rtol), float(self.atol), h0, int(max_steps), event_dir, xs, ts, info,
-            self.controller(t_out), int(projection),
+        run_interruptibly(
+            module.dopri5_loop, x0, p, t_out, float(self.rtol), float(self.atol), h0, int(max_steps), event_dir,
+            xs, ts, info, self.controller(t_out), int(projection),
         )
         return read_result(xs, ts, info)

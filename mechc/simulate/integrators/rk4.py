@@ -18,6 +18,7 @@ import numpy as np
 from . import _rk4_loop
 from ._buffers import LoopResult, allocate, loop_arguments, read_result
 from ._events import SHARED_HELPERS, prefixed_names
+from ._interruptible import run_interruptibly
 from ..loop_source import njit_source
 from ._validate import require_positive
 from .base import AbstractIntegrator
@@ -61,5 +62,6 @@ class RK4(AbstractIntegrator):
     ) -> LoopResult:
         x0, p, t_out, event_dir = loop_arguments(x0, p, t_out, event_directions)
         xs, ts, info = allocate(t_out, x0.shape[0])
-        module.rk4_loop(x0, p, t_out, self.step_for(t_out), int(max_steps), event_dir, xs, ts, info, int(projection))
+        run_interruptibly(module.rk4_loop, x0, p, t_out, self.step_for(t_out), int(max_steps), event_dir, xs, ts, info,
+                          int(projection))  # fmt: skip
         return read_result(xs, ts, info)
