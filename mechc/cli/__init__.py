@@ -55,11 +55,15 @@ def main() -> None:
     rerun stream disconnected), exit handlers run and the process ends without
     tearing down the interpreter: unloading numba's LLVM objects and rerun's native
     threads adds 0.3-0.5 s to every run (measured) and does nothing for the user.
+    SIGTERM is handled like Ctrl-C (``_signals``), so it leaves no temporary files.
     """
     import atexit
     import os
     import sys
 
+    from ._signals import install_termination_handler
+
+    install_termination_handler()
     code = 0
     try:
         app()

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import sys
 from pathlib import Path
 from typing import Annotated, Optional
 
@@ -9,6 +10,7 @@ import typer
 
 from ..errors import MechcError
 from ._report import EXIT_RUN_FAILED, StageTimer, console, fail, print_warnings
+from ._signals import interrupted_exit_code
 
 
 def simulate(
@@ -44,7 +46,8 @@ def simulate(
 
     Exit code 0 when the run reached its end time or a stop condition, 1 when it
     ended early (blow-up, singular mass matrix, max steps; the partial results are
-    still written), 2 when the model or an option is invalid.
+    still written), 2 when the model or an option is invalid, 130 when interrupted
+    by Ctrl-C (143 by SIGTERM; a run stops at once and its rows so far are written).
     """
     out_console = console()
     timer = StageTimer(out_console, quiet=quiet)
@@ -56,7 +59,12 @@ def simulate(
             written = _write(compiled, run, out, csv, parquet, no_rrd)
     except MechcError as error:
         raise fail(error) from None
+    except KeyboardInterrupt:
+        print("Interrupted; outputs not finished were not written (none is left half-written).", file=sys.stderr)
+        raise typer.Exit(interrupted_exit_code()) from None
     _summary(out_console, run, written)
+    if run.outcome.name == "interrupted":
+        raise typer.Exit(interrupted_exit_code())
     if not run.outcome.ok:
         raise typer.Exit(EXIT_RUN_FAILED)
 
