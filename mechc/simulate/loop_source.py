@@ -66,8 +66,9 @@ def structure(t, x, p, S, f):  # pragma: no cover - stand-in
     raise NotImplementedError("structure is defined by the generated module")
 
 
-# nogil: the loops run in a worker thread so that Ctrl-C reaches the main thread (integrators/_interruptible.py).
-LOOP_DECORATOR = "@njit(cache=True, nogil=True)"
+# nogil: the loops run in a worker thread so that Ctrl-C reaches the main thread (integrators/_interruptible.py);
+# error_model="numpy": a float division by zero gives inf or nan (then an outcome), never a ZeroDivisionError.
+LOOP_DECORATOR = '@njit(cache=True, nogil=True, error_model="numpy")'
 
 
 def njit_source(*functions: Callable, rename: Mapping[str, str] | None = None) -> str:
