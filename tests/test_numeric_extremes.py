@@ -22,9 +22,10 @@ def _simulate(*args):
     return result
 
 
-@pytest.mark.parametrize("integrator", ["dopri5"])
+@pytest.mark.parametrize("integrator", ["dopri5", "rk4"])
 def test_huge_gravity_is_a_run_outcome_not_a_division_error(integrator):
-    # g = 1e200: the pendulum's period is ~1e-100 s; dopri5's starting-step estimate divided 0 by 0.
+    # g = 1e200: the pendulum's period is ~1e-100 s; dopri5's starting-step estimate divided 0 by 0,
+    # and rk4 "finished" with rates of 1e197 (finite, under the bounded force sin θ).
     result = _simulate(MODELS / "pendulum.yaml", "--set", "g=1e200", "--integrator", integrator)
     assert result.exit_code == 1, result.output
     assert "blew up" in result.output or "step size fell below" in result.output

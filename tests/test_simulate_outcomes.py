@@ -120,7 +120,7 @@ def test_finite_time_blow_up_keeps_rows_and_ends_on_a_finite_state(model, name):
 def test_non_finite_state_names_the_variable(model):
     run = simulate(model, parameters={"growth": 1.0}, integrator=RK4(step=0.05), duration=3.0)
     assert run.outcome is Outcome.non_finite_state
-    assert run.outcome_detail == "variable `q` became NaN or infinite"
+    assert run.outcome_detail == "variable `q` became NaN, infinite or beyond ±1e150"
 
 
 @pytest.mark.parametrize("name", BOTH)

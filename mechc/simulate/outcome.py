@@ -13,7 +13,9 @@ class Outcome(Enum):
     finished = "Reached the end time."
     stop_condition = "A stop condition was met; the run ended at its zero crossing."
     max_steps_reached = "Reached max_steps before the end time; raise --max-steps or use an adaptive integrator."
-    non_finite_state = "The state became NaN or infinite; the model blew up (try a smaller step or check the model)."
+    non_finite_state = (
+        "The state became NaN or infinite (or beyond ±1e150); the model blew up (try a smaller step or check the model)."
+    )
     step_size_underflow = "The adaptive step size fell below what floating point can resolve; the problem is stiff or singular here."
     singular_mass_matrix = "The mass matrix stopped being positive definite; the coordinates are singular at this configuration."
     singular_constraints = "The constraint equations became singular (dependent rows of the augmented system) at this configuration."

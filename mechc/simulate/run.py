@@ -165,7 +165,7 @@ def _detail(outcome: Outcome, result: LoopResult, compiled: Any, max_steps: int)
     if outcome is Outcome.stop_condition and 0 <= result.event_index < len(compiled.event_names):
         return f"stop condition `{compiled.event_names[result.event_index]}`"
     if outcome is Outcome.non_finite_state and 0 <= result.bad_variable_index < len(compiled.state_names):
-        return f"variable `{compiled.state_names[result.bad_variable_index]}` became NaN or infinite"
+        return f"variable `{compiled.state_names[result.bad_variable_index]}` became NaN, infinite or beyond ±1e150"
     if outcome is Outcome.max_steps_reached:
         return f"after {result.steps + result.rejected_steps} steps (max_steps={max_steps})"
     if outcome is Outcome.step_size_underflow:

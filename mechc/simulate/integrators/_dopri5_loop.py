@@ -12,6 +12,7 @@ import math
 import numpy as np
 
 from ..loop_source import N_EVENT, N_STATE, events, project, rhs
+from ._events import failure_status as _dopri5_failure_status
 from ._events import first_crossing as _dopri5_first_crossing
 from ._events import first_non_finite as _dopri5_first_non_finite
 from ._events import interrupted as _dopri5_interrupted
@@ -154,9 +155,9 @@ def dopri5_loop(x0, p, t_out, rtol, atol, h0, max_steps, event_dir, xs, ts, info
     t = t_out[0]
     t_end = t_out[n_out - 1]
     x = x0.copy()
-    x_new = np.empty(N_STATE)
+    x_new = np.zeros(N_STATE)  # x_new or stage is the input of a failing stage (see failure_status)
     x_dense = np.empty(N_STATE)
-    stage = np.empty(N_STATE)
+    stage = np.zeros(N_STATE)
     k1 = np.empty(N_STATE)
     k2 = np.empty(N_STATE)
     k3 = np.empty(N_STATE)
@@ -212,7 +213,7 @@ def dopri5_loop(x0, p, t_out, rtol, atol, h0, max_steps, event_dir, xs, ts, info
         if code != 0 or not math.isfinite(err):
             # A trial stage can leave the region where M is positive definite, or overflow,
             # while the solution does not: retry a fifth as long, whatever min_factor says.
-            trial_failure = code if code != 0 else 3
+            trial_failure = _dopri5_failure_status(_dopri5_failure_status(code, stage), x_new) if code != 0 else 3
             trial_bad = -1
             if code == 0:
                 trial_bad = _dopri5_first_non_finite(x_new)
@@ -241,8 +242,12 @@ def dopri5_loop(x0, p, t_out, rtol, atol, h0, max_steps, event_dir, xs, ts, info
             if code == 0:
                 code = rhs(t_new, x_new, p, k7)
             if code != 0:
-                status = code
+                status = _dopri5_failure_status(code, x_new)
                 break
+        bad_variable = _dopri5_first_non_finite(x_new)
+        if bad_variable >= 0:
+            status = 3  # an accurate step beyond ±1e150: the solution itself blows up
+            break
         t_limit = t_new
         theta_stop = 1.0
         if N_EVENT > 0:

@@ -1,4 +1,4 @@
-"""Loop pieces shared by the integrators: stop-condition crossings, finiteness and interrupts.
+"""Loop pieces shared by the integrators: stop-condition crossings, blow-ups and interrupts.
 
 These are pasted into each integrator's ``LOOP_SOURCE`` under a prefixed name
 (``_rk4_first_crossing``, ``_dopri5_first_crossing``, ...) so that the sources of
@@ -8,6 +8,10 @@ several integrators can live in one generated module.
 from __future__ import annotations
 
 import math
+
+# |x| beyond this is a blow-up (the literal 1e150 in `first_non_finite`, which is pasted into
+# generated modules): the squares in the energies would overflow float64 (~1.8e308).
+BLOW_UP_LIMIT = 1e150
 
 
 def first_crossing(g_old, g_new, event_dir):
@@ -29,11 +33,29 @@ def first_crossing(g_old, g_new, event_dir):
 
 
 def first_non_finite(x):
-    """Index of the first NaN or infinite entry of ``x``, or -1 when all are finite."""
+    """Index of the first entry of ``x`` that is NaN, infinite or beyond ±BLOW_UP_LIMIT, or -1.
+
+    A state that grows without bound is a blow-up (code 3) before it overflows: a state of
+    1e197 stays finite under a bounded force (sin θ) and ran to the end time as "finished".
+    """
     for i in range(x.shape[0]):
-        if not math.isfinite(x[i]):
+        if not abs(x[i]) <= 1e150:  # NaN fails every comparison
             return i
     return -1
+
+
+def failure_status(code, stage):
+    """The status of a step that failed with ``code``: a singular solve (5, 6) at a stage state
+    that overflowed (an entry NaN or infinite) is a blow-up (3), not a singular configuration.
+
+    ``stage`` is the input of the evaluation that failed. An overflowed state makes M(q) NaN
+    (cos(inf)), which fails the positive-definiteness test like a singular matrix would.
+    """
+    if code == 5 or code == 6:
+        for i in range(stage.shape[0]):
+            if not math.isfinite(stage[i]):
+                return 3
+    return code
 
 
 def interrupted(flag):
@@ -61,7 +83,7 @@ def write_info(info, status, rows, steps, rejected, event_index, bad_variable, t
     info[7] = last_step
 
 
-SHARED_HELPERS = (first_crossing, first_non_finite, interrupted, write_row, write_info)
+SHARED_HELPERS = (first_crossing, first_non_finite, failure_status, interrupted, write_row, write_info)
 
 
 def prefixed_names(prefix: str) -> dict[str, str]:

@@ -22,6 +22,7 @@ import numpy as np
 
 from ..loop_source import N_EVENT, N_STATE, _solve_general, events, njit_source, rhs
 from ._events import SHARED_HELPERS, prefixed_names
+from ._events import failure_status as _fs_failure_status
 from ._events import first_crossing as _fs_first_crossing
 from ._events import first_non_finite as _fs_first_non_finite
 from ._events import interrupted as _fs_interrupted
@@ -79,9 +80,9 @@ def fixed_step_loop(x0, p, t_out, h, max_steps, event_dir, xs, ts, info, tol, pr
     """
     n_out = t_out.shape[0]
     x = x0.copy()
-    x_new = np.empty(N_STATE)
+    x_new = np.zeros(N_STATE)
     x_try = np.empty(N_STATE)
-    W = np.empty((8, N_STATE))
+    W = np.zeros((8, N_STATE))  # work rows; a failing stage's input is among them (see failure_status)
     A = np.empty((N_STATE, 3 * N_STATE))  # Newton matrix, its working copy, S = J − R
     g_old = np.empty(N_EVENT)
     g_new = np.empty(N_EVENT)
@@ -111,13 +112,13 @@ def fixed_step_loop(x0, p, t_out, h, max_steps, event_dir, xs, ts, info, tol, pr
         code = _fs_step(t, x, p, step, tol, W, A, x_new)
         steps += 1
         if code != 0:
-            status = code
+            status = _fs_failure_status(_fs_failure_status(code, x_new), W.ravel())
             break
         t_new = target if landing else t + step
         if projection != 0:
             code = project(t_new, x_new, p)
             if code != 0:
-                status = code
+                status = _fs_failure_status(code, x_new)
                 break
         bad_variable = _fs_first_non_finite(x_new)
         if bad_variable >= 0:

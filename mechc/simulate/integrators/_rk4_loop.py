@@ -10,6 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..loop_source import N_EVENT, N_STATE, events, project, rhs
+from ._events import failure_status as _rk4_failure_status
 from ._events import first_crossing as _rk4_first_crossing
 from ._events import first_non_finite as _rk4_first_non_finite
 from ._events import interrupted as _rk4_interrupted
@@ -56,7 +57,7 @@ def rk4_loop(x0, p, t_out, h, max_steps, event_dir, xs, ts, info, projection, in
     k2 = np.empty(N_STATE)
     k3 = np.empty(N_STATE)
     k4 = np.empty(N_STATE)
-    stage = np.empty(N_STATE)
+    stage = np.zeros(N_STATE)  # the input of a failing stage (see failure_status)
     g_old = np.empty(N_EVENT)
     g_new = np.empty(N_EVENT)
     g_try = np.empty(N_EVENT)
@@ -87,7 +88,7 @@ def rk4_loop(x0, p, t_out, h, max_steps, event_dir, xs, ts, info, projection, in
         code = _rk4_step(t, x, p, step, k1, k2, k3, k4, stage, x_new)
         steps += 1
         if code != 0:
-            status = code
+            status = _rk4_failure_status(code, stage)
             break
         bad_variable = _rk4_first_non_finite(x_new)
         if bad_variable >= 0:
@@ -97,7 +98,7 @@ def rk4_loop(x0, p, t_out, h, max_steps, event_dir, xs, ts, info, projection, in
         if projection != 0:
             code = project(t_new, x_new, p)
             if code != 0:
-                status = code
+                status = _rk4_failure_status(code, x_new)
                 break
         if N_EVENT > 0:
             events(t_new, x_new, p, g_new)
