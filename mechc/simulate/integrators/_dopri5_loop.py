@@ -136,6 +136,44 @@ def _dopri5_dense(rcont, theta, out):
         )
 
 
+def _dopri5_crossing(rcont, t, h, t_new, p, g_old, g_new, event_dir, x_dense, g_lo, g_try):
+    """Fraction θ in (0, 1] of the accepted step where the first stop condition crosses zero, or -1.
+
+    g is also evaluated on the dense output at θ = 1/4, 1/2 and 3/4, so a step that spans two
+    crossings (g back at its starting sign: a spin through π/2 and 3π/2 in one step) still
+    stops at the first. The quarter where g first changes sign is bisected down to ~1e-13
+    relative in t; ``g_lo`` is left holding g at that quarter's start, the crossing's reference.
+    """
+    g_lo[:] = g_old
+    lo = 0.0
+    hi = -1.0
+    for quarter in range(1, 5):
+        theta = 0.25 * quarter
+        if quarter < 4:
+            _dopri5_dense(rcont, theta, x_dense)
+            events(t + theta * h, x_dense, p, g_try)
+        else:
+            g_try[:] = g_new
+        if _dopri5_first_crossing(g_lo, g_try, event_dir) >= 0:
+            hi = theta
+            break
+        lo = theta
+        g_lo[:] = g_try
+    if hi < 0.0:
+        return -1.0
+    for _ in range(200):
+        if (hi - lo) * h <= 1e-13 * max(abs(t_new), h):
+            break
+        mid = 0.5 * (lo + hi)
+        _dopri5_dense(rcont, mid, x_dense)
+        events(t + mid * h, x_dense, p, g_try)
+        if _dopri5_first_crossing(g_lo, g_try, event_dir) >= 0:
+            hi = mid
+        else:
+            lo = mid
+    return hi
+
+
 def dopri5_loop(x0, p, t_out, rtol, atol, h0, max_steps, event_dir, xs, ts, info, controller, projection, interrupt):
     """Adaptive Dormand–Prince from t_out[0] to t_out[-1]; rows at t_out from the dense output.
 
@@ -169,6 +207,7 @@ def dopri5_loop(x0, p, t_out, rtol, atol, h0, max_steps, event_dir, xs, ts, info
     g_old = np.empty(N_EVENT)
     g_new = np.empty(N_EVENT)
     g_try = np.empty(N_EVENT)
+    g_lo = np.empty(N_EVENT)
     rows = _dopri5_write_row(ts, xs, 0, t, x)
     status = 0
     steps = 0
@@ -252,21 +291,12 @@ def dopri5_loop(x0, p, t_out, rtol, atol, h0, max_steps, event_dir, xs, ts, info
         theta_stop = 1.0
         if N_EVENT > 0:
             events(t_new, x_new, p, g_new)
-            event_index = _dopri5_first_crossing(g_old, g_new, event_dir)
-            if event_index >= 0:
-                # Bisection on the dense output down to ~1e-13 relative in t.
-                lo = 0.0
-                for _ in range(200):
-                    if (theta_stop - lo) * h <= 1e-13 * max(abs(t_new), h):
-                        break
-                    mid = 0.5 * (lo + theta_stop)
-                    _dopri5_dense(rcont, mid, x_dense)
-                    events(t + mid * h, x_dense, p, g_try)
-                    if _dopri5_first_crossing(g_old, g_try, event_dir) >= 0:
-                        theta_stop = mid
-                    else:
-                        lo = mid
-                t_limit = t + theta_stop * h if theta_stop < 1.0 else t_new
+            theta_stop = _dopri5_crossing(rcont, t, h, t_new, p, g_old, g_new, event_dir, x_dense, g_lo, g_try)
+            event_index = -1 if theta_stop < 0.0 else 0  # which condition: decided at theta_stop below
+            if theta_stop < 0.0:
+                theta_stop = 1.0
+            elif theta_stop < 1.0:
+                t_limit = t + theta_stop * h
         while next_out < n_out and (t_out[next_out] < t_limit or (event_index < 0 and t_out[next_out] == t_new)):
             if t_out[next_out] == t_new:
                 rows = _dopri5_write_row(ts, xs, rows, t_new, x_new)
@@ -280,7 +310,7 @@ def dopri5_loop(x0, p, t_out, rtol, atol, h0, max_steps, event_dir, xs, ts, info
             if theta_stop < 1.0:
                 _dopri5_dense(rcont, theta_stop, x_new)
                 events(t_limit, x_new, p, g_new)
-                event_index = max(_dopri5_first_crossing(g_old, g_new, event_dir), 0)
+            event_index = max(_dopri5_first_crossing(g_lo, g_new, event_dir), 0)
             t = t_limit
             x[:] = x_new
             rows = _dopri5_write_row(ts, xs, rows, t, x)

@@ -4,7 +4,9 @@ Each step advances with the 5th-order solution and estimates its error with the
 embedded 4th-order one; the step is accepted when the RMS of the estimate scaled
 by ``atol + rtol max(|x|, |x_new|)`` is at most 1 (HNW I, eq. 4.11). Output times
 and stop conditions between steps use the 4th-order continuous extension
-(HNW I, II.6, "Dense output"), so output times do not shorten the steps.
+(HNW I, II.6, "Dense output"), so output times do not shorten the steps; stop conditions
+are also checked at 1/4, 1/2 and 3/4 of each step, so a step spanning two zero crossings
+stops at the first. ``max_step`` bounds the step where even that is too coarse.
 """
 
 from __future__ import annotations
@@ -29,6 +31,7 @@ LOOP_SOURCE = njit_source(*SHARED_HELPERS, rename=prefixed_names("dopri5")) + "\
     _dopri5_loop._dopri5_error,
     _dopri5_loop._dopri5_dense_coefficients,
     _dopri5_loop._dopri5_dense,
+    _dopri5_loop._dopri5_crossing,
     _dopri5_loop.dopri5_loop,
 )
 
