@@ -11,9 +11,14 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 import pytest
+from typer.testing import CliRunner
+
+from mechc.cli import app
 from mechc.pipeline import compile_model
 from mechc.simulate import Dopri5, Outcome
+from mechc.simulate.integrators import integrator_from_settings
 
 CROSSING_TOL = 1e-9  # the crossing is bisected on the dense output to ~1e-13 relative in t
 
@@ -65,3 +70,27 @@ def test_max_step_catches_a_step_that_spans_every_quarter(rotor):
     bounded = rotor.simulate(integrator=Dopri5(first_step=8 * math.pi, max_step=0.5), **spin)
     assert _stop_angle(bounded) == pytest.approx(math.pi / 2, abs=CROSSING_TOL)
     assert bounded.steps >= 3  # π/2 in steps of at most 0.5
+
+
+def test_simulate_max_step_in_the_model_reaches_dopri5(tmp_path):
+    path = tmp_path / "bounded_rotor.yaml"
+    path.write_text(FREE_ROTOR.replace("  dt: 1000.0\n", "  dt: 1000.0\n  max_step: 0.25\n"))
+    model = compile_model(path)
+    assert model.settings.max_step == 0.25
+    assert integrator_from_settings(model.settings) == Dopri5(max_step=0.25)
+    run = model.simulate()
+    assert _stop_angle(run) == pytest.approx(math.pi / 2, abs=CROSSING_TOL)
+    assert run.steps >= 7  # π/2 in steps of at most 0.25
+
+
+def test_cli_max_step(rotor_file, tmp_path):
+    csv = tmp_path / "rotor.csv"
+    runner = CliRunner()
+    result = runner.invoke(app, ["simulate", str(rotor_file), "--max-step", "0.5", "--dt", "0.5", "--no-rrd", "-q",
+                                 "--csv", str(csv)], catch_exceptions=False)  # fmt: skip
+    assert result.exit_code == 0, result.output
+    table = np.genfromtxt(csv, delimiter=",", names=True)
+    assert table["theta"][-1] == pytest.approx(math.pi / 2, abs=CROSSING_TOL)
+    refused = runner.invoke(app, ["simulate", str(rotor_file), "--max-step", "0.5", "--integrator", "rk4", "--no-rrd"])
+    assert refused.exit_code == 2
+    assert "--max-step does not apply to the integrator `rk4`; it takes --step" in refused.output

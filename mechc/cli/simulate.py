@@ -28,6 +28,9 @@ def simulate(
     step: Annotated[Optional[float], typer.Option(help="Step of fixed-step integrators (default: dt).")] = None,
     rtol: Annotated[Optional[float], typer.Option(help="Relative tolerance of adaptive integrators.")] = None,
     atol: Annotated[Optional[float], typer.Option(help="Absolute tolerance of adaptive integrators.")] = None,
+    max_step: Annotated[
+        Optional[float], typer.Option(help="Largest step of dopri5 (default: the duration), e.g. to resolve stop conditions.")
+    ] = None,
     max_steps: Annotated[Optional[int], typer.Option(help="Stop after this many steps.")] = None,
     out: Annotated[Optional[Path], typer.Option(help="The .rrd file (default: <model name>.rrd).")] = None,
     csv: Annotated[Optional[Path], typer.Option(help="Also write the table as CSV.")] = None,
@@ -53,8 +56,8 @@ def simulate(
     timer = StageTimer(out_console, quiet=quiet)
     try:
         constraints = {"constraint_projection": project, "project_initial": project_initial or None}
-        compiled, run = _run(file, timer, set_ or [], duration, dt, integrator, step, rtol, atol, max_steps,
-                             constraints)  # fmt: skip
+        steps = {"step": step, "rtol": rtol, "atol": atol, "max_step": max_step}
+        compiled, run = _run(file, timer, set_ or [], duration, dt, integrator, steps, max_steps, constraints)
         with timer.stage("write", "writing outputs"):
             written = _write(compiled, run, out, csv, parquet, no_rrd)
     except MechcError as error:
@@ -69,7 +72,7 @@ def simulate(
         raise typer.Exit(EXIT_RUN_FAILED)
 
 
-def _run(file, timer, assignments, duration, dt, integrator, step, rtol, atol, max_steps, constraints=None):
+def _run(file, timer, assignments, duration, dt, integrator, step_options, max_steps, constraints=None):
     import numpy as np
 
     from ..codegen import generate, load_cached
@@ -91,7 +94,7 @@ def _run(file, timer, assignments, duration, dt, integrator, step, rtol, atol, m
         print_warnings(compiled.warnings)
         check_initial_state(compiled, model, project_initial=bool((constraints or {}).get("project_initial")))
         parameters, initial = split_overrides(compiled, values)
-        chosen = _with_options(integrator_from_settings(model.simulation, integrator), step=step, rtol=rtol, atol=atol)
+        chosen = _with_options(integrator_from_settings(model.simulation, integrator), **step_options)
         # Compile (or load from numba's cache) the chosen loop now, so "simulate" times only the run.
         chosen.run(compiled.module, compiled.initial_state.copy(), compiled.parameters(), np.zeros(1), 1,
                    np.asarray(compiled.event_directions, dtype=np.int64))
@@ -122,12 +125,17 @@ def _with_options(chosen, **options):
     given = {k: v for k, v in options.items() if v is not None}
     ignored = sorted(set(given) - accepted)
     if ignored:
-        takes = ", ".join(f"--{name}" for name in sorted(accepted & set(options))) or "none of them"
+        takes = ", ".join(_option(name) for name in sorted(accepted & set(options))) or "none of them"
         raise SimulationError(
-            f"--{ignored[0]} does not apply to the integrator `{chosen.name}`; it takes {takes}. "
+            f"{_option(ignored[0])} does not apply to the integrator `{chosen.name}`; it takes {takes}. "
             "Drop the option or choose another --integrator."
         )
     return integrator_from_name(chosen.name, **{**asdict(chosen), **given}) if given else chosen
+
+
+def _option(setting: str) -> str:
+    """``max_step`` -> ``--max-step``: a setting by its command-line name."""
+    return "--" + setting.replace("_", "-")
 
 
 def _write(compiled, run, out, csv, parquet, no_rrd) -> list[Path]:

@@ -128,6 +128,11 @@ class SimulateSpec(_Spec):
         1e-8, description="Relative tolerance of `dopri5`, in (0, 1)."
     )
     atol: Positive = Field(1e-10, description="Absolute tolerance of `dopri5`, > 0.")
+    max_step: Positive | None = Field(
+        None,
+        description="Largest step of `dopri5`, > 0 (default: the whole duration). A stop condition is checked at "
+        "quarters of each step: bound the step when it could cross zero and back within a quarter.",
+    )
     max_steps: Annotated[int, Field(strict=True, ge=1)] = Field(
         10_000_000, description="Most integrator steps before the run gives up, >= 1."
     )

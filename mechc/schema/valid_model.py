@@ -74,6 +74,7 @@ class SimulationSettings:
     step: float | None = None
     rtol: float = 1e-8
     atol: float = 1e-10
+    max_step: float | None = None  # dopri5's largest step (None: the whole duration)
     max_steps: int = 10_000_000
     constraint_projection: bool = False
     project_initial: bool = False

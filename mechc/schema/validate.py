@@ -74,6 +74,7 @@ def _valid_model(spec: ModelSpec, source: SourceDocument, references: References
             step=float(settings.step) if settings.step is not None else float(settings.dt),
             rtol=float(settings.rtol),
             atol=float(settings.atol),
+            max_step=float(settings.max_step) if settings.max_step is not None else None,
             max_steps=int(settings.max_steps),
             constraint_projection=bool(settings.constraint_projection),
             project_initial=bool(settings.project_initial),
