@@ -142,6 +142,14 @@ def test_max_steps_keeps_the_rows_up_to_there(model):
     assert run.outcome is Outcome.max_steps_reached and run.steps == 55
     np.testing.assert_allclose(run.times, [0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.55], atol=1e-12)
     assert "max_steps=55" in run.outcome_detail and "raise --max-steps" in run.message
+    assert "larger --step" in run.message and "adaptive" not in run.message
+
+
+def test_max_steps_under_dopri5_does_not_suggest_an_adaptive_integrator(model):
+    run = simulate(model, max_steps=5, integrator="dopri5")
+    assert run.outcome is Outcome.max_steps_reached
+    assert "raise --max-steps" in run.message and "--rtol/--atol" in run.message
+    assert "use an adaptive integrator" not in run.message
 
 
 @pytest.mark.parametrize("name", BOTH)

@@ -12,7 +12,7 @@ from enum import Enum
 class Outcome(Enum):
     finished = "Reached the end time."
     stop_condition = "A stop condition was met; the run ended at its zero crossing."
-    max_steps_reached = "Reached max_steps before the end time; raise --max-steps or use an adaptive integrator."
+    max_steps_reached = "Reached max_steps before the end time."
     non_finite_state = (
         "The state became NaN or infinite (or beyond ±1e150); the model blew up (try a smaller step or check the model)."
     )
@@ -50,3 +50,16 @@ _CODES = {
     Outcome.interrupted: 9,
 }
 _BY_CODE = {code: outcome for outcome, code in _CODES.items()}
+
+# What to do after max_steps depends on the integrator: a fixed-step run needs duration/step steps,
+# an adaptive one many more where its tolerances force tiny steps (stiffness, a near-singularity).
+_MAX_STEPS_ADVICE = {
+    "dopri5": "raise --max-steps (simulate.max_steps), or loosen --rtol/--atol; if the steps became tiny, "
+    "the model may be stiff or nearly singular there",
+}
+_FIXED_STEP_ADVICE = "raise --max-steps (simulate.max_steps) or use a larger --step: the run needs duration/step steps"
+
+
+def max_steps_advice(integrator_name: str) -> str:
+    """The fix for a run that reached max_steps, for the integrator that ran it."""
+    return _MAX_STEPS_ADVICE.get(integrator_name, _FIXED_STEP_ADVICE)

@@ -15,7 +15,7 @@ from ..errors import SimulationError
 from .initial_constraints import constrained_initial_state
 from .legendre_initial_state import legendre_initial_state
 from .integrators import AbstractIntegrator, LoopResult, integrator_from_settings
-from .outcome import Outcome
+from .outcome import Outcome, max_steps_advice
 from .trajectory import Trajectory
 
 DEFAULT_MAX_STEPS = 1_000_000  # ~1 s of RK4 on a small model; a runaway adaptive run stops here
@@ -78,7 +78,7 @@ def simulate(
         integrator=integrator,
         outcome=outcome,
         outcome_time=result.t_stop,
-        outcome_detail=_detail(outcome, result, compiled, int(max_steps)),
+        outcome_detail=_detail(outcome, result, compiled, int(max_steps), integrator.name),
         steps=result.steps,
         rejected_steps=result.rejected_steps,
         wall_time=wall_time,
@@ -161,13 +161,14 @@ def _did_you_mean(name: str, known: Sequence[str], what: str) -> str:
     return f"{hint} The {what} are: {listed}."
 
 
-def _detail(outcome: Outcome, result: LoopResult, compiled: Any, max_steps: int) -> str:
+def _detail(outcome: Outcome, result: LoopResult, compiled: Any, max_steps: int, integrator_name: str) -> str:
     if outcome is Outcome.stop_condition and 0 <= result.event_index < len(compiled.event_names):
         return f"stop condition `{compiled.event_names[result.event_index]}`"
     if outcome is Outcome.non_finite_state and 0 <= result.bad_variable_index < len(compiled.state_names):
         return f"variable `{compiled.state_names[result.bad_variable_index]}` became NaN, infinite or beyond ±1e150"
     if outcome is Outcome.max_steps_reached:
-        return f"after {result.steps + result.rejected_steps} steps (max_steps={max_steps})"
+        steps = result.steps + result.rejected_steps
+        return f"after {steps} steps (max_steps={max_steps}); {max_steps_advice(integrator_name)}"
     if outcome is Outcome.step_size_underflow:
         return f"at step size {result.last_step:.3g}"
     return ""
