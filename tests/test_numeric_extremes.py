@@ -38,3 +38,38 @@ def test_mass_near_the_largest_float_is_a_run_outcome(tmp_path):
     result = _simulate(heavy)
     assert result.exit_code == 1, result.output
     assert "The state became NaN or infinite" in result.output
+
+
+@pytest.mark.parametrize(
+    ("options", "message"),
+    [
+        (["--dt", "1e-320"], "output intervals: too many to store or even count"),
+        (["--duration", "1e300", "--dt", "1e-300"], "output intervals: too many to store or even count"),
+        (["--max-steps", "1" + "0" * 30], "max_steps must be a whole number from 1 to 9223372036854775807"),
+        (["--integrator", "rk4", "--step", "1"], "--step (1) must not exceed dt (0.01)"),
+        (["--max-memory", "lots"], "--max-memory expects a size such as 4GB"),
+    ],
+)
+def test_extreme_options_are_refused_with_exit_2(options, message):
+    result = _simulate(MODELS / "pendulum.yaml", *options)
+    assert result.exit_code == 2, result.output
+    assert message in result.output
+
+
+@pytest.mark.parametrize(("duration", "dt"), [("1e9", "1e-6"), ("1e4", "1e-4")])
+def test_a_run_beyond_the_memory_budget_is_refused_before_it_allocates(duration, dt):
+    # Before: 1e15 rows asked numpy for 7 PiB (a traceback); 1e8 rows died at 1.7 GB.
+    result = _simulate(MODELS / "pendulum.yaml", "--duration", duration, "--dt", dt)
+    assert result.exit_code == 2, result.output
+    assert "more than the memory budget of 2 GiB" in result.output
+    assert "a larger dt" in result.output and "--max-memory" in result.output
+
+
+def test_max_memory_sets_the_budget(tmp_path):
+    # 100001 rows of the pendulum's 11 columns: ~18 MB with the output copy.
+    refused = _simulate(MODELS / "pendulum.yaml", "--dt", "1e-4", "--max-memory", "10MB")
+    assert refused.exit_code == 2 and "more than the memory budget of 9.54 MiB" in refused.output
+    csv = tmp_path / "long.csv"
+    allowed = _simulate(MODELS / "pendulum.yaml", "--dt", "1e-4", "--max-memory", "64MB", "--csv", csv)
+    assert allowed.exit_code == 0, allowed.output
+    assert sum(1 for _ in csv.open()) == 100002  # header and every row

@@ -203,3 +203,14 @@ def test_importing_mechc_simulate_does_not_import_numba():
     code = "import sys, mechc.simulate; from mechc.simulate import simulate; print('numba' in sys.modules)"
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert done.stdout.strip() == "False"
+
+
+def test_a_run_beyond_max_memory_is_refused_before_it_runs(model):
+    with pytest.raises(SimulationError, match=r"would store 200,002 rows .* more than the memory budget of 977 KiB"):
+        simulate(model, dt=1e-5, duration=2.0, max_memory=1e6)
+
+
+def test_observed_quantities_of_a_long_run_are_computed_in_chunks_alike(model):
+    run = simulate(model, dt=2e-5, duration=2.0, integrator="dopri5")  # 100001 rows: several observe chunks
+    assert len(run.times) == 100001
+    np.testing.assert_allclose(run.column("E"), 0.5, rtol=1e-7)  # E = omega^2 q0^2 / 2 throughout

@@ -10,6 +10,7 @@ import typer
 
 from ..errors import MechcError
 from ._report import EXIT_RUN_FAILED, StageTimer, console, fail, print_warnings
+from ._sizes import parse_size
 from ._signals import interrupted_exit_code
 
 
@@ -32,6 +33,10 @@ def simulate(
         Optional[float], typer.Option(help="Largest step of dopri5 (default: the duration), e.g. to resolve stop conditions.")
     ] = None,
     max_steps: Annotated[Optional[int], typer.Option(help="Stop after this many steps.")] = None,
+    max_memory: Annotated[
+        Optional[str],
+        typer.Option(help="Refuse a run whose rows need more memory than this (default 2GiB), e.g. 8GB."),
+    ] = None,
     out: Annotated[Optional[Path], typer.Option(help="The .rrd file (default: <model name>.rrd).")] = None,
     csv: Annotated[Optional[Path], typer.Option(help="Also write the table as CSV.")] = None,
     parquet: Annotated[Optional[Path], typer.Option(help="Also write the table as Parquet.")] = None,
@@ -57,7 +62,8 @@ def simulate(
     try:
         constraints = {"constraint_projection": project, "project_initial": project_initial or None}
         steps = {"step": step, "rtol": rtol, "atol": atol, "max_step": max_step}
-        compiled, run = _run(file, timer, set_ or [], duration, dt, integrator, steps, max_steps, constraints)
+        limits = {"max_steps": max_steps, "max_memory": parse_size(max_memory) if max_memory is not None else None}
+        compiled, run = _run(file, timer, set_ or [], duration, dt, integrator, steps, limits, constraints)
         with timer.stage("write", "writing outputs"):
             written = _write(compiled, run, out, csv, parquet, no_rrd)
     except MechcError as error:
@@ -72,7 +78,7 @@ def simulate(
         raise typer.Exit(EXIT_RUN_FAILED)
 
 
-def _run(file, timer, assignments, duration, dt, integrator, step_options, max_steps, constraints=None):
+def _run(file, timer, assignments, duration, dt, integrator, step_options, limits, constraints=None):
     import numpy as np
 
     from ..codegen import generate, load_cached
@@ -85,6 +91,7 @@ def _run(file, timer, assignments, duration, dt, integrator, step_options, max_s
     with timer.stage("load", "reading and validating the model"):
         model = load_model(file)
         values = parse_assignments(assignments)
+        _check_step(step_options.get("step"), dt if dt is not None else model.simulation.dt)
     with timer.stage("derive", "deriving the equations of motion"):
         compiled = load_cached(model)
         equations = derive_model(model) if compiled is None else None
@@ -106,12 +113,23 @@ def _run(file, timer, assignments, duration, dt, integrator, step_options, max_s
             duration=duration,
             dt=dt,
             integrator=chosen,
-            max_steps=max_steps,
+            **limits,
             **(constraints or {}),
         )
     for note in run.notes:
         print_warnings((note,))
     return compiled, run
+
+
+def _check_step(step, dt) -> None:
+    """``--step`` must not exceed the output interval, as ``simulate.step`` in a model must not."""
+    from ..errors import SimulationError
+
+    if step is not None and step > dt:
+        raise SimulationError(
+            f"--step ({step:g}) must not exceed dt ({dt:g}): fixed-step integrators take at least one step per "
+            "logged row. Use a --step <= --dt (a larger --dt logs fewer rows)."
+        )
 
 
 def _with_options(chosen, **options):

@@ -247,6 +247,14 @@ def _check_simulation(source: SourceDocument, settings: dict, diagnostics: list[
                 "`dt` is the interval between logged samples: lower `dt` or raise `duration`",
             )
         )
+    if duration is not None and dt is not None and not duration / dt < 2.0**62:
+        diagnostics.append(
+            Diagnostic(
+                f"`duration`/`dt` = {duration:g}/{dt:g} = {duration / dt:.3g} output intervals, too many to store",
+                source.span(("simulate", "dt")),
+                "`dt` is the interval between logged samples: use a larger `dt` or a shorter `duration`",
+            )
+        )
     if step is not None and dt is not None and step > dt:
         diagnostics.append(
             Diagnostic(

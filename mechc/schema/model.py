@@ -133,8 +133,8 @@ class SimulateSpec(_Spec):
         description="Largest step of `dopri5`, > 0 (default: the whole duration). A stop condition is checked at "
         "quarters of each step: bound the step when it could cross zero and back within a quarter.",
     )
-    max_steps: Annotated[int, Field(strict=True, ge=1)] = Field(
-        10_000_000, description="Most integrator steps before the run gives up, >= 1."
+    max_steps: Annotated[int, Field(strict=True, ge=1, le=2**63 - 1)] = Field(
+        10_000_000, description="Most integrator steps before the run gives up, from 1 to 2**63 - 1 (int64)."
     )
     stop_when: list[StopConditionForm] = Field(
         default_factory=list,

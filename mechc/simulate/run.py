@@ -16,10 +16,15 @@ from .initial_constraints import constrained_initial_state
 from .legendre_initial_state import legendre_initial_state
 from .integrators import AbstractIntegrator, LoopResult, integrator_from_settings
 from .outcome import Outcome, max_steps_advice
+from .run_size import check_run_size, output_rows
 from .trajectory import Trajectory
 
 DEFAULT_MAX_STEPS = 1_000_000  # ~1 s of RK4 on a small model; a runaway adaptive run stops here
 _DIVIDES_RTOL = 1e-9  # dt "divides" duration when duration/dt is this close to an integer
+_INT64_MAX = 2**63 - 1  # the loops count steps in int64
+# observe_all is numpy code whose every common subexpression is an array over the rows it gets:
+# in chunks, those temporaries stay a few MB however long the run (1 row of 200 temporaries = 1.6 kB).
+_OBSERVE_CHUNK_ROWS = 16384
 
 
 def simulate(
@@ -33,20 +38,27 @@ def simulate(
     initial_state: Mapping[str, float] | Sequence[float] | None = None,
     constraint_projection: bool | None = None,
     project_initial: bool | None = None,
+    max_memory: int | float | None = None,
 ) -> Trajectory:
     """Integrate ``compiled`` from t = 0; arguments left as ``None`` come from the model's settings.
 
     Changing ``parameters`` never recompiles: they are the array ``p`` of the kernels.
     ``constraint_projection`` moves the state back onto the constraints after every step;
     ``project_initial`` projects an initial state that violates them (else it is an error).
-    Neither recompiles: both are arguments of the compiled loops.
+    Neither recompiles: both are arguments of the compiled loops. A run whose rows would
+    need more than ``max_memory`` bytes (default 2 GiB, see :mod:`.run_size`) is refused
+    before anything is allocated. Ctrl-C during the run ends it with ``Outcome.interrupted``
+    and the rows computed so far.
     """
     settings = compiled.settings
     duration = _positive("duration", duration if duration is not None else getattr(settings, "duration", None))
     dt = _positive("dt", dt if dt is not None else getattr(settings, "dt", None))
     max_steps = max_steps if max_steps is not None else getattr(settings, "max_steps", None) or DEFAULT_MAX_STEPS
-    if isinstance(max_steps, bool) or not isinstance(max_steps, (int, np.integer)) or max_steps < 1:
-        raise SimulationError(f"max_steps must be a positive integer; got {max_steps!r}. Use e.g. max_steps=1000000.")
+    if isinstance(max_steps, bool) or not isinstance(max_steps, (int, np.integer)) or not 1 <= max_steps <= _INT64_MAX:
+        raise SimulationError(
+            f"max_steps must be a whole number from 1 to {_INT64_MAX} (int64); got {max_steps!r}. "
+            "Use e.g. max_steps=1000000."
+        )
     if not isinstance(integrator, AbstractIntegrator):
         integrator = integrator_from_settings(settings, integrator)
     values = _parameter_values(compiled, parameters or {})
@@ -57,13 +69,16 @@ def simulate(
                       else getattr(settings, "constraint_projection", False))  # fmt: skip
     project_initial = bool(project_initial if project_initial is not None else getattr(settings, "project_initial", False))
     x0, notes = constrained_initial_state(compiled, x0, p, project=project_initial)
+    check_run_size(duration, dt, len(compiled.state_names), len(compiled.observed_names), max_memory)
     t_out = output_times(duration, dt)
     directions = np.asarray(tuple(compiled.event_directions), dtype=np.int64)
 
     started = time.perf_counter()
     result = integrator.run(compiled.module, x0, p, t_out, int(max_steps), directions, projection=projection)
     observed = np.full((result.times.shape[0], len(compiled.observed_names)), np.nan)
-    compiled.module.observe_all(result.times, result.states, p, observed)
+    for start in range(0, result.times.shape[0], _OBSERVE_CHUNK_ROWS):  # numpy temporaries for a chunk at a time
+        rows = slice(start, start + _OBSERVE_CHUNK_ROWS)
+        compiled.module.observe_all(result.times[rows], result.states[rows], p, observed[rows])
     wall_time = time.perf_counter() - started
 
     outcome = Outcome.from_code(result.status)
@@ -91,6 +106,7 @@ def simulate(
 
 def output_times(duration: float, dt: float) -> np.ndarray:
     """0, dt, 2 dt, ... up to ``duration``, always ending exactly at ``duration``."""
+    output_rows(duration, dt)  # refuses a duration/dt that overflows
     intervals = duration / dt
     whole = round(intervals)
     if whole >= 1 and abs(intervals - whole) <= _DIVIDES_RTOL * intervals:
