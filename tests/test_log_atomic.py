@@ -3,11 +3,16 @@
 from __future__ import annotations
 
 import os
+import stat
+import threading
+import time
+from pathlib import Path
 
 import pytest
 
 from mechc.errors import MechcError, OutputError
 from mechc.log import atomic_output, atomic_path
+from mechc.log.atomic import same_output_files
 
 
 def _leftovers(directory):
@@ -138,3 +143,102 @@ def test_os_error_on_rename_is_an_output_error_and_cleans_up(tmp_path):
             file.write(b"data")
     assert target.is_dir()
     assert _leftovers(tmp_path) == []
+
+
+# --- Targets that are not regular files: written through or refused, never replaced ---------------
+
+
+@pytest.fixture
+def null_device(tmp_path):
+    """A character device that discards writes: a private copy of /dev/null when root (so that no
+    test can ever replace the machine's /dev/null), else /dev/null itself (which a user cannot replace)."""
+    if os.geteuid() == 0:
+        node = tmp_path / "null"
+        os.mknod(node, stat.S_IFCHR | 0o666, os.makedev(1, 3))
+        return node
+    return Path("/dev/null")
+
+
+def test_a_character_device_is_written_through_not_replaced(null_device):
+    with atomic_output(null_device, "w") as file:
+        file.write("t,x\n0,1\n")
+    with atomic_path(null_device) as path:
+        assert path == null_device  # a library writes the device itself
+        path.write_bytes(b"library output")
+    assert stat.S_ISCHR(os.lstat(null_device).st_mode)
+    assert _leftovers(null_device.parent) == []
+
+
+def test_a_fifo_is_written_through_to_its_reader(tmp_path):
+    fifo = tmp_path / "pipe"
+    os.mkfifo(fifo)
+    received = []
+    reader = threading.Thread(target=lambda: received.append(fifo.read_bytes()), daemon=True)
+    reader.start()
+    deadline = time.monotonic() + 30
+    while True:  # the reader's open() must come first; then the writer finds it
+        try:
+            with atomic_output(fifo) as file:
+                file.write(b"rows\n" * 1000)
+            break
+        except OutputError:
+            assert time.monotonic() < deadline, "the reader never opened the FIFO"
+            time.sleep(0.01)
+    reader.join(30)
+    assert received == [b"rows\n" * 1000]
+    assert stat.S_ISFIFO(os.lstat(fifo).st_mode)
+
+
+def test_a_fifo_nobody_reads_is_refused_without_waiting(tmp_path):
+    fifo = tmp_path / "pipe"
+    os.mkfifo(fifo)
+    with pytest.raises(OutputError, match="a FIFO that no process reads; start the reader first"):
+        with atomic_output(fifo) as file:
+            file.write(b"never")
+    assert stat.S_ISFIFO(os.lstat(fifo).st_mode)
+
+
+@pytest.mark.parametrize("points_to", ["file", "/proc/self/fd/1", "missing"])
+def test_a_symbolic_link_is_refused_and_left_as_it_was(tmp_path, points_to):
+    target = tmp_path / "precious.txt"
+    target.write_text("keep me")
+    destination = {"file": str(target), "missing": str(tmp_path / "nothing")}.get(points_to, points_to)
+    link = tmp_path / "out.csv"
+    link.symlink_to(destination)
+    with pytest.raises(OutputError, match=r"is a symbolic link .*Give the link's target as the path"):
+        with atomic_output(link) as file:
+            file.write(b"data")
+    assert os.readlink(link) == destination and target.read_text() == "keep me"
+    assert _leftovers(tmp_path) == []
+
+
+def test_a_directory_is_refused_with_a_file_name_to_use(tmp_path):
+    with pytest.raises(OutputError, match=r"it is a directory; give a file name inside it, e\.g\."):
+        with atomic_path(tmp_path):
+            pass
+
+
+def test_standard_output_is_refused_for_a_path_written_by_a_library():
+    with pytest.raises(OutputError, match=r"only CSV goes there \(--csv -\)"):
+        with atomic_path("-"):
+            pass
+
+
+def test_a_long_legal_name_is_written(tmp_path):
+    target = tmp_path / ("r" * 246 + ".csv")  # 250 bytes: the temporary name must not add to it
+    with atomic_output(target) as file:
+        file.write(b"data")
+    assert target.read_bytes() == b"data"
+    assert _leftovers(tmp_path) == []
+
+
+def test_outputs_that_name_one_file_are_found(tmp_path):
+    (tmp_path / "sub").mkdir()
+    (tmp_path / "linked").symlink_to(tmp_path / "sub")
+    existing = tmp_path / "sub" / "a.csv"
+    existing.write_text("")
+    os.link(existing, tmp_path / "hard.csv")
+    assert same_output_files([tmp_path / "sub" / "a.csv", tmp_path / "sub" / ".." / "sub" / "a.csv"]) is not None
+    assert same_output_files([tmp_path / "linked" / "new.csv", tmp_path / "sub" / "new.csv"]) is not None
+    assert same_output_files([existing, tmp_path / "hard.csv"]) is not None
+    assert same_output_files([tmp_path / "a.rrd", tmp_path / "a.csv", "-"]) is None

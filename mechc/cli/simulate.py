@@ -9,8 +9,9 @@ from typing import Annotated, Optional
 import typer
 
 from ..errors import MechcError
-from ._report import EXIT_RUN_FAILED, StageTimer, console, fail, print_warnings
+from ._report import EXIT_RUN_FAILED, StageTimer, console, error_console, fail, print_warnings
 from ._sizes import parse_size
+from .outputs import OutputTargets
 from ._signals import interrupted_exit_code
 
 
@@ -38,7 +39,7 @@ def simulate(
         typer.Option(help="Refuse a run whose rows need more memory than this (default 2GiB), e.g. 8GB."),
     ] = None,
     out: Annotated[Optional[Path], typer.Option(help="The .rrd file (default: <model name>.rrd).")] = None,
-    csv: Annotated[Optional[Path], typer.Option(help="Also write the table as CSV.")] = None,
+    csv: Annotated[Optional[Path], typer.Option(help="Also write the table as CSV (`-`: standard output).")] = None,
     parquet: Annotated[Optional[Path], typer.Option(help="Also write the table as Parquet.")] = None,
     no_rrd: Annotated[bool, typer.Option("--no-rrd", help="Do not write the .rrd recording.")] = False,
     quiet: Annotated[bool, typer.Option("--quiet", "-q", help="Print only the summary.")] = False,
@@ -57,15 +58,18 @@ def simulate(
     still written), 2 when the model or an option is invalid, 130 when interrupted
     by Ctrl-C (143 by SIGTERM; a run stops at once and its rows so far are written).
     """
-    out_console = console()
+    # With --csv -, the table is standard output: every message goes to standard error.
+    out_console = error_console() if csv is not None and str(csv) == "-" else console()
     timer = StageTimer(out_console, quiet=quiet)
     try:
         constraints = {"constraint_projection": project, "project_initial": project_initial or None}
         steps = {"step": step, "rtol": rtol, "atol": atol, "max_step": max_step}
         limits = {"max_steps": max_steps, "max_memory": parse_size(max_memory) if max_memory is not None else None}
-        compiled, run = _run(file, timer, set_ or [], duration, dt, integrator, steps, limits, constraints)
+        outputs = {"out": out, "csv": csv, "parquet": parquet, "no_rrd": no_rrd}
+        compiled, run, targets = _run(file, timer, set_ or [], duration, dt, integrator, steps, limits, outputs,
+                                      constraints)  # fmt: skip
         with timer.stage("write", "writing outputs"):
-            written = _write(compiled, run, out, csv, parquet, no_rrd)
+            written = targets.write(compiled, run)
     except MechcError as error:
         raise fail(error) from None
     except KeyboardInterrupt:
@@ -78,7 +82,7 @@ def simulate(
         raise typer.Exit(EXIT_RUN_FAILED)
 
 
-def _run(file, timer, assignments, duration, dt, integrator, step_options, limits, constraints=None):
+def _run(file, timer, assignments, duration, dt, integrator, step_options, limits, outputs, constraints=None):
     import numpy as np
 
     from ..codegen import generate, load_cached
@@ -92,6 +96,8 @@ def _run(file, timer, assignments, duration, dt, integrator, step_options, limit
         model = load_model(file)
         values = parse_assignments(assignments)
         _check_step(step_options.get("step"), dt if dt is not None else model.simulation.dt)
+        targets = OutputTargets.from_options(model.name, **outputs)
+        targets.check()
     with timer.stage("derive", "deriving the equations of motion"):
         compiled = load_cached(model)
         equations = derive_model(model) if compiled is None else None
@@ -118,7 +124,7 @@ def _run(file, timer, assignments, duration, dt, integrator, step_options, limit
         )
     for note in run.notes:
         print_warnings((note,))
-    return compiled, run
+    return compiled, run, targets
 
 
 def _check_step(step, dt) -> None:
@@ -156,24 +162,6 @@ def _option(setting: str) -> str:
     return "--" + setting.replace("_", "-")
 
 
-def _write(compiled, run, out, csv, parquet, no_rrd) -> list[Path]:
-    from ..log import write_csv, write_parquet, write_rrd
-
-    written = []
-    if not no_rrd:
-        target = out if out is not None else Path(f"{run.model_name}.rrd")
-        inputs = {name: "inputs" for name in compiled.model.inputs}
-        from ..log.rerun_bodies import body_logger
-
-        bodies = body_logger(compiled, run)
-        written.append(write_rrd(run, target, groups=inputs or None, extra_logger=bodies, spatial=bodies is not None))
-    if csv is not None:
-        written.append(write_csv(run, csv))
-    if parquet is not None:
-        written.append(write_parquet(run, parquet))
-    return written
-
-
 def _summary(out, run, written) -> None:
     import numpy as np
 
@@ -197,4 +185,4 @@ def _summary(out, run, written) -> None:
         f"simulated in {run.wall_time:.3f} s; {energy}"
     )
     for path in written:
-        out.print(f"  wrote {escape(str(path))}")
+        out.print(f"  wrote {'standard output' if str(path) == '-' else escape(str(path))}")

@@ -4,32 +4,42 @@ from __future__ import annotations
 
 import json
 import os
+import sys
 from pathlib import Path
 
 import numpy as np
 
 from ..simulate.trajectory import Trajectory
 from ._run_info import mechc_version, run_summary
-from .atomic import atomic_output, atomic_path
+from .atomic import STANDARD_OUTPUT, atomic_output, atomic_path
 
 # 17 significant digits make every float64 round-trip exactly (IEEE 754 binary64).
 _EXACT_FLOAT = "%.17g"
+_CSV_BLOCK_ROWS = 16384
 
 
 def write_csv(trajectory: Trajectory, path: str | os.PathLike[str]) -> Path:
-    """Write one row per time, columns ``trajectory.names``; floats read back bit-identical."""
+    """Write one row per time, columns ``trajectory.names``; floats read back bit-identical.
+
+    ``path`` ``"-"`` writes to standard output. The table is formatted a block of rows at
+    a time, so writing holds no second copy of a long run.
+    """
+    if str(path) == STANDARD_OUTPUT:
+        _write_csv_rows(sys.stdout, trajectory)
+        sys.stdout.flush()
+        return Path(STANDARD_OUTPUT)
     target = Path(path)
     with atomic_output(target, "w", encoding="utf-8", newline="") as file:
-        np.savetxt(
-            file,
-            trajectory.table(),
-            fmt=_EXACT_FLOAT,
-            delimiter=",",
-            newline="\n",
-            header=",".join(trajectory.names),
-            comments="",
-        )
+        _write_csv_rows(file, trajectory)
     return target
+
+
+def _write_csv_rows(file, trajectory: Trajectory) -> None:
+    file.write(",".join(trajectory.names) + "\n")
+    for start in range(0, trajectory.times.shape[0], _CSV_BLOCK_ROWS):
+        rows = slice(start, start + _CSV_BLOCK_ROWS)
+        block = np.column_stack([trajectory.times[rows], trajectory.states[rows], trajectory.observed[rows]])
+        np.savetxt(file, block, fmt=_EXACT_FLOAT, delimiter=",", newline="\n")
 
 
 def write_parquet(trajectory: Trajectory, path: str | os.PathLike[str]) -> Path:

@@ -1,0 +1,68 @@
+"""The output files of ``mechc simulate``: chosen and checked before the run, written after it.
+
+Checking first means a run is never computed only to find that ``--csv`` names a
+directory, a symbolic link or the same file as ``--out`` (see ``mechc.log.atomic``
+for what is written through, replaced or refused).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+from ..errors import OutputError
+
+
+@dataclass(frozen=True)
+class OutputTargets:
+    """Where the recording, the CSV table and the Parquet table go (``None``: not written)."""
+
+    rrd: Path | None
+    csv: Path | None
+    parquet: Path | None
+
+    @classmethod
+    def from_options(cls, model_name: str, *, out: Path | None, csv: Path | None, parquet: Path | None,
+                     no_rrd: bool) -> "OutputTargets":  # fmt: skip
+        rrd = None if no_rrd else (out if out is not None else Path(f"{model_name}.rrd"))
+        return cls(rrd=rrd, csv=csv, parquet=parquet)
+
+    @property
+    def csv_to_standard_output(self) -> bool:
+        from ..log.atomic import STANDARD_OUTPUT
+
+        return self.csv is not None and str(self.csv) == STANDARD_OUTPUT
+
+    def check(self) -> None:
+        """Refuse, before the run, targets that cannot be written or that name one file twice."""
+        from ..log.atomic import check_output_target, same_output_files
+
+        named = {"--out": self.rrd, "--csv": self.csv, "--parquet": self.parquet}
+        for option, path in named.items():
+            if path is not None and not (option == "--csv" and self.csv_to_standard_output):
+                check_output_target(path)
+        paths = [path for path in named.values() if path is not None]
+        clash = same_output_files(paths)
+        if clash is not None:
+            first, second = (next(o for o, p in named.items() if p is not None and str(p) == c) for c in clash)
+            raise OutputError(
+                f"{first} `{clash[0]}` and {second} `{clash[1]}` name the same file; the second would overwrite "
+                f"the first. Give each output its own path."
+            )
+
+    def write(self, compiled, run) -> list[Path]:
+        """Write every chosen output of ``run``; the paths written, in order."""
+        from ..log import write_csv, write_parquet, write_rrd
+        from ..log.rerun_bodies import body_logger
+
+        written = []
+        if self.rrd is not None:
+            inputs = {name: "inputs" for name in compiled.model.inputs}
+            bodies = body_logger(compiled, run)
+            written.append(write_rrd(run, self.rrd, groups=inputs or None, extra_logger=bodies,
+                                     spatial=bodies is not None))  # fmt: skip
+        if self.csv is not None:
+            written.append(write_csv(run, self.csv))
+        if self.parquet is not None:
+            written.append(write_parquet(run, self.parquet))
+        return written
