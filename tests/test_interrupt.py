@@ -97,9 +97,28 @@ def test_cli_ctrl_c_writes_the_rows_computed_and_exits_130(tmp_path):
         pytest.fail("the run ignored Ctrl-C")
     assert time.monotonic() - sent < IGNORED_SIGNAL_BOUND
     assert process.returncode == 130, output
-    assert "Interrupted (Ctrl-C)" in output and "Traceback" not in output
+    assert "Interrupted (Ctrl-C or SIGTERM)" in output and "Traceback" not in output
     table = np.genfromtxt(csv, delimiter=",", names=True)
     assert len(table) > 2 and np.all(np.diff(table["t"]) > 0)
     np.testing.assert_allclose(table["t"][:-1], 0.1 * np.arange(len(table) - 1), atol=1e-9)
     np.testing.assert_allclose(table["E"], table["E"][0], rtol=1e-9)  # RK4 at 1 µs conserves E to round-off
     assert not [p.name for p in tmp_path.iterdir() if p.name.endswith(".tmp")]
+
+
+def test_check_stops_at_ctrl_c_and_exits_130(tmp_path):
+    long_run = tmp_path / "long_pendulum.yaml"
+    long_run.write_text((MODELS / "pendulum.yaml").read_text().replace("  duration: 10.0\n", "  duration: 1.0e5\n")
+                        .replace("  dt: 0.01\n", "  dt: 1.0\n  max_steps: 1000000000000000\n")
+                        .replace("  rtol: 1.0e-10\n", "  rtol: 1.0e-13\n  max_step: 1.0e-6\n"))  # fmt: skip
+    process = subprocess.Popen([sys.executable, "-m", "mechc", "check", str(long_run), str(MODELS / "pendulum.yaml")],
+                               stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=_environment())  # fmt: skip
+    time.sleep(10.0)  # compiled (cached) and running; an earlier signal also ends in 130
+    process.send_signal(signal.SIGINT)
+    try:
+        output, _ = process.communicate(timeout=IGNORED_SIGNAL_BOUND)
+    except subprocess.TimeoutExpired:
+        process.kill()
+        pytest.fail("check ignored Ctrl-C")
+    assert process.returncode == 130, output
+    assert "interrupted" in output.lower() and "the remaining models were not checked" in output
+    assert "Traceback" not in output

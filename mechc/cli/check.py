@@ -9,6 +9,7 @@ import typer
 
 from ..errors import MechcError
 from ._report import EXIT_INVALID_MODEL, EXIT_RUN_FAILED, print_warnings
+from ._signals import interrupted_exit_code
 
 
 def check(
@@ -17,7 +18,8 @@ def check(
     """Validate, derive, compile and simulate each model with its own settings.
 
     Prints one line per model (outcome, energy drift, power-balance residual).
-    Exit 0 when every run ends as asked, 1 when a run ends early, 2 when a model is invalid.
+    Exit 0 when every run ends as asked, 1 when a run ends early, 2 when a model is invalid,
+    130 when interrupted by Ctrl-C (143 by SIGTERM).
     """
     import numpy as np
 
@@ -34,6 +36,12 @@ def check(
             invalid += 1
             typer.echo(error.format() if hasattr(error, "format") else str(error), err=True)
             continue
+        except KeyboardInterrupt:
+            typer.echo(f"{path}: interrupted; the remaining models were not checked", err=True)
+            raise typer.Exit(interrupted_exit_code()) from None
+        if run.outcome.name == "interrupted":
+            typer.echo(f"{path}: {run.message}; the remaining models were not checked", err=True)
+            raise typer.Exit(interrupted_exit_code())
         H, residual = run.column("H"), run.column("power_residual")
         drift = float(np.nanmax(np.abs(H - H[0]))) if len(H) else float("nan")
         worst = float(np.nanmax(np.abs(residual))) if len(residual) else float("nan")

@@ -21,7 +21,7 @@ class Outcome(Enum):
     singular_constraints = "The constraint equations became singular (dependent rows of the augmented system) at this configuration."
     no_hamiltonian_structure = "This integrator needs a Hamiltonian structure that the model does not have."
     newton_not_converged = "The implicit step's Newton iteration did not converge; use a smaller step."
-    interrupted = "Interrupted (Ctrl-C); the rows computed up to here are kept."
+    interrupted = "Interrupted (Ctrl-C or SIGTERM); the rows computed up to here are kept."
 
     @property
     def code(self) -> int:
