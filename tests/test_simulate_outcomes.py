@@ -120,7 +120,7 @@ def test_finite_time_blow_up_keeps_rows_and_ends_on_a_finite_state(model, name):
 def test_non_finite_state_names_the_variable(model):
     run = simulate(model, parameters={"growth": 1.0}, integrator=RK4(step=0.05), duration=3.0)
     assert run.outcome is Outcome.non_finite_state
-    assert run.outcome_detail == "variable `q` became NaN or infinite"
+    assert run.outcome_detail == "variable `q` became NaN, infinite or beyond ±1e150"
 
 
 @pytest.mark.parametrize("name", BOTH)
@@ -142,6 +142,14 @@ def test_max_steps_keeps_the_rows_up_to_there(model):
     assert run.outcome is Outcome.max_steps_reached and run.steps == 55
     np.testing.assert_allclose(run.times, [0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.55], atol=1e-12)
     assert "max_steps=55" in run.outcome_detail and "raise --max-steps" in run.message
+    assert "larger --step" in run.message and "adaptive" not in run.message
+
+
+def test_max_steps_under_dopri5_does_not_suggest_an_adaptive_integrator(model):
+    run = simulate(model, max_steps=5, integrator="dopri5")
+    assert run.outcome is Outcome.max_steps_reached
+    assert "raise --max-steps" in run.message and "--rtol/--atol" in run.message
+    assert "use an adaptive integrator" not in run.message
 
 
 @pytest.mark.parametrize("name", BOTH)
@@ -195,3 +203,14 @@ def test_importing_mechc_simulate_does_not_import_numba():
     code = "import sys, mechc.simulate; from mechc.simulate import simulate; print('numba' in sys.modules)"
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert done.stdout.strip() == "False"
+
+
+def test_a_run_beyond_max_memory_is_refused_before_it_runs(model):
+    with pytest.raises(SimulationError, match=r"would store 200,002 rows .* more than the memory budget of 977 KiB"):
+        simulate(model, dt=1e-5, duration=2.0, max_memory=1e6)
+
+
+def test_observed_quantities_of_a_long_run_are_computed_in_chunks_alike(model):
+    run = simulate(model, dt=2e-5, duration=2.0, integrator="dopri5")  # 100001 rows: several observe chunks
+    assert len(run.times) == 100001
+    np.testing.assert_allclose(run.column("E"), 0.5, rtol=1e-7)  # E = omega^2 q0^2 / 2 throughout

@@ -39,6 +39,7 @@ RUNTIME_FIELDS: tuple[tuple[str, ...], ...] = (
     ("simulate", "step"),
     ("simulate", "rtol"),
     ("simulate", "atol"),
+    ("simulate", "max_step"),
     ("simulate", "max_steps"),
     ("simulate", "constraint_projection"),
     ("simulate", "project_initial"),

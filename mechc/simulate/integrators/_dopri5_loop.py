@@ -12,8 +12,10 @@ import math
 import numpy as np
 
 from ..loop_source import N_EVENT, N_STATE, events, project, rhs
+from ._events import failure_status as _dopri5_failure_status
 from ._events import first_crossing as _dopri5_first_crossing
 from ._events import first_non_finite as _dopri5_first_non_finite
+from ._events import interrupted as _dopri5_interrupted
 from ._events import write_info as _dopri5_write_info
 from ._events import write_row as _dopri5_write_row
 
@@ -134,7 +136,45 @@ def _dopri5_dense(rcont, theta, out):
         )
 
 
-def dopri5_loop(x0, p, t_out, rtol, atol, h0, max_steps, event_dir, xs, ts, info, controller, projection):
+def _dopri5_crossing(rcont, t, h, t_new, p, g_old, g_new, event_dir, x_dense, g_lo, g_try):
+    """Fraction θ in (0, 1] of the accepted step where the first stop condition crosses zero, or -1.
+
+    g is also evaluated on the dense output at θ = 1/4, 1/2 and 3/4, so a step that spans two
+    crossings (g back at its starting sign: a spin through π/2 and 3π/2 in one step) still
+    stops at the first. The quarter where g first changes sign is bisected down to ~1e-13
+    relative in t; ``g_lo`` is left holding g at that quarter's start, the crossing's reference.
+    """
+    g_lo[:] = g_old
+    lo = 0.0
+    hi = -1.0
+    for quarter in range(1, 5):
+        theta = 0.25 * quarter
+        if quarter < 4:
+            _dopri5_dense(rcont, theta, x_dense)
+            events(t + theta * h, x_dense, p, g_try)
+        else:
+            g_try[:] = g_new
+        if _dopri5_first_crossing(g_lo, g_try, event_dir) >= 0:
+            hi = theta
+            break
+        lo = theta
+        g_lo[:] = g_try
+    if hi < 0.0:
+        return -1.0
+    for _ in range(200):
+        if (hi - lo) * h <= 1e-13 * max(abs(t_new), h):
+            break
+        mid = 0.5 * (lo + hi)
+        _dopri5_dense(rcont, mid, x_dense)
+        events(t + mid * h, x_dense, p, g_try)
+        if _dopri5_first_crossing(g_lo, g_try, event_dir) >= 0:
+            hi = mid
+        else:
+            lo = mid
+    return hi
+
+
+def dopri5_loop(x0, p, t_out, rtol, atol, h0, max_steps, event_dir, xs, ts, info, controller, projection, interrupt):
     """Adaptive Dormand–Prince from t_out[0] to t_out[-1]; rows at t_out from the dense output.
 
     ``controller`` = [safety, min_factor, max_factor, max_step, beta]: the new step is
@@ -142,6 +182,7 @@ def dopri5_loop(x0, p, t_out, rtol, atol, h0, max_steps, event_dir, xs, ts, info
     [min_factor, max_factor] h (PI control, HNW II, IV.2; beta = 0 is the standard one).
     ``projection`` != 0 moves every accepted step's end, and every row from the dense output,
     back onto the constraints (``project``); the next step then starts from f(t, x) anew.
+    ``interrupt[0]`` != 0, set by another thread, ends the run (code 9) before the next step.
     """
     safety = controller[0]
     min_factor = controller[1]
@@ -152,9 +193,9 @@ def dopri5_loop(x0, p, t_out, rtol, atol, h0, max_steps, event_dir, xs, ts, info
     t = t_out[0]
     t_end = t_out[n_out - 1]
     x = x0.copy()
-    x_new = np.empty(N_STATE)
+    x_new = np.zeros(N_STATE)  # x_new or stage is the input of a failing stage (see failure_status)
     x_dense = np.empty(N_STATE)
-    stage = np.empty(N_STATE)
+    stage = np.zeros(N_STATE)
     k1 = np.empty(N_STATE)
     k2 = np.empty(N_STATE)
     k3 = np.empty(N_STATE)
@@ -166,6 +207,7 @@ def dopri5_loop(x0, p, t_out, rtol, atol, h0, max_steps, event_dir, xs, ts, info
     g_old = np.empty(N_EVENT)
     g_new = np.empty(N_EVENT)
     g_try = np.empty(N_EVENT)
+    g_lo = np.empty(N_EVENT)
     rows = _dopri5_write_row(ts, xs, 0, t, x)
     status = 0
     steps = 0
@@ -193,6 +235,9 @@ def dopri5_loop(x0, p, t_out, rtol, atol, h0, max_steps, event_dir, xs, ts, info
         if steps + rejected >= max_steps:
             status = 2
             break
+        if _dopri5_interrupted(interrupt):
+            status = 9
+            break
         if h < max(16.0 * 2.220446049250313e-16 * abs(t), 1e-300):
             # Failed trials all the way down to no step at all: the failure is the solution's own.
             status = trial_failure if trial_failure != 0 else 4
@@ -207,7 +252,7 @@ def dopri5_loop(x0, p, t_out, rtol, atol, h0, max_steps, event_dir, xs, ts, info
         if code != 0 or not math.isfinite(err):
             # A trial stage can leave the region where M is positive definite, or overflow,
             # while the solution does not: retry a fifth as long, whatever min_factor says.
-            trial_failure = code if code != 0 else 3
+            trial_failure = _dopri5_failure_status(_dopri5_failure_status(code, stage), x_new) if code != 0 else 3
             trial_bad = -1
             if code == 0:
                 trial_bad = _dopri5_first_non_finite(x_new)
@@ -236,27 +281,22 @@ def dopri5_loop(x0, p, t_out, rtol, atol, h0, max_steps, event_dir, xs, ts, info
             if code == 0:
                 code = rhs(t_new, x_new, p, k7)
             if code != 0:
-                status = code
+                status = _dopri5_failure_status(code, x_new)
                 break
+        bad_variable = _dopri5_first_non_finite(x_new)
+        if bad_variable >= 0:
+            status = 3  # an accurate step beyond ±1e150: the solution itself blows up
+            break
         t_limit = t_new
         theta_stop = 1.0
         if N_EVENT > 0:
             events(t_new, x_new, p, g_new)
-            event_index = _dopri5_first_crossing(g_old, g_new, event_dir)
-            if event_index >= 0:
-                # Bisection on the dense output down to ~1e-13 relative in t.
-                lo = 0.0
-                for _ in range(200):
-                    if (theta_stop - lo) * h <= 1e-13 * max(abs(t_new), h):
-                        break
-                    mid = 0.5 * (lo + theta_stop)
-                    _dopri5_dense(rcont, mid, x_dense)
-                    events(t + mid * h, x_dense, p, g_try)
-                    if _dopri5_first_crossing(g_old, g_try, event_dir) >= 0:
-                        theta_stop = mid
-                    else:
-                        lo = mid
-                t_limit = t + theta_stop * h if theta_stop < 1.0 else t_new
+            theta_stop = _dopri5_crossing(rcont, t, h, t_new, p, g_old, g_new, event_dir, x_dense, g_lo, g_try)
+            event_index = -1 if theta_stop < 0.0 else 0  # which condition: decided at theta_stop below
+            if theta_stop < 0.0:
+                theta_stop = 1.0
+            elif theta_stop < 1.0:
+                t_limit = t + theta_stop * h
         while next_out < n_out and (t_out[next_out] < t_limit or (event_index < 0 and t_out[next_out] == t_new)):
             if t_out[next_out] == t_new:
                 rows = _dopri5_write_row(ts, xs, rows, t_new, x_new)
@@ -270,7 +310,7 @@ def dopri5_loop(x0, p, t_out, rtol, atol, h0, max_steps, event_dir, xs, ts, info
             if theta_stop < 1.0:
                 _dopri5_dense(rcont, theta_stop, x_new)
                 events(t_limit, x_new, p, g_new)
-                event_index = max(_dopri5_first_crossing(g_old, g_new, event_dir), 0)
+            event_index = max(_dopri5_first_crossing(g_lo, g_new, event_dir), 0)
             t = t_limit
             x[:] = x_new
             rows = _dopri5_write_row(ts, xs, rows, t, x)

@@ -10,8 +10,10 @@ from __future__ import annotations
 import numpy as np
 
 from ..loop_source import N_EVENT, N_STATE, events, project, rhs
+from ._events import failure_status as _rk4_failure_status
 from ._events import first_crossing as _rk4_first_crossing
 from ._events import first_non_finite as _rk4_first_non_finite
+from ._events import interrupted as _rk4_interrupted
 from ._events import write_info as _rk4_write_info
 from ._events import write_row as _rk4_write_row
 
@@ -41,10 +43,11 @@ def _rk4_step(t, x, p, h, k1, k2, k3, k4, stage, x_new):
     return 0
 
 
-def rk4_loop(x0, p, t_out, h, max_steps, event_dir, xs, ts, info, projection):
+def rk4_loop(x0, p, t_out, h, max_steps, event_dir, xs, ts, info, projection, interrupt):
     """Fixed-step RK4 from t_out[0] to t_out[-1], landing exactly on every output time.
 
-    ``projection`` != 0 moves every step's end back onto the constraints (``project``).
+    ``projection`` != 0 moves every step's end back onto the constraints (``project``);
+    ``interrupt[0]`` != 0, set by another thread, ends the run (code 9) before the next step.
     """
     n_out = t_out.shape[0]
     x = x0.copy()
@@ -54,7 +57,7 @@ def rk4_loop(x0, p, t_out, h, max_steps, event_dir, xs, ts, info, projection):
     k2 = np.empty(N_STATE)
     k3 = np.empty(N_STATE)
     k4 = np.empty(N_STATE)
-    stage = np.empty(N_STATE)
+    stage = np.zeros(N_STATE)  # the input of a failing stage (see failure_status)
     g_old = np.empty(N_EVENT)
     g_new = np.empty(N_EVENT)
     g_try = np.empty(N_EVENT)
@@ -72,6 +75,9 @@ def rk4_loop(x0, p, t_out, h, max_steps, event_dir, xs, ts, info, projection):
         if steps >= max_steps:
             status = 2
             break
+        if _rk4_interrupted(interrupt):
+            status = 9
+            break
         target = t_out[next_out]
         step = h
         # A step that would end within a millionth of h of the output time (or past it)
@@ -82,7 +88,7 @@ def rk4_loop(x0, p, t_out, h, max_steps, event_dir, xs, ts, info, projection):
         code = _rk4_step(t, x, p, step, k1, k2, k3, k4, stage, x_new)
         steps += 1
         if code != 0:
-            status = code
+            status = _rk4_failure_status(code, stage)
             break
         bad_variable = _rk4_first_non_finite(x_new)
         if bad_variable >= 0:
@@ -92,7 +98,7 @@ def rk4_loop(x0, p, t_out, h, max_steps, event_dir, xs, ts, info, projection):
         if projection != 0:
             code = project(t_new, x_new, p)
             if code != 0:
-                status = code
+                status = _rk4_failure_status(code, x_new)
                 break
         if N_EVENT > 0:
             events(t_new, x_new, p, g_new)

@@ -4,7 +4,9 @@ Each step advances with the 5th-order solution and estimates its error with the
 embedded 4th-order one; the step is accepted when the RMS of the estimate scaled
 by ``atol + rtol max(|x|, |x_new|)`` is at most 1 (HNW I, eq. 4.11). Output times
 and stop conditions between steps use the 4th-order continuous extension
-(HNW I, II.6, "Dense output"), so output times do not shorten the steps.
+(HNW I, II.6, "Dense output"), so output times do not shorten the steps; stop conditions
+are also checked at 1/4, 1/2 and 3/4 of each step, so a step spanning two zero crossings
+stops at the first. ``max_step`` bounds the step where even that is too coarse.
 """
 
 from __future__ import annotations
@@ -19,6 +21,7 @@ from . import _dopri5_loop
 from ..loop_source import njit_source
 from ._buffers import LoopResult, allocate, loop_arguments, read_result
 from ._events import SHARED_HELPERS, prefixed_names
+from ._interruptible import run_interruptibly
 from ._validate import require_positive, require_range
 from .base import AbstractIntegrator
 
@@ -28,6 +31,7 @@ LOOP_SOURCE = njit_source(*SHARED_HELPERS, rename=prefixed_names("dopri5")) + "\
     _dopri5_loop._dopri5_error,
     _dopri5_loop._dopri5_dense_coefficients,
     _dopri5_loop._dopri5_dense,
+    _dopri5_loop._dopri5_crossing,
     _dopri5_loop.dopri5_loop,
 )
 
@@ -87,8 +91,8 @@ class Dopri5(AbstractIntegrator):
         x0, p, t_out, event_dir = loop_arguments(x0, p, t_out, event_directions)
         xs, ts, info = allocate(t_out, x0.shape[0])
         h0 = float(self.first_step) if self.first_step is not None else 0.0
-        module.dopri5_loop(
-            x0, p, t_out, float(self.rtol), float(self.atol), h0, int(max_steps), event_dir, xs, ts, info,
-            self.controller(t_out), int(projection),
+        run_interruptibly(
+            module.dopri5_loop, x0, p, t_out, float(self.rtol), float(self.atol), h0, int(max_steps), event_dir,
+            xs, ts, info, self.controller(t_out), int(projection),
         )
         return read_result(xs, ts, info)
