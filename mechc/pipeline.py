@@ -3,8 +3,9 @@
     source   -> load_source       YAML with line numbers            (mechc.source)
     model    -> validate          pydantic + cross references        (mechc.schema)
     system   -> build_system      the symbolic mechanical system     (mechc.system)
-    eom      -> derive            Lagrange -> EquationsOfMotion      (mechc.derive)
+    eom      -> derive            by the dynamics kind -> EoM        (mechc.derive)
     compiled -> generate          CSE -> Python -> numba, cached     (mechc.codegen)
+    checked  -> check_equations   M > 0, constraint rank, x0         (mechc.check)
     run      -> simulate          integrators, events, outcomes      (mechc.simulate)
     files    -> write_rrd/...     rerun, CSV, Parquet                (mechc.log)
 """
@@ -34,16 +35,16 @@ def derive_model(model: ValidModel):
 
 
 def compile_model(path_or_model, *, cache_dir: Path | None = None, use_cache: bool = True):
-    """Stages 1–5: a ``CompiledModel`` ready to simulate, from the cache when it is warm."""
+    """Stages 1–5 and the checks of the equations: a ``CompiledModel`` ready to simulate, from the cache when warm."""
+    from .check import check_equations
     from .codegen import generate, load_cached
-    from .derive.sanity import check_initial_state
 
     model = path_or_model if isinstance(path_or_model, ValidModel) else load_model(path_or_model)
     compiled = load_cached(model, cache_dir=cache_dir) if use_cache else None
     if compiled is None:
         eom = derive_model(model)
         compiled = generate(eom, model, cache_dir=cache_dir)
-    check_initial_state(compiled, model)
+    check_equations(compiled, model)
     return compiled
 
 

@@ -20,6 +20,7 @@ from mechc.schema import (
     validate,
 )
 from mechc.source import load_source_text
+from mechc.schema.dynamics import Lagrangian
 
 PENDULUM = """\
 # yaml-language-server: $schema=../schemas/mechc-model-v1.json
@@ -94,11 +95,13 @@ def test_definitions_and_inputs_are_topologically_ordered(model):
 
 
 def test_energies_forces_outputs(model):
-    assert model.kinetic.text == "0.5*m*l**2*(theta_dot**2 + phi_dot**2)"
-    assert model.potential.names == {"m", "g", "height", "phi"}
-    assert model.lagrangian is None
-    assert list(model.forces) == ["theta", "phi"]  # in coordinate order
-    assert model.forces["theta"].names == {"c", "theta_dot", "tau"}
+    assert isinstance(model.dynamics, Lagrangian) and model.dynamics.constraints == ()
+    energy, forces = model.dynamics.energy, model.dynamics.forces
+    assert energy.kinetic.text == "0.5*m*l**2*(theta_dot**2 + phi_dot**2)"
+    assert energy.potential.names == {"m", "g", "height", "phi"}
+    assert energy.lagrangian is None
+    assert list(forces) == ["theta", "phi"]  # in coordinate order
+    assert forces["theta"].names == {"c", "theta_dot", "tau"}
     assert list(model.outputs) == ["bob_x", "speed"]
 
 
@@ -151,9 +154,10 @@ definitions:
 simulate: {duration: 1, dt: 0.1, integrator: rk4}
 """
     model = validate(load_source_text(text))
-    assert model.kinetic is None and model.potential is None
-    assert model.lagrangian.names == {"x", "x_dot"}
-    assert model.parameters == {} and model.definitions == {} and model.forces == {}
+    energy = model.dynamics.energy
+    assert energy.kinetic is None and energy.potential is None
+    assert energy.lagrangian.names == {"x", "x_dot"} and energy.key == "L"
+    assert model.parameters == {} and model.definitions == {} and model.dynamics.forces == {}
     assert model.simulation.integrator == "rk4" and model.simulation.step == 0.1
     assert model.stop_conditions == ()
 
@@ -162,7 +166,7 @@ def test_numbers_as_expressions():
     text = "mechc: 1\nname: free\ncoordinates: {x: 0}\nlagrangian: {kinetic: 0.5*x_dot**2, potential: 0}\n"
     text += "outputs: {tiny: 1e-8}\nsimulate: {duration: 1, dt: 0.5}\n"
     model = validate(load_source_text(text))
-    assert model.potential.names == frozenset()
+    assert model.dynamics.energy.potential.names == frozenset()
     assert float(model.outputs["tiny"].text) == 1e-8
 
 

@@ -8,6 +8,7 @@ from typing import Annotated
 import typer
 
 from ..errors import MechcError
+from ..schema.dynamics import mechanism_of
 from ._report import fail
 
 
@@ -20,7 +21,7 @@ def inspect(file: Annotated[Path, typer.Argument(help="The model file.", show_de
         model = load_model(file)
     except MechcError as error:
         raise fail(error) from None
-    if model.mechanism is None:
+    if mechanism_of(model.dynamics) is None:
         typer.echo(f"{model.name}: no `bodies` to inspect")
         return
     typer.echo(format_bodies(model))
@@ -40,7 +41,7 @@ def format_bodies(model) -> str:
     system = build_system(model)
     symbols = {"t": system.time, **dict(zip(system.coordinate_names, system.coordinates)),
                **dict(zip(system.parameter_names, system.parameters))}  # fmt: skip
-    bodies, _ = mechanism_bodies(model.mechanism, symbols)
+    bodies, _ = mechanism_bodies(mechanism_of(model.dynamics), symbols)
     frames = body_frames(bodies, system.coordinates, system.rates, system.time)
     at = {s: model.parameters[n].value for s, n in zip(system.parameters, system.parameter_names)}
     at.update({q: model.coordinates[n].initial for q, n in zip(system.coordinates, system.coordinate_names)})

@@ -65,7 +65,7 @@ def _run(file, timer, assignments, duration, dt, integrator, step, rtol, atol, m
     import numpy as np
 
     from ..codegen import generate, load_cached
-    from ..derive.sanity import check_initial_state
+    from ..check import check_equations
     from ..pipeline import derive_model, load_model
     from ..simulate import simulate as run_simulation
     from ..simulate.integrators import integrator_from_settings
@@ -81,7 +81,7 @@ def _run(file, timer, assignments, duration, dt, integrator, step, rtol, atol, m
         if compiled is None:
             compiled = generate(equations, model)
         print_warnings(compiled.warnings)
-        check_initial_state(compiled, model, project_initial=bool((constraints or {}).get("project_initial")))
+        check_equations(compiled, model, project_initial=bool((constraints or {}).get("project_initial")))
         parameters, initial = split_overrides(compiled, values)
         chosen = _with_options(integrator_from_settings(model.simulation, integrator), step=step, rtol=rtol, atol=atol)
         # Compile (or load from numba's cache) the chosen loop now, so "simulate" times only the run.

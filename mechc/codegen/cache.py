@@ -37,6 +37,26 @@ def _text(expression) -> str | None:
     return None if expression is None else expression.text
 
 
+def _canonical(value):
+    """The code-relevant content of a dynamics spec: its kind and every expression's text, by field.
+
+    Initial values (of the momenta and states) are runtime inputs: only their names are kept."""
+    from dataclasses import fields, is_dataclass
+
+    from ..expr import Expression
+
+    if isinstance(value, Expression):
+        return value.text
+    if is_dataclass(value):
+        return {f.name: list(getattr(value, f.name)) if f.name in ("momenta", "states") else _canonical(getattr(value, f.name))
+                for f in fields(value)}  # fmt: skip
+    if isinstance(value, dict):
+        return {str(k): _canonical(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_canonical(v) for v in value]
+    return value
+
+
 def content_hash(model) -> str:
     """SHA-256 of the canonical, code-relevant content of a validated model."""
     canonical = {
@@ -47,17 +67,10 @@ def content_hash(model) -> str:
         "coordinates": list(model.coordinates),
         "definitions": {k: _text(v) for k, v in model.definitions.items()},
         "inputs": {k: _text(v) for k, v in model.inputs.items()},
-        "kinetic": _text(model.kinetic),
-        "potential": _text(model.potential),
-        "lagrangian": _text(model.lagrangian),
-        "forces": {k: _text(v) for k, v in model.forces.items()},
         "outputs": {k: _text(v) for k, v in model.outputs.items()},
         "stop_conditions": [[s.name, _text(s.expression), s.direction] for s in model.stop_conditions],
-        "constraints": [[c.name, c.kind, _text(c.expression), c.alpha, c.beta]
-                        for c in getattr(model, "constraints", ())],  # fmt: skip
+        "dynamics": _canonical(model.dynamics),
     }
-    if getattr(model, "hamiltonian_sections", None) is not None:
-        canonical["hamiltonian_sections"] = model.hamiltonian_sections.cache_key()
     blob = json.dumps(canonical, sort_keys=True, separators=(",", ":")).encode()
     return hashlib.sha256(blob).hexdigest()
 

@@ -66,11 +66,11 @@ class CompiledModel:
         return simulate(self, **overrides)
 
     def mass_matrix_at(self, x: np.ndarray | None = None, p: np.ndarray | None = None, t: float = 0.0) -> np.ndarray:
-        """The matrix of the model's linear solve (for Lagrange, M(t, q, p)) at a state.
+        """The mass matrix M(t, q, p) = ∂²T/∂q̇² at a state (0 x 0 for a formulation without one).
 
         Initial state and default parameters where omitted.
         """
-        n = self.module.N_UNKNOWN
+        n = self.module.N_MASS
         out = np.zeros((n, n))
         x = self.initial_state if x is None else np.asarray(x, dtype=float)
         p = self.parameter_defaults if p is None else np.asarray(p, dtype=float)

@@ -11,7 +11,7 @@ constraints), so the integrator loops can always call it. With constraints it
 
 It returns 6 (singular constraints) when G Gᵀ is singular. ``constraint_residuals`` and
 ``constraint_jacobian`` are also emitted as plain numpy (no JIT) for the checks at the
-initial state (``mechc.derive.constraint_checks``).
+initial state (``mechc.check.constraints``).
 """
 
 from __future__ import annotations

@@ -37,7 +37,7 @@ def module_source(eom, digest: str) -> str:
         f"FORMULATION = {eom.formulation!r}",
         f"N_STATE = {len(eom.state)}",
         f"N_UNKNOWN = {len(eom.solve.unknowns) if eom.solve is not None else 0}",
-        f"SOLVE_POSITIVE_DEFINITE = {bool(eom.solve is not None and eom.solve.positive_definite)!r}",
+        f"N_MASS = {len(eom.mass_matrix) if eom.mass_matrix is not None else 0}",
         f"COORDINATE_NAMES = {tuple(eom.coordinate_names)!r}",
         f"WARNINGS = {tuple(w.format() for w in eom.warnings)!r}",
         f"N_PARAM = {len(eom.parameters)}",

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..schema.dynamics import Hamiltonian, LegendreTransform, PortHamiltonian, simulated_plant
 from ..schema.initial_values import initial_values_at
 from ..schema.names import rate_name
 
@@ -18,12 +19,12 @@ def initial_values(model, p: np.ndarray) -> dict[str, float]:
     values: dict[str, float] = {}
     for q, coordinate in model.coordinates.items():
         values[q], values[rate_name(q)] = coordinate.initial, coordinate.rate
-    sections = getattr(model, "hamiltonian_sections", None)
-    if sections is not None and sections.hamiltonian is not None:
-        values.update({"p_" + q: sections.hamiltonian.momenta.get(q, 0.0) for q in model.coordinates})
-    if sections is not None and sections.port_hamiltonian is not None:
-        values.update(sections.port_hamiltonian.states)
-    if getattr(model, "initial_expressions", None):
+    plant = simulated_plant(model.dynamics)
+    if isinstance(plant, Hamiltonian):
+        values.update({"p_" + q: plant.section.momenta.get(q, 0.0) for q in model.coordinates})
+    if isinstance(plant, PortHamiltonian):
+        values.update(plant.section.states)
+    if model.initial_expressions:
         values.update(initial_values_at(model, dict(zip(model.parameters, (float(v) for v in p)))))
     return values
 
@@ -31,14 +32,14 @@ def initial_values(model, p: np.ndarray) -> dict[str, float]:
 def initial_state(model, module, p: np.ndarray) -> np.ndarray:
     """x(0) at the parameter vector ``p``, in the layout of the generated module."""
     values = initial_values(model, p)
-    sections = getattr(model, "hamiltonian_sections", None)
-    if sections is not None and sections.port_hamiltonian is not None:
-        return np.array([values[x] for x in sections.port_hamiltonian.states], dtype=np.float64)
+    plant = simulated_plant(model.dynamics)
+    if isinstance(plant, PortHamiltonian):
+        return np.array([values[x] for x in plant.section.states], dtype=np.float64)
     q0 = [values[q] for q in model.coordinates]
-    if sections is not None and sections.hamiltonian is not None:
+    if isinstance(plant, Hamiltonian):
         return np.array(q0 + [values["p_" + q] for q in model.coordinates], dtype=np.float64)
     rates = [values[rate_name(q)] for q in model.coordinates]
-    if sections is not None and sections.formulation == "hamiltonian" and getattr(module, "HAS_INITIAL_MOMENTA", False):
+    if isinstance(plant, LegendreTransform):
         momenta = np.zeros(len(q0))
         module.initial_momenta(0.0, np.array(q0 + rates, dtype=np.float64), np.asarray(p, dtype=np.float64), momenta)
         return np.array(q0 + list(momenta), dtype=np.float64)

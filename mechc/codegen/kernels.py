@@ -300,8 +300,9 @@ def _unrolled_saddle_solve(n: int, m: int) -> list[str]:
 
 
 def _mass_matrix(eom: EquationsOfMotion, writer: _KernelWriter) -> str:
-    """``mass_matrix(t, x, p, out)``: the matrix A of the linear solve (for Lagrange, M)."""
-    pairs = _matrix_entries(eom.solve) if eom.solve is not None else []
+    """``mass_matrix(t, x, p, out)``: M = ∂²T/∂q̇² (symmetric; not the KKT matrix of a constrained solve)."""
+    n = len(eom.mass_matrix) if eom.mass_matrix is not None else 0
+    pairs = [(i, j) for i in range(n) for j in range(i + 1)]
     recursive = eom.recursive_solve
     if recursive is not None and recursive.mass_entries:  # M by the composite-rigid-body recursion
         lines, results = writer.sequence(recursive.mass_steps, recursive.mass_entries, prefix="_m", loaded=set())
@@ -311,7 +312,7 @@ def _mass_matrix(eom: EquationsOfMotion, writer: _KernelWriter) -> str:
     body = list(lines)
     for (i, j), value in zip(pairs, results):
         body.append(f"    out[{i}, {j}] = {value}")
-        if i != j and eom.solve.positive_definite:
+        if i != j:
             body.append(f"    out[{j}, {i}] = out[{i}, {j}]")
     return "\n".join(["def mass_matrix(t, x, p, out):", *_quietly(body), "    return None"])
 

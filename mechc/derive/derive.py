@@ -1,4 +1,4 @@
-"""Choose the formulation for a system and derive its equations of motion."""
+"""Derive the equations of motion of a system by the derivation of its dynamics kind."""
 
 from __future__ import annotations
 
@@ -8,17 +8,15 @@ from .lagrange import derive_lagrange
 
 
 def derive(system: MechanicalSystem | PortHamiltonianSystem, *, location=None) -> EquationsOfMotion:
-    """Equations of motion of ``system``; ``location(loc)`` places errors in the model file."""
-    if isinstance(system, PortHamiltonianSystem):
-        from .hamilton import derive_hamilton
-        from .port_hamiltonian import derive_port_hamiltonian
+    """Equations of motion of ``system`` (``mechc.formulations.FORMULATIONS`` by ``system.dynamics.kind``);
+    ``location(loc)`` places errors in the model file."""
+    from ..formulations import FORMULATIONS
 
-        derivation = derive_hamilton if system.kind == "hamiltonian" else derive_port_hamiltonian
-        return derivation(system, location=location)
-    if system.formulation == "hamiltonian" or system.controller is not None:
-        from .legendre import derive_controlled_or_legendre
+    return FORMULATIONS[system.dynamics.kind].derive(system, location=location)
 
-        return derive_controlled_or_legendre(system, location=location)
+
+def derive_lagrangian(system: MechanicalSystem, *, location=None) -> EquationsOfMotion:
+    """Lagrange's equations (4.79), with multipliers (4.87) when the system has constraints."""
     if system.constraints:
         from .constrained_lagrange import derive_constrained_lagrange
 

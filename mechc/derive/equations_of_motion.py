@@ -120,16 +120,15 @@ class EquationsOfMotion:
     # The solve's unknowns by the articulated-body algorithm (a RecursiveSolve): how the rhs kernel
     # evaluates M q̈ = f of a tree of bodies in O(n) (derive/articulated_body.py).
     recursive_solve: Any = None
+    # M = ∂²T/∂q̇² (eq. 4.79), the mass matrix of the velocities, or None for a formulation without one
+    # (an explicit H(q, p), a port-Hamiltonian state). With constraints the solve's matrix is the KKT
+    # matrix [[M, −Gᵀ], [G, 0]] (eq. 4.87); M is what must be positive definite.
+    mass_matrix: tuple[tuple[Any, ...], ...] | None = None
 
     @property
     def energy(self) -> Any:
         """Total energy E = T + V."""
         return self.kinetic + self.potential
-
-    @property
-    def mass_matrix(self) -> tuple[tuple[Any, ...], ...]:
-        """The matrix A of the linear solve (for Lagrange, M = ∂²L/∂q̇², eq. 4.79)."""
-        return self.solve.matrix if self.solve is not None else ()
 
     @property
     def forcing(self) -> tuple[Any, ...]:

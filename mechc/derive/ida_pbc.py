@@ -157,3 +157,34 @@ def lagrangian_plant_law(target, *, kinetic, potential, coordinates, rates, coor
     return synthesise(target, coordinate_names=coordinate_names, desired_energy=kinetic + target.V_d,
                       r_q=[zero] * n, r_p=r_p, minimum_variables=list(coordinates),
                       point=dict(target.equilibrium), minimum_of=target.V_d, location=location)  # fmt: skip
+
+
+def derive_ida_pbc(system, *, location=None):
+    """The plant's equations with the synthesised forces G β in its forces and H_d, β logged.
+
+    The law is that of the plant's form: ``hamiltonian_plant_law`` for a `hamiltonian`
+    plant in (q, p), ``lagrangian_plant_law`` for a Lagrangian one (also when it is
+    simulated in (q, p) by a Legendre transform: the law is written in q̇ and the
+    transform evaluates it at the solved q̇). Then the plant is derived as without a
+    controller.
+    """
+    from dataclasses import replace
+
+    from .derive import derive
+
+    target, plant = system.controller, system.dynamics.plant
+    if plant.kind == "hamiltonian":
+        n = system.n_coordinates
+        law = hamiltonian_plant_law(target, H=system.hamiltonian, coordinates=system.state[:n],
+                                    momenta=system.state[n:], damping=system.damping,
+                                    coordinate_names=system.coordinate_names, location=location)  # fmt: skip
+        extra = (se.Integer(0),) * n + law.forces
+        changes = {"force": tuple(f + e for f, e in zip(system.force, extra))}
+    else:
+        law = lagrangian_plant_law(target, kinetic=system.kinetic, potential=system.potential,
+                                   coordinates=system.coordinates, rates=system.rates,
+                                   coordinate_names=system.coordinate_names, location=location)  # fmt: skip
+        changes = {"forces": tuple(f + e for f, e in zip(system.forces, law.forces))}
+    observed = {**system.observed_extra, "H_d": law.desired_energy, **law.controls}
+    return derive(replace(system, dynamics=plant, controller=None, observed_extra=observed, **changes),
+                  location=location)  # fmt: skip

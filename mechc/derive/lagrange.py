@@ -82,6 +82,7 @@ def derive_lagrange(system: MechanicalSystem, *, location=None) -> EquationsOfMo
                         for k, e in system.observed_extra.items()},  # fmt: skip
         body_poses=system.body_poses,
         recursive_solve=_recursive_solve(system),
+        mass_matrix=tuple(tuple(row) for row in mass),
     )
 
 

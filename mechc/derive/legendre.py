@@ -7,8 +7,8 @@ M is not inverted symbolically: the kernel solves M(q) q̇ = p − p₀(q) for q
 ``LinearSolve`` with the mass matrix, LDLᵀ) and evaluates ∂L/∂q at that q̇, which is
 −∂H/∂q by eq. (4.144). H = pᵀq̇ − L (4.141) is logged, with q̇ as ``<q>_dot``.
 
-A controller on a Lagrangian plant (IDA-PBC, eq. 4.196) adds its forces to Q′ first;
-then the model is derived in the formulation it asks for.
+A controller on the plant (IDA-PBC, eq. 4.196, ``derive.ida_pbc``) has added its forces to
+Q′ and its logged quantities to the system before this derivation.
 """
 
 from __future__ import annotations
@@ -20,33 +20,10 @@ import symengine as se
 from ..errors import Diagnostic, ModelError
 from ..system import MechanicalSystem
 from .equations_of_motion import EnergyBalance, EquationsOfMotion, LinearSolve
-from .ida_pbc import lagrangian_plant_law
-from .lagrange import _require_rate_independent_mass, derive_lagrange
+from .lagrange import _require_rate_independent_mass
 
 
-def derive_controlled_or_legendre(system: MechanicalSystem, *, location=None) -> EquationsOfMotion:
-    """IDA-PBC forces (if any) added to Q′, then Lagrange or Legendre as the model asks."""
-    observed = {}
-    if system.controller is not None:
-        law = lagrangian_plant_law(
-            system.controller,
-            kinetic=system.kinetic,
-            potential=system.potential,
-            coordinates=system.coordinates,
-            rates=system.rates,
-            coordinate_names=system.coordinate_names,
-            location=location,
-        )
-        forces = tuple(f + extra for f, extra in zip(system.forces, law.forces))
-        system = replace(system, forces=forces)
-        observed = {"H_d": law.desired_energy, **law.controls}
-    if system.formulation == "hamiltonian":
-        return derive_legendre(system, location=location, extra_observed=observed)
-    eom = derive_lagrange(system, location=location)
-    return replace(eom, observed_extra={**eom.observed_extra, **observed})
-
-
-def derive_legendre(system: MechanicalSystem, *, location=None, extra_observed=None) -> EquationsOfMotion:
+def derive_legendre(system: MechanicalSystem, *, location=None) -> EquationsOfMotion:
     """State (q, p); solve M(q) q̇ = p − p₀(q), then ṗ = ∂L/∂q(q, q̇) + Q′ (4.144–4.148)."""
     q, qd, t, L = system.coordinates, system.rates, system.time, system.lagrangian
     n = len(q)
@@ -77,7 +54,10 @@ def derive_legendre(system: MechanicalSystem, *, location=None, extra_observed=N
     hamiltonian = sum((momenta[i] * velocities[i] for i in range(n)), zero) - lagrangian
     gradient = tuple(-at_solved(L.diff(q[i])) for i in range(n)) + velocities  # ∂H/∂q = −∂L/∂q (4.144), ∂H/∂p = q̇
     observed = {f"{name}_dot": v for name, v in zip(system.coordinate_names, velocities)}
-    observed.update({k: at_solved(v) for k, v in (extra_observed or {}).items()})
+    # Quantities of (q, q̇) such as a controller's H_d and β, at the solved q̇; point accelerations
+    # need q̈, which the (q, p) form does not solve for, so they are not logged here.
+    accelerations = set(system.accelerations)
+    observed.update({k: at_solved(v) for k, v in system.observed_extra.items() if not accelerations & v.free_symbols})
     return EquationsOfMotion(
         formulation="legendre",
         name=system.name,
@@ -109,4 +89,5 @@ def derive_legendre(system: MechanicalSystem, *, location=None, extra_observed=N
         stop_conditions=tuple(replace(s, expression=at_solved(s.expression)) for s in system.stop_conditions),
         observed_extra=observed,
         initial_momenta=tuple(momentum_expressions),
+        mass_matrix=tuple(tuple(row) for row in mass),
     )

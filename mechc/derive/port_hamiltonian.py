@@ -21,9 +21,7 @@ from .equations_of_motion import EnergyBalance, EquationsOfMotion, HamiltonianSt
 from .structure_checks import check_positive_semidefinite, check_skew_symmetric, energy_maximum_warning
 
 
-def derive_port_hamiltonian(
-    system: PortHamiltonianSystem, *, location=None, extra_force=None, extra_observed=None
-) -> EquationsOfMotion:
+def derive_port_hamiltonian(system: PortHamiltonianSystem, *, location=None) -> EquationsOfMotion:
     """ẋ = (J − R)∇H + g u + f with the power balance (4.174) in ``energy_balance``."""
     x, H, N = system.state, system.hamiltonian, len(system.state)
     zero = se.Integer(0)
@@ -48,7 +46,7 @@ def derive_port_hamiltonian(
     structure = [[system.J[i][j] - system.R[i][j] for j in range(N)] for i in range(N)]
     m = len(system.port_inputs)
     port = [sum((system.g[i][k] * system.port_inputs[k] for k in range(m)), zero) for i in range(N)]
-    force = [system.force[i] + (extra_force[i] if extra_force else zero) for i in range(N)]
+    force = list(system.force)
     forcing = [port[i] + force[i] for i in range(N)]
     rates = [sum((structure[i][j] * gradient[j] for j in range(N)), zero) + forcing[i] for i in range(N)]
 
@@ -69,7 +67,7 @@ def derive_port_hamiltonian(
         "dissipated_power": dissipated,
         "power_balance_residual": dH_dt - (supplied - dissipated + explicit_time),
         **outputs_y,
-        **(extra_observed or {}),
+        **system.observed_extra,
     }
     n = system.n_coordinates
     if n:

@@ -14,12 +14,13 @@ import numpy as np
 
 from ..expr import evaluate
 from ..kinematics.rotation import quaternion_from_matrix
+from ..schema.dynamics import mechanism_of
 
 
 def body_logger(compiled, run) -> Callable[[Any], None] | None:
     """An ``extra_logger(rec)`` for ``write_rrd`` when the model has bodies, else None."""
     names = tuple(getattr(compiled.module, "BODY_NAMES", ()))
-    mechanism = getattr(compiled.model, "mechanism", None)
+    mechanism = mechanism_of(compiled.model.dynamics) if compiled.model is not None else None
     if not names or mechanism is None:
         return None
 

@@ -5,7 +5,8 @@ Each item is ``{name, holonomic: f}`` or ``{name, nonholonomic: g}``, with optio
 Checked here, without any symbolic work: the name (an identifier unique across every
 section), exactly one of the two kinds, the expression's names, no rates in a holonomic
 constraint (directly or through definitions and inputs) and at least one rate in a
-nonholonomic one. Whether a Pfaffian expression is affine in the rates needs symbolic
+nonholonomic one. Which formulations take constraints is checked by ``schema.dynamics``.
+Whether a Pfaffian expression is affine in the rates needs symbolic
 differentiation and is checked while deriving (``mechc.derive.constrained_lagrange``).
 """
 
@@ -17,33 +18,11 @@ from ..errors import Diagnostic
 from ..expr import Expression
 from .expressions import ExpressionReader
 from .names import KIND, NAMED_SECTIONS, article, name_problem
-from .valid_model import Constraint
+from .dynamics import Constraint
 
 KINDS = ("holonomic", "nonholonomic")
 DEFAULT_ALPHA = 10.0  # 1/s: critically damped return to the constraint in ~0.1 s (Baumgarte 1972)
 DEFAULT_BETA = 10.0
-
-
-_WITHOUT_CONSTRAINTS = {
-    "hamiltonian": "a `hamiltonian` model",
-    "port_hamiltonian": "a `port_hamiltonian` model",
-    "controller": "a `controller`",
-}
-
-
-def _refuse_other_formulations(reader: ExpressionReader) -> None:
-    """Constraints enter through the multipliers of Lagrange's equations (4.87) only."""
-    data = reader.source.data
-    present = [what for key, what in _WITHOUT_CONSTRAINTS.items() if data.get(key) is not None]
-    if data.get("formulation") == "hamiltonian":
-        present.append("`formulation: hamiltonian`")
-    for what in present:
-        reader.diagnostics.append(Diagnostic(
-            f"constraints work with Lagrangian models only; they cannot be combined with {what}",
-            reader.source.key_span(("constraints",)),
-            "eliminate the constraints with independent coordinates, or model the system with `lagrangian` "
-            "(or `bodies`) without a controller",
-        ))  # fmt: skip
 
 
 def read_constraints(
@@ -54,8 +33,6 @@ def read_constraints(
     items = source.data.get("constraints")
     if not isinstance(items, list):
         return []  # absent, or pydantic reports the wrong type
-    if items:
-        _refuse_other_formulations(reader)
     rates = {name for name in visible if name.endswith("_dot") and name[: -len("_dot")] in names["coordinates"]}
     default_alpha, default_beta = _gains(_mapping(_mapping(source.data.get("simulate")).get("baumgarte")),
                                          DEFAULT_ALPHA, DEFAULT_BETA)  # fmt: skip

@@ -17,14 +17,15 @@ from ..source import SourceDocument
 from .dependencies import find_cycles, topological_order
 from .derived_quantities import refuse_derived_quantity_names
 from .expressions import ExpressionReader
-from .hamiltonian_sections import HamiltonianSections, read_hamiltonian_sections, visible_names
+from .dynamics import Constraint, Dynamics, assemble_dynamics, refuse_combinations
+from .hamiltonian_sections import read_hamiltonian_sections, visible_names
 from .initial_values import InitialValues, read_initial_values
 from .mass_properties import refuse_impossible_mass_properties
 from .mechanism import Mechanism, read_mechanism
 from .names import KIND, NAMED_SECTIONS, RATE_SUFFIX, article, did_you_mean, name_problem, rate_name
 from .constraints import read_constraints
 from .stop_conditions import read_stop_conditions
-from .valid_model import Constraint, StopCondition
+from .valid_model import StopCondition
 
 
 @dataclass
@@ -37,10 +38,10 @@ class References:
     forces: dict[str, Expression] = field(default_factory=dict)
     outputs: dict[str, Expression] = field(default_factory=dict)
     stop_conditions: list[StopCondition] = field(default_factory=list)
-    hamiltonian_sections: HamiltonianSections | None = None
     constraints: list[Constraint] = field(default_factory=list)
     mechanism: Mechanism | None = None
     initial_values: InitialValues = field(default_factory=InitialValues)
+    dynamics: Dynamics | None = None
 
 
 def cross_reference(source: SourceDocument, diagnostics: list[Diagnostic]) -> References:
@@ -66,14 +67,19 @@ def cross_reference(source: SourceDocument, diagnostics: list[Diagnostic]) -> Re
     simulate = _section(source.data, "simulate")
     references.stop_conditions = read_stop_conditions(reader, simulate.get("stop_when"), signals)
     _check_simulation(source, simulate, diagnostics)
-    references.hamiltonian_sections = read_hamiltonian_sections(reader, names, signals,
-                                                                references.initial_values.values)  # fmt: skip
+    sections = read_hamiltonian_sections(reader, names, signals, references.initial_values.values)
     references.constraints = read_constraints(reader, names, signals, rate_use=_rates_used(references, rates))
     carriers = rates | {name for name, used in _rates_used(references, rates).items() if used}
     references.mechanism = read_mechanism(reader, names, signals, carriers)
     if references.mechanism is not None:
         refuse_impossible_mass_properties(reader, references.mechanism, (references.definitions, references.inputs))
     refuse_derived_quantity_names(source, diagnostics)
+    if refuse_combinations(reader):
+        references.dynamics = assemble_dynamics(
+            source.data, energies=references.energies,
+            forces={q: references.forces[q] for q in _section(source.data, "coordinates") if q in references.forces},
+            constraints=tuple(references.constraints), mechanism=references.mechanism, sections=sections,
+        )  # fmt: skip
     return references
 
 

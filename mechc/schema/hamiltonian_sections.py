@@ -1,9 +1,10 @@
-"""The Hamiltonian sections of a model: `hamiltonian`, `port_hamiltonian`, `controller`, `formulation`.
+"""The Hamiltonian sections of a model: `hamiltonian`, `port_hamiltonian` and `controller`.
 
 Read from the raw data like the rest of the cross-reference pass, so every problem is
 reported with its place in the file. What is checked here is structure that needs no
-symbolic work: names, shapes of matrices, which sections go together. Skew-symmetry
-of J, definiteness of R and the IDA-PBC conditions are checked while deriving.
+symbolic work: names and shapes of matrices. Which sections go together is checked by
+``schema.dynamics``; skew-symmetry of J, definiteness of R and the IDA-PBC conditions
+are checked while deriving.
 
 The momentum of coordinate ``q`` is the state variable ``p_q`` (notes eq. 4.142); a
 declared name of that form is refused in a model that has momenta, as names ending
@@ -12,7 +13,7 @@ in ``_dot`` are refused for rates.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any
 
 from ..errors import Diagnostic
@@ -21,7 +22,6 @@ from .expressions import ExpressionReader
 from .names import KIND, NAMED_SECTIONS, name_problem
 
 MOMENTUM_PREFIX = "p_"
-ENERGY_SOURCES = ("lagrangian", "hamiltonian", "port_hamiltonian")
 
 
 def momentum_name(coordinate: str) -> str:
@@ -67,34 +67,14 @@ class IdaPbcSection:
 
 @dataclass(frozen=True)
 class HamiltonianSections:
-    """Everything of the Hamiltonian sections of one model, parsed."""
+    """The Hamiltonian sections of one model, parsed (each None when absent or unparsable).
 
-    formulation: str = "lagrange"
+    ``schema.dynamics.assemble_dynamics`` turns them into the model's dynamics spec.
+    """
+
     hamiltonian: HamiltonianSection | None = None
     port_hamiltonian: PortHamiltonianSection | None = None
     ida_pbc: IdaPbcSection | None = None
-    inputs_used: dict[str, Any] = field(default_factory=dict)
-
-    def cache_key(self) -> dict:
-        """The code-relevant content (expression texts and names, no initial values)."""
-
-        def text(e):
-            return None if e is None else e.text
-
-        def matrix(m):
-            return None if m is None else [[text(e) for e in row] for row in m]
-
-        key: dict = {"formulation": self.formulation}
-        if self.hamiltonian is not None:
-            key["hamiltonian"] = [text(self.hamiltonian.H), matrix(self.hamiltonian.damping)]
-        if self.port_hamiltonian is not None:
-            s = self.port_hamiltonian
-            key["port_hamiltonian"] = [list(s.states), text(s.H), matrix(s.J), matrix(s.R), matrix(s.g), list(s.inputs)]
-        if self.ida_pbc is not None:
-            c = self.ida_pbc
-            key["ida_pbc"] = [matrix(c.G), list(c.controls), text(c.V_d), text(c.H_d), matrix(c.D_d),
-                              {k: text(v) for k, v in c.equilibrium.items()}]  # fmt: skip
-        return key
 
 
 def _mapping(data: Any, key: str) -> dict:
@@ -118,26 +98,15 @@ def visible_names(data: dict, signals: set[str], rates: set[str]) -> set[str]:
 
 def read_hamiltonian_sections(
     reader: ExpressionReader, names: dict[str, set[str]], visible: set[str], initial: dict[str, float]
-) -> HamiltonianSections | None:
-    """Check and parse the Hamiltonian sections; ``None`` when the model has none of them.
+) -> HamiltonianSections:
+    """Check and parse the Hamiltonian sections (their combinations are checked by ``schema.dynamics``).
 
     ``initial`` holds the initial values (momenta, states) evaluated at the default
     parameters (``initial_values.read_initial_values``).
     """
     source, data = reader.source, reader.source.data
-    given = [key for key in ENERGY_SOURCES if data.get(key) is not None]
-    _check_energy_sources(reader, given)
-    formulation = data.get("formulation", "lagrange")
-    if formulation == "hamiltonian" and "lagrangian" not in given and given:
-        reader.diagnostics.append(Diagnostic(
-            f"`formulation: hamiltonian` applies to a `lagrangian` model; this model has `{given[0]}`",
-            source.span(("formulation",)),
-            "remove `formulation:` (a `hamiltonian` model is already in (q, p))",
-        ))  # fmt: skip
-    if not (set(given) & {"hamiltonian", "port_hamiltonian"}) and data.get("controller") is None:
-        return None if formulation != "hamiltonian" else HamiltonianSections(formulation="hamiltonian")
     declared = set().union(*names.values())
-    sections = HamiltonianSections(formulation=str(formulation))
+    sections = HamiltonianSections()
     coordinates = list(_mapping(data, "coordinates"))
     n = len(coordinates)
     if isinstance(data.get("hamiltonian"), dict):
@@ -157,7 +126,7 @@ def read_hamiltonian_sections(
     if isinstance(data.get("port_hamiltonian"), dict):
         sections = _replace(sections,
                             port_hamiltonian=_read_port_hamiltonian(reader, names, declared, visible, initial))
-    if isinstance(data.get("controller"), dict):
+    if isinstance(data.get("controller"), dict) and data.get("port_hamiltonian") is None:
         sections = _replace(sections, ida_pbc=_read_ida_pbc(reader, declared, visible, coordinates, names))
     return sections
 
@@ -166,36 +135,6 @@ def _replace(sections: HamiltonianSections, **changes) -> HamiltonianSections:
     from dataclasses import replace
 
     return replace(sections, **changes)
-
-
-def _check_energy_sources(reader: ExpressionReader, given: list[str]) -> None:
-    source, data = reader.source, reader.source.data
-    if given and given[0] != "lagrangian" and isinstance(data.get("bodies"), dict) and data["bodies"]:
-        reader.diagnostics.append(Diagnostic(
-            f"`bodies` derive a Lagrangian; they do not combine with `{given[0]}`", source.key_span((given[0],)),
-            f"remove `{given[0]}`, or describe the system without `bodies`",
-        ))  # fmt: skip
-    if not given and not data.get("bodies"):
-        reader.diagnostics.append(Diagnostic(
-            "missing required field `lagrangian`", source.span(()),
-            "add `lagrangian:` with `kinetic:` and `potential:`, or with `L:` (or describe `bodies`)",
-        ))  # fmt: skip
-    for extra in given[1:]:
-        reader.diagnostics.append(Diagnostic(
-            f"give one energy source: `{given[0]}` or `{extra}`, not both", source.key_span((extra,)),
-            "a model has exactly one of `lagrangian`, `hamiltonian` and `port_hamiltonian`",
-        ))  # fmt: skip
-    if "port_hamiltonian" in given:
-        if _mapping(data, "coordinates"):
-            reader.diagnostics.append(Diagnostic(
-                "a port-Hamiltonian model has `states`, not `coordinates`", source.key_span(("coordinates",)),
-                "move the coordinates into `port_hamiltonian: states:` with their initial values",
-            ))  # fmt: skip
-    elif "coordinates" not in data:
-        reader.diagnostics.append(Diagnostic(
-            "missing required field `coordinates`", source.span(()),
-            "add e.g. `coordinates: {x: {initial: 0.0, rate: 0.0}}`",
-        ))  # fmt: skip
 
 
 def _refuse_momentum_collisions(reader: ExpressionReader, declared: set[str], coordinates: list[str]) -> None:
@@ -252,12 +191,6 @@ def _read_ida_pbc(reader, declared, visible, coordinates, names) -> IdaPbcSectio
     source, data = reader.source, reader.source.data
     raw = _mapping(data["controller"], "ida_pbc")
     loc = ("controller", "ida_pbc")
-    if data.get("port_hamiltonian") is not None:
-        reader.diagnostics.append(Diagnostic(
-            "IDA-PBC here is for the mechanical form (4.190): give the plant as `hamiltonian` or `lagrangian`",
-            source.key_span(("controller",)), "write the plant with coordinates and `hamiltonian: H:`",
-        ))  # fmt: skip
-        return None
     n = len(coordinates)
     controls = [c for c in raw.get("controls") or [] if isinstance(c, str)]
     for k, c in enumerate(controls):
@@ -272,11 +205,6 @@ def _read_ida_pbc(reader, declared, visible, coordinates, names) -> IdaPbcSectio
         reader.diagnostics.append(Diagnostic(
             "give the desired energy as `V_d` or as `H_d`, exactly one", where,
             "`V_d: ...` shapes the potential only (H_d = T + V_d, eq. 4.193)",
-        ))  # fmt: skip
-    if raw.get("H_d") is not None and data.get("hamiltonian") is None:
-        reader.diagnostics.append(Diagnostic(
-            "`H_d` needs a `hamiltonian` plant; a `lagrangian` plant takes `V_d`", source.key_span((*loc, "H_d")),
-            "write `V_d:` (the desired potential energy)",
         ))  # fmt: skip
     visible_q = visible - {c + "_dot" for c in coordinates}
     V_d = reader.read((*loc, "V_d"), raw.get("V_d"), visible_q)

@@ -16,7 +16,7 @@ I_C = I_B + m S²(r_{C/B}) (``kinematics/inertia.py``). A mass is ≥ 0 (0: a ma
 
 The checks run on numbers: at validation with the default parameters, for the bodies whose
 mass properties depend on parameters only, and before each run with the run's parameters and
-initial state (``derive/sanity.py``). Pure Python, so that ``mechc validate`` stays light.
+initial state (``check/run_start.py``). Pure Python, so that ``mechc validate`` stays light.
 """
 
 from __future__ import annotations

@@ -186,7 +186,7 @@ def read_mechanism(reader: ExpressionReader, names: dict[str, set[str]], signals
     data = reader.source.data
     bodies_data = data.get("bodies")
     if not isinstance(bodies_data, dict) or not bodies_data:
-        return None  # a model without bodies needs another energy source: hamiltonian_sections checks it
+        return None  # a model without bodies needs another energy source: schema.dynamics checks it
     r = _Reader(reader, signals, rate_carriers, names["parameters"])
     declared = set(names["parameters"]) | names["coordinates"] | names["definitions"] | names["inputs"] | names["outputs"]
     bodies = [_body(r, name, spec, bodies_data, declared) for name, spec in bodies_data.items() if isinstance(spec, dict)]

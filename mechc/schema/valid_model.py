@@ -8,13 +8,14 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from dataclasses import dataclass, field
-from typing import Any, Literal
+from typing import Literal
 
 from ..errors import SourceSpan
 from ..expr import Expression
 from ..source import SourceDocument
 from .model import ModelSpec
-from .hamiltonian_sections import HamiltonianSections
+from .dynamics import Constraint as Constraint
+from .dynamics import Dynamics, constraints_of
 from .names import NAMED_SECTIONS
 
 Direction = Literal[-1, 0, 1]
@@ -50,22 +51,6 @@ class StopCondition:
 
 
 @dataclass(frozen=True)
-class Constraint:
-    """A named constraint: ``kind`` "holonomic" (f(t, q) = 0) or "nonholonomic" (G q̇ + G_t = 0).
-
-    ``alpha`` and ``beta`` are its Baumgarte gains in 1/s (see ``mechc.derive.constrained_lagrange``);
-    ``index`` is its position in the file's ``constraints:`` list.
-    """
-
-    name: str
-    kind: Literal["holonomic", "nonholonomic"]
-    expression: Expression
-    index: int
-    alpha: float = 10.0
-    beta: float = 10.0
-
-
-@dataclass(frozen=True)
 class SimulationSettings:
     """How to simulate; ``step`` is the fixed step of rk4 (``dt`` unless given)."""
 
@@ -97,16 +82,11 @@ class ValidModel:
     coordinates: dict[str, Coordinate]
     definitions: dict[str, Expression]
     inputs: dict[str, Expression]
-    kinetic: Expression | None
-    potential: Expression | None
-    lagrangian: Expression | None
-    forces: dict[str, Expression]
     outputs: dict[str, Expression]
     stop_conditions: tuple[StopCondition, ...]
     simulation: SimulationSettings
-    hamiltonian_sections: HamiltonianSections | None = None
-    constraints: tuple[Constraint, ...] = ()
-    mechanism: Any = None  # a ``Mechanism`` (schema/mechanism.py) when the model has `bodies`
+    dynamics: Dynamics
+    """The formulation and its sections (energies, forces, constraints, bodies, controller): ``schema/dynamics.py``."""
     initial_expressions: Mapping[str, Expression] = field(default_factory=dict)
     """Initial values written as expressions of the parameters, by name (``q``, ``q_dot``, ``p_q``, a state).
 
@@ -138,7 +118,7 @@ class ValidModel:
 
     def constraint_location(self, name: str) -> SourceSpan:
         """Where the expression of the constraint ``name`` is written."""
-        for constraint in self.constraints:
+        for constraint in constraints_of(self.dynamics):
             if constraint.name == name:
                 return self.source.span(("constraints", constraint.index, constraint.kind))
         return self.source.span(("constraints",))

@@ -30,6 +30,7 @@ def validate(source: SourceDocument) -> ValidModel:
     references = cross_reference(source, diagnostics)
     if diagnostics or spec is None:
         raise ModelError(_in_file_order(diagnostics))
+    assert references.dynamics is not None, "a model without problems has a dynamics spec"
     return _valid_model(spec, source, references)
 
 
@@ -63,10 +64,6 @@ def _valid_model(spec: ModelSpec, source: SourceDocument, references: References
                      for name, value in spec.coordinates.items()},  # fmt: skip
         definitions=references.definitions,
         inputs=references.inputs,
-        kinetic=references.energies.get("kinetic"),
-        potential=references.energies.get("potential"),
-        lagrangian=references.energies.get("L"),
-        forces={name: references.forces[name] for name in spec.coordinates if name in references.forces},
         outputs=references.outputs,
         stop_conditions=tuple(references.stop_conditions),
         simulation=SimulationSettings(
@@ -81,9 +78,7 @@ def _valid_model(spec: ModelSpec, source: SourceDocument, references: References
             project_initial=bool(settings.project_initial),
             constraint_tolerance=float(settings.constraint_tolerance),
         ),
-        hamiltonian_sections=references.hamiltonian_sections,
-        constraints=tuple(references.constraints),
-        mechanism=references.mechanism,
+        dynamics=references.dynamics,
         initial_expressions=dict(references.initial_values.expressions),
     )
 

@@ -25,7 +25,7 @@ def constrained_initial_state(compiled, x0: np.ndarray, p: np.ndarray, *, projec
     module = compiled.module
     if getattr(module, "N_CONSTRAINT", 0) == 0:
         return x0, ()
-    from ..derive.constraint_checks import residual_problems
+    from ..check.constraints import residual_problems
 
     tolerance = compiled.model.simulation.constraint_tolerance
     problems = residual_problems(compiled, x0, p, tolerance)

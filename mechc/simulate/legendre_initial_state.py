@@ -17,14 +17,14 @@ import numpy as np
 
 from ..codegen.initial_state import initial_values
 from ..errors import SimulationError
+from ..schema.dynamics import LegendreTransform, simulated_plant
 from ..schema.names import rate_name
 
 
 def is_legendre(compiled: Any) -> bool:
     """Whether ``compiled`` is a Lagrangian model simulated in (q, p) by the Legendre transform."""
-    sections = getattr(getattr(compiled, "model", None), "hamiltonian_sections", None)
-    return (sections is not None and sections.formulation == "hamiltonian" and sections.hamiltonian is None
-            and bool(getattr(compiled.module, "HAS_INITIAL_MOMENTA", False)))  # fmt: skip
+    model = compiled.model
+    return model is not None and isinstance(simulated_plant(model.dynamics), LegendreTransform)
 
 
 def legendre_rate_names(compiled: Any) -> tuple[str, ...]:

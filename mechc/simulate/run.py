@@ -11,7 +11,7 @@ from typing import Any
 import numpy as np
 
 from .. import __version__
-from ..derive.sanity import check_run_start
+from ..check import check_run_start
 from ..errors import SimulationError
 from .initial_constraints import constrained_initial_state
 from .legendre_initial_state import legendre_initial_state

@@ -1,20 +1,35 @@
-"""Build the symbolic :class:`MechanicalSystem` from a validated model."""
+"""Stage 3: the symbolic system of a validated model, built by the builder of its dynamics kind.
+
+``build_system`` looks the kind of ``model.dynamics`` up in ``mechc.formulations.FORMULATIONS``;
+the builders here are those of the Lagrangian kinds and of the wrappers (a Legendre
+transform and IDA-PBC build their plant, then mark the system with themselves).
+"""
 
 from __future__ import annotations
+
+from dataclasses import replace
 
 import symengine as se
 
 from ..expr.symbolic import to_symengine
-from .mechanical_system import MechanicalSystem, StopExpression
-from .port_hamiltonian_system import build_ida_pbc_target, build_port_hamiltonian_system
 from .mechanical_system import ConstraintExpression, MechanicalSystem, StopExpression
+from .port_hamiltonian_system import build_ida_pbc_target
 
 
-def build_system(model) -> MechanicalSystem:
+def build_system(model):
+    """The ``MechanicalSystem`` or ``PortHamiltonianSystem`` of ``model``, by the kind of its dynamics."""
+    return build_dynamics(model, model.dynamics)
+
+
+def build_dynamics(model, dynamics):
+    """The system of ``dynamics`` (the model's, or a plant inside it)."""
+    from ..formulations import FORMULATIONS
+
+    return FORMULATIONS[dynamics.kind].build(model, dynamics)
+
+
+def build_lagrangian_system(model, dynamics) -> MechanicalSystem:
     """Symbols for t, q, q_dot and parameters; definitions and inputs substituted in place."""
-    sections = getattr(model, "hamiltonian_sections", None)
-    if sections is not None and (sections.hamiltonian is not None or sections.port_hamiltonian is not None):
-        return build_port_hamiltonian_system(model, _resolve_named)
     time = se.Symbol("t")
     coordinate_names = tuple(model.coordinates)
     coordinates = tuple(se.Symbol(name) for name in coordinate_names)
@@ -32,24 +47,25 @@ def build_system(model) -> MechanicalSystem:
     def build(expression):
         return to_symengine(expression, symbols)
 
-    if model.lagrangian is not None:
-        lagrangian = build(model.lagrangian)
+    energy = dynamics.energy
+    if energy.lagrangian is not None:
+        lagrangian = build(energy.lagrangian)
         at_rest = {rate: se.Integer(0) for rate in rates}
         potential = -lagrangian.xreplace(at_rest)
         kinetic = lagrangian + potential
     else:
-        kinetic = build(model.kinetic) if model.kinetic is not None else se.Integer(0)
-        potential = build(model.potential) if model.potential is not None else se.Integer(0)
+        kinetic = build(energy.kinetic) if energy.kinetic is not None else se.Integer(0)
+        potential = build(energy.potential) if energy.potential is not None else se.Integer(0)
         lagrangian = kinetic - potential
 
     forces = tuple(
-        build(model.forces[name]) if name in model.forces else se.Integer(0) for name in coordinate_names
+        build(dynamics.forces[name]) if name in dynamics.forces else se.Integer(0) for name in coordinate_names
     )
     outputs = {name: build(expression) for name, expression in model.outputs.items()}
     stops = tuple(
         StopExpression(stop.name, build(stop.expression), stop.direction) for stop in model.stop_conditions
     )
-    system = MechanicalSystem(
+    return MechanicalSystem(
         name=model.name,
         time=time,
         coordinates=coordinates,
@@ -64,19 +80,52 @@ def build_system(model) -> MechanicalSystem:
         inputs=named_inputs,
         outputs=outputs,
         stop_conditions=stops,
-        energy_key="L" if model.lagrangian is not None else "kinetic",
-        formulation=sections.formulation if sections is not None else "lagrange",
-        controller=build_ida_pbc_target(sections.ida_pbc, build, symbols, model) if sections and sections.ida_pbc else None,
+        dynamics=dynamics,
+        symbols=symbols,
+        energy_key=energy.key,
         constraints=tuple(
             ConstraintExpression(c.name, c.kind, build(c.expression), c.alpha, c.beta, c.index)
-            for c in getattr(model, "constraints", ())
+            for c in dynamics.constraints
         ),
     )
-    if getattr(model, "mechanism", None) is not None:
-        from .rigid_bodies import with_mechanism
 
-        system = with_mechanism(system, model.mechanism, symbols)
-    return system
+
+def build_bodies_system(model, dynamics) -> MechanicalSystem:
+    """The Lagrangian system of the hand-written terms, with the bodies' energies, M, p and loads added."""
+    from .rigid_bodies import with_mechanism
+
+    system = build_lagrangian_system(model, dynamics)
+    return with_mechanism(system, dynamics.mechanism, system.symbols)
+
+
+def build_hamiltonian_system(model, dynamics):
+    """x = (q, p) with the canonical J, R = diag(0, D) and f = (0, Q) (eqs. 4.166, 4.177, 4.148)."""
+    from .port_hamiltonian_system import build_canonical_hamiltonian_system
+
+    return build_canonical_hamiltonian_system(model, dynamics, _resolve_named)
+
+
+def build_port_hamiltonian_system(model, dynamics):
+    """The states, H, J, R, g and port inputs as given (eq. 4.172)."""
+    from .port_hamiltonian_system import build_general_port_hamiltonian_system
+
+    return build_general_port_hamiltonian_system(model, dynamics, _resolve_named)
+
+
+def build_legendre_system(model, dynamics):
+    """The system of the Lagrangian plant, to be derived in (q, p)."""
+    return replace(build_dynamics(model, dynamics.plant), dynamics=dynamics)
+
+
+def build_ida_pbc_system(model, dynamics):
+    """The system of the plant with the IDA-PBC target (H_d or V_d, G, D_d, q*) in its symbols."""
+    plant = build_dynamics(model, dynamics.plant)
+    symbols = plant.symbols
+
+    def build(expression):
+        return to_symengine(expression, symbols)
+
+    return replace(plant, dynamics=dynamics, controller=build_ida_pbc_target(dynamics.controller, build, symbols, model))
 
 
 def _resolve_named(expressions: dict, symbols: dict) -> dict:

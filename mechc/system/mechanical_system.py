@@ -6,6 +6,7 @@ YAML and nothing of how equations are derived from it.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -44,6 +45,8 @@ class MechanicalSystem:
     coordinate. Inputs and definitions are already substituted into every expression;
     ``inputs`` keeps them by name so that they can be logged. ``energy_key`` names the
     model's key that gave the energies (``kinetic`` or ``L``), for located errors.
+    ``dynamics`` is the spec the system was built from (``schema.dynamics``); ``symbols``
+    maps every name the model's expressions use to its symengine object.
     """
 
     name: str
@@ -60,9 +63,10 @@ class MechanicalSystem:
     inputs: dict[str, Any]
     outputs: dict[str, Any]
     stop_conditions: tuple[StopExpression, ...]
+    dynamics: Any = None  # the model's spec (``schema.dynamics``): its ``kind`` picks the derivation
+    symbols: Mapping[str, Any] = field(default_factory=dict)  # every name of the model's expressions
     energy_key: str = "kinetic"
-    formulation: str = "lagrange"  # "hamiltonian": derive in (q, p) by a Legendre transform (eq. 4.149)
-    controller: Any = None  # an IdaPbcTarget: synthesise IDA-PBC forces (eq. 4.196)
+    controller: Any = None  # an IdaPbcTarget: IDA-PBC forces (eq. 4.196) join Q′ before deriving
     constraints: tuple[ConstraintExpression, ...] = ()
     # From `bodies` (system/rigid_bodies.py): M and p = ∂L/∂q̇ precomputed, so that Lagrange
     # need not differentiate T twice; point accelerations use the placeholders ``accelerations``.

@@ -7,12 +7,14 @@ Both Hamiltonian and port-Hamiltonian models become this one object:
   eq. (4.177), and its generalised forces Q as f = (0, Q) (eq. 4.148);
 * a ``port_hamiltonian`` model gives x, H, J, R, g and the inputs u directly.
 
-``controller`` holds the IDA-PBC section built into symengine objects (or ``None``).
+``controller`` holds the IDA-PBC section built into symengine objects (or ``None``); the
+forces it synthesises join ``force`` before deriving (``derive.ida_pbc.derive_ida_pbc``).
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from collections.abc import Mapping
+from dataclasses import dataclass, field
 from typing import Any
 
 import symengine as se
@@ -57,24 +59,65 @@ class PortHamiltonianSystem:
     inputs: dict[str, Any]
     outputs: dict[str, Any]
     stop_conditions: tuple[StopExpression, ...]
+    dynamics: Any = None  # the model's spec (``schema.dynamics``): its ``kind`` picks the derivation
+    symbols: Mapping[str, Any] = field(default_factory=dict)  # every name of the model's expressions
     controller: IdaPbcTarget | None = None
     damping: tuple[tuple[Any, ...], ...] | None = None
     parameter_values: tuple[float, ...] = ()
     initial_state: tuple[float, ...] = ()
+    observed_extra: dict[str, Any] = field(default_factory=dict)  # further logged quantities (IDA-PBC: H_d, β)
 
 
-def build_port_hamiltonian_system(model, resolve_named) -> PortHamiltonianSystem:
-    """Symbols for t, the state and the parameters; definitions and inputs inlined."""
-    sections = model.hamiltonian_sections
+def build_canonical_hamiltonian_system(model, dynamics, resolve_named) -> PortHamiltonianSystem:
+    """A `hamiltonian` model in x = (q, p): J canonical (4.166), R = diag(0, D) (4.177), f = (0, Q) (4.148)."""
+    coordinate_names = tuple(model.coordinates)
+    state_names = coordinate_names + tuple(f"p_{q}" for q in coordinate_names)
+    build, matrix, symbols, common = _common(model, dynamics, state_names, resolve_named)
+    section = dynamics.section
+    N, n = len(state_names), len(coordinate_names)
+    zero = se.Integer(0)
+    H = build(section.H)
+    damping = matrix(section.damping) if section.damping else None
+    J = tuple(
+        tuple(se.Integer(1) if j == i + n else se.Integer(-1) if i == j + n else zero for j in range(N))
+        for i in range(N)
+    )
+    R = tuple(
+        tuple(damping[i - n][j - n] if damping and i >= n and j >= n else zero for j in range(N))
+        for i in range(N)
+    )
+    forces = tuple(build(dynamics.forces[q]) if q in dynamics.forces else zero for q in coordinate_names)
+    momenta = section.momenta
+    initial = tuple(c.initial for c in model.coordinates.values()) + tuple(momenta.get(q, 0.0) for q in model.coordinates)
+    return PortHamiltonianSystem(
+        kind="hamiltonian", coordinate_names=coordinate_names, hamiltonian=H, J=J, R=R,
+        g=tuple(() for _ in range(N)), port_inputs=(), port_input_names=(), force=(zero,) * n + forces,
+        n_coordinates=n, damping=damping, initial_state=initial, **common,
+    )  # fmt: skip
+
+
+def build_general_port_hamiltonian_system(model, dynamics, resolve_named) -> PortHamiltonianSystem:
+    """A `port_hamiltonian` model: its states, H, J, R (default 0), g and port inputs as given (4.172)."""
+    section = dynamics.section
+    state_names = tuple(section.states)
+    build, matrix, symbols, common = _common(model, dynamics, state_names, resolve_named)
+    N = len(state_names)
+    zero = se.Integer(0)
+    port_names = tuple(section.inputs)
+    return PortHamiltonianSystem(
+        kind="port_hamiltonian", coordinate_names=(), hamiltonian=build(section.H), J=matrix(section.J),
+        R=matrix(section.R) if section.R is not None else tuple((zero,) * N for _ in range(N)),
+        g=matrix(section.g) if section.g is not None else tuple(() for _ in range(N)),
+        port_inputs=tuple(common["inputs"][u] for u in port_names), port_input_names=port_names,
+        force=(zero,) * N, n_coordinates=0, initial_state=tuple(section.states.values()), **common,
+    )  # fmt: skip
+
+
+def _common(model, dynamics, state_names, resolve_named):
+    """Symbols for t, the state and the parameters (definitions and inputs inlined), and the fields they give."""
     time = se.Symbol("t")
     parameter_names = tuple(model.parameters)
     parameters = tuple(se.Symbol(name) for name in parameter_names)
-    if sections.hamiltonian is not None:
-        coordinate_names = tuple(model.coordinates)
-        state_names = coordinate_names + tuple(f"p_{q}" for q in coordinate_names)
-    else:
-        coordinate_names = ()
-        state_names = tuple(sections.port_hamiltonian.states)
     state = tuple(se.Symbol(name) for name in state_names)
     symbols: dict[str, Any] = {"t": time, **dict(zip(state_names, state)), **dict(zip(parameter_names, parameters))}
     inputs = resolve_named({**model.definitions, **model.inputs}, symbols)
@@ -86,77 +129,21 @@ def build_port_hamiltonian_system(model, resolve_named) -> PortHamiltonianSystem
     def matrix(rows):
         return tuple(tuple(build(e) for e in row) for row in rows)
 
-    N = len(state)
-    zero = se.Integer(0)
-    damping = None
-    if sections.hamiltonian is not None:
-        n = len(coordinate_names)
-        H = build(sections.hamiltonian.H)
-        damping = matrix(sections.hamiltonian.damping) if sections.hamiltonian.damping else None
-        J = tuple(
-            tuple(se.Integer(1) if j == i + n else se.Integer(-1) if i == j + n else zero for j in range(N))
-            for i in range(N)
-        )
-        R = tuple(
-            tuple(damping[i - n][j - n] if damping and i >= n and j >= n else zero for j in range(N))
-            for i in range(N)
-        )
-        g: tuple = tuple(() for _ in range(N))
-        port_inputs: tuple = ()
-        port_names: tuple = ()
-        forces = tuple(build(model.forces[q]) if q in model.forces else zero for q in coordinate_names)
-        force = (zero,) * n + forces
-        kind = "hamiltonian"
-    else:
-        n = 0
-        phs = sections.port_hamiltonian
-        H = build(phs.H)
-        J = matrix(phs.J)
-        R = matrix(phs.R) if phs.R is not None else tuple((zero,) * N for _ in range(N))
-        g = matrix(phs.g) if phs.g is not None else tuple(() for _ in range(N))
-        port_names = tuple(phs.inputs)
-        port_inputs = tuple(named_inputs[u] for u in port_names)
-        force = (zero,) * N
-        kind = "port_hamiltonian"
-    controller = None
-    if sections.ida_pbc is not None:
-        controller = build_ida_pbc_target(sections.ida_pbc, build, symbols, model)
-    return PortHamiltonianSystem(
-        kind=kind,
+    common = dict(
         name=model.name,
         time=time,
         state=state,
         state_names=state_names,
-        coordinate_names=coordinate_names,
         parameters=parameters,
         parameter_names=parameter_names,
-        hamiltonian=H,
-        J=J,
-        R=R,
-        g=g,
-        port_inputs=port_inputs,
-        port_input_names=port_names,
-        force=force,
-        n_coordinates=n,
         inputs=named_inputs,
         outputs={name: build(e) for name, e in model.outputs.items()},
         stop_conditions=tuple(StopExpression(s.name, build(s.expression), s.direction) for s in model.stop_conditions),
-        controller=controller,
-        damping=damping,
         parameter_values=tuple(model.parameters[name].value for name in parameter_names),
-        initial_state=_initial_state(model),
+        dynamics=dynamics,
+        symbols=symbols,
     )
-
-
-def _initial_state(model) -> tuple[float, ...]:
-    """x(0): (q(0), p(0)) for a Hamiltonian model, the states' values for a port-Hamiltonian one."""
-    sections = model.hamiltonian_sections
-    if sections.hamiltonian is not None:
-        momenta = sections.hamiltonian.momenta
-        return tuple(c.initial for c in model.coordinates.values()) + tuple(
-            momenta.get(q, 0.0) for q in model.coordinates
-        )
-    return tuple(sections.port_hamiltonian.states.values())
+    return build, matrix, symbols, common
 
 
 def build_ida_pbc_target(section, build, symbols, model) -> IdaPbcTarget:

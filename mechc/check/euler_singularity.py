@@ -13,9 +13,10 @@ from __future__ import annotations
 import numpy as np
 
 from ..errors import Diagnostic, ModelError
+from ..schema.dynamics import mechanism_of
 from ..system.rigid_bodies import EULER_SINGULARITY_COS, SINGULARITY_SUFFIX
 
-STAGE = "deriving (free joints)"
+STAGE = "checking the equations (free joints)"
 
 
 def check_euler_angles(compiled, model, *, parameters=None, state=None) -> None:
@@ -26,7 +27,7 @@ def check_euler_angles(compiled, model, *, parameters=None, state=None) -> None:
     cos θ is read back from the first. A start inside the band would cross neither.
     """
     names = tuple(getattr(compiled.module, "EVENT_NAMES", ()))
-    free = [b for b in model.mechanism.bodies if b.joint.kind == "free" and b.name + SINGULARITY_SUFFIX in names]
+    free = [b for b in mechanism_of(model.dynamics).bodies if b.joint.kind == "free" and b.name + SINGULARITY_SUFFIX in names]
     if not free:
         return
     values = np.zeros(len(names))

@@ -1,4 +1,4 @@
-"""Checks of the constraints at the initial state, reported at the constraint in the model file.
+"""The constraints of the derived equations at the initial state, reported at the constraint in the model file.
 
 * The rows of G (eqs. 4.4, 4.88) must be independent, or λ is not determined: a row that
   adds no rank (singular values by SVD, ``RANK_TOLERANCE``) names its constraint as redundant.
@@ -15,7 +15,7 @@ import numpy as np
 
 from ..errors import Diagnostic, ModelError
 
-STAGE = "deriving (constrained lagrange)"
+STAGE = "checking the equations (constraints)"
 # A singular value below this fraction of the largest means dependent rows in float64.
 RANK_TOLERANCE = 1e-10
 
