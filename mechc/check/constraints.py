@@ -35,10 +35,10 @@ def check_constraints(compiled, model, *, project_initial: bool = False) -> None
 
 
 def constraint_residuals(compiled, x, p, t: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
-    """(f of the holonomic rows, G q̇ + G_t of every row) at the state ``x``."""
+    """(φ of the position rows, G v + G_t of the velocity rows) at the state ``x`` (rows of the layout)."""
     module = compiled.module
-    position = np.zeros(len(module.HOLONOMIC_ROWS))
-    velocity = np.zeros(module.N_CONSTRAINT)
+    position = np.zeros(module.N_POSITION_ROW)
+    velocity = np.zeros(module.N_VELOCITY_ROW)
     module.constraint_residuals(float(t), np.asarray(x, dtype=float), np.asarray(p, dtype=float), position, velocity)
     return position, velocity
 
@@ -47,14 +47,15 @@ def residual_problems(compiled, x, p, tolerance: float) -> list[Diagnostic]:
     """One diagnostic per constraint whose residual at ``x`` exceeds ``tolerance``."""
     module, model = compiled.module, compiled.model
     position, velocity = constraint_residuals(compiled, x, p)
-    at_position = dict(zip((module.CONSTRAINT_NAMES[k] for k in module.HOLONOMIC_ROWS), position))
+    at_position = dict(zip(module.POSITION_ROW_NAMES, position))
+    at_velocity = dict(zip(module.VELOCITY_ROW_NAMES, velocity))
     problems = []
-    for k, name in enumerate(module.CONSTRAINT_NAMES):
+    for name in module.CONSTRAINT_NAMES:
         values = []
         if name in at_position and not abs(at_position[name]) <= tolerance:
             values.append(f"f = {at_position[name]:.3g}")
-        if not abs(velocity[k]) <= tolerance:
-            values.append(f"{'df/dt' if name in at_position else 'g'} = {velocity[k]:.3g}")
+        if not abs(at_velocity[name]) <= tolerance:
+            values.append(f"{'df/dt' if name in at_position else 'g'} = {at_velocity[name]:.3g}")
         if values:
             problems.append(
                 Diagnostic(
@@ -70,9 +71,9 @@ def residual_problems(compiled, x, p, tolerance: float) -> list[Diagnostic]:
 
 def _require_independent_rows(compiled, model, x0, p) -> None:
     module = compiled.module
-    jacobian = np.zeros((module.N_CONSTRAINT, module.N_COORDINATE))
+    jacobian = np.zeros((module.N_VELOCITY_ROW, module.N_VELOCITY))  # G = ∂g/∂v, one row per constraint
     module.constraint_jacobian(0.0, x0, p, jacobian)
-    names = module.CONSTRAINT_NAMES
+    names = module.VELOCITY_ROW_NAMES
     if not np.all(np.isfinite(jacobian)):
         row = int(np.flatnonzero(~np.all(np.isfinite(jacobian), axis=1))[0])
         raise ModelError(

@@ -1,15 +1,18 @@
-"""Kernels of the constraints: residuals, Jacobian G, and the projection onto the manifold.
+"""Kernels of the invariants of the state layout: residuals, Jacobians, and the projection onto them.
 
-Every generated module defines ``project(t, x, p) -> int`` (a no-op returning 0 without
-constraints), so the integrator loops can always call it. With constraints it
+They are generated from ``eom.layout`` (``mechc.derive.state_layout``), x = (q, v, z) with
+nq positions and nv velocities, so that q̇ = N(q) v with nq ≠ nv (unit quaternions) needs
+nothing special. Every generated module defines ``project(t, x, p) -> int`` (a no-op
+returning 0 without invariants), so the integrator loops can always call it. Otherwise it
 
-1. moves q onto f(q, t) = 0 (holonomic rows) by Gauss–Newton with the minimum-norm step
-   Δq = −G_hᵀ (G_h G_hᵀ)⁻¹ f, up to ``PROJECTION_ITERATIONS`` times (quadratic
-   convergence: two or three iterations reach round-off from the drift of one step);
-2. moves q̇ onto G q̇ + G_t = 0 (every row, eq. 4.4) with the minimum-norm step
-   Δq̇ = −Gᵀ (G Gᵀ)⁻¹ (G q̇ + G_t), one linear solve.
+1. moves q onto the position rows φ(t, q) = 0 (holonomic constraints f, unit norms) by
+   Gauss–Newton with the minimum-norm step Δq = −Jᵀ (J Jᵀ)⁻¹ φ, J = ∂φ/∂q, up to
+   ``PROJECTION_ITERATIONS`` times (quadratic convergence: two or three iterations reach
+   round-off from the drift of one step);
+2. moves v onto the velocity rows g = G v + G_t = 0 (every constraint, eq. 4.4) with the
+   minimum-norm step Δv = −Gᵀ (G Gᵀ)⁻¹ g, one linear solve.
 
-It returns 6 (singular constraints) when G Gᵀ is singular. ``constraint_residuals`` and
+It returns 6 (singular constraints) when J Jᵀ or G Gᵀ is singular. ``constraint_residuals`` and
 ``constraint_jacobian`` are also emitted as plain numpy (no JIT) for the checks at the
 initial state (``mechc.check.constraints``).
 """
@@ -33,99 +36,110 @@ def project(t, x, p):
 PROJECT = f'''
 {KERNEL_DECORATOR}
 def project(t, x, p):
-    """Project q onto f(q, t) = 0 and then q_dot onto G q_dot + G_t = 0; 0, or 6 if G Gᵀ is singular."""
-    n = N_COORDINATE
-    m = N_CONSTRAINT
-    h = HOLONOMIC_ROWS.shape[0]
+    """Project q onto the position rows φ(t, q) = 0 and then v onto the velocity rows g = 0; 0, or 6 if singular."""
+    nq = N_POSITION
+    nv = N_VELOCITY
+    h = N_POSITION_ROW
+    m = N_VELOCITY_ROW
     position = np.empty(max(h, 1))
-    velocity = np.empty(m)
-    G = np.empty((m, n))
+    velocity = np.empty(max(m, 1))
     if h > 0:
+        J = np.empty((h, nq))
         for _ in range({PROJECTION_ITERATIONS}):
             constraint_residuals_jit(t, x, p, position, velocity)
             size = 0.0
             worst = 0.0
-            for i in range(n):
+            for i in range(nq):
                 size = max(size, abs(x[i]))
             for a in range(h):
                 worst = max(worst, abs(position[a]))
             if worst <= {PROJECTION_TOLERANCE!r} * (1.0 + size):
                 break
-            constraint_jacobian_jit(t, x, p, G)
+            position_jacobian_jit(t, x, p, J)
             A = np.empty((h, h))
             for a in range(h):
                 for b in range(h):
                     s = 0.0
-                    for i in range(n):
-                        s += G[HOLONOMIC_ROWS[a], i] * G[HOLONOMIC_ROWS[b], i]
+                    for i in range(nq):
+                        s += J[a, i] * J[b, i]
                     A[a, b] = s
             mu = position[:h].copy()
             status = _solve_general(A, mu)
             if status != 0:
                 return status
-            for i in range(n):
+            for i in range(nq):
                 for a in range(h):
-                    x[i] -= G[HOLONOMIC_ROWS[a], i] * mu[a]
-    constraint_residuals_jit(t, x, p, position, velocity)
-    constraint_jacobian_jit(t, x, p, G)
-    A = np.empty((m, m))
-    for a in range(m):
-        for b in range(m):
-            s = 0.0
-            for i in range(n):
-                s += G[a, i] * G[b, i]
-            A[a, b] = s
-    status = _solve_general(A, velocity)
-    if status != 0:
-        return status
-    for i in range(n):
+                    x[i] -= J[a, i] * mu[a]
+    if m > 0:
+        G = np.empty((m, nv))
+        constraint_residuals_jit(t, x, p, position, velocity)
+        constraint_jacobian_jit(t, x, p, G)
+        A = np.empty((m, m))
         for a in range(m):
-            x[n + i] -= G[a, i] * velocity[a]
+            for b in range(m):
+                s = 0.0
+                for i in range(nv):
+                    s += G[a, i] * G[b, i]
+                A[a, b] = s
+        rows = velocity[:m].copy()
+        status = _solve_general(A, rows)
+        if status != 0:
+            return status
+        for i in range(nv):
+            for a in range(m):
+                x[nq + i] -= G[a, i] * rows[a]
     return 0
 '''
 
 
 def constraint_sources(eom: EquationsOfMotion) -> str:
-    """Constants and kernels of the constraints of ``eom`` (only ``project`` when there are none)."""
+    """Constants and kernels of the invariants of ``eom``\'s layout (only ``project`` when there are none)."""
+    layout = eom.layout
     rows = eom.constraints
-    if rows is None:
-        return "N_CONSTRAINT = 0\n\n\n" + NO_CONSTRAINTS.strip("\n") + "\n"
     constants = [
-        f"N_CONSTRAINT = {len(rows.names)}",
-        f"N_COORDINATE = {len(eom.coordinate_names)}",
-        f"CONSTRAINT_NAMES = {rows.names!r}",
-        f"CONSTRAINT_KINDS = {rows.kinds!r}",
-        f"HOLONOMIC_ROWS = np.array({list(rows.holonomic_rows)!r}, dtype=np.int64)",
+        f"N_CONSTRAINT = {len(rows.names) if rows is not None else 0}",
+        f"N_POSITION = {layout.nq}",
+        f"N_VELOCITY = {layout.nv}",
+    ]
+    if not layout.invariants:
+        return "\n".join(constants) + "\n\n\n" + NO_CONSTRAINTS.strip("\n") + "\n"
+    constants += [
+        f"N_POSITION_ROW = {len(layout.position_rows)}",
+        f"N_VELOCITY_ROW = {len(layout.velocity_rows)}",
+        f"POSITION_ROW_NAMES = {tuple(r.name for r in layout.position_rows)!r}",
+        f"VELOCITY_ROW_NAMES = {tuple(r.name for r in layout.velocity_rows)!r}",
+        f"CONSTRAINT_NAMES = {rows.names if rows is not None else ()!r}",
+        f"CONSTRAINT_KINDS = {rows.kinds if rows is not None else ()!r}",
+        f"HOLONOMIC_ROWS = np.array({list(rows.holonomic_rows) if rows is not None else []!r}, dtype=np.int64)",
     ]
     parts = ["\n".join(constants)]
     for name, arrays, decorator in (("", True, None), ("_jit", False, KERNEL_DECORATOR)):
         parts.append(_residuals(eom, name, arrays, decorator))
-        parts.append(_jacobian(eom, name, arrays, decorator))
+        parts.append(_jacobian(eom, "constraint_jacobian", layout.velocity_rows, layout.nv, name, arrays, decorator))
+        parts.append(_jacobian(eom, "position_jacobian", layout.position_rows, layout.nq, name, arrays, decorator))
     parts.append(PROJECT.strip("\n"))
     return "\n\n\n".join(parts) + "\n"
 
 
 def _residuals(eom: EquationsOfMotion, suffix: str, arrays: bool, decorator: str | None) -> str:
-    """``constraint_residuals(t, x, p, position, velocity)``: f of the holonomic rows, g of every row."""
-    rows = eom.constraints
-    holonomic = [rows.position_residuals[k] for k in rows.holonomic_rows]
-    lines, results = _KernelWriter(eom, arrays=arrays).body(holonomic + list(rows.velocity_residuals))
+    """``constraint_residuals(t, x, p, position, velocity)``: φ of the position rows, g of the velocity rows."""
+    layout = eom.layout
+    position, velocity = layout.position_rows, layout.velocity_rows
+    lines, results = _KernelWriter(eom, arrays=arrays).body([r.residual for r in position + velocity])
     body = list(lines)
-    body += [f"    position[{a}] = {value}" for a, value in enumerate(results[: len(holonomic)])]
-    body += [f"    velocity[{k}] = {value}" for k, value in enumerate(results[len(holonomic) :])]
+    body += [f"    position[{a}] = {value}" for a, value in enumerate(results[: len(position)])]
+    body += [f"    velocity[{k}] = {value}" for k, value in enumerate(results[len(position) :])]
     return _function(f"constraint_residuals{suffix}(t, x, p, position, velocity)", body, arrays, decorator)
 
 
-def _jacobian(eom: EquationsOfMotion, suffix: str, arrays: bool, decorator: str | None) -> str:
-    """``constraint_jacobian(t, x, p, out)``: G, one row per constraint (eqs. 4.4, 4.88)."""
-    rows = eom.constraints
-    n = len(eom.coordinate_names)
-    entries = [rows.jacobian[k][i] for k in range(len(rows.names)) for i in range(n)]
+def _jacobian(eom: EquationsOfMotion, kernel: str, rows, width: int, suffix: str, arrays: bool,
+              decorator: str | None) -> str:  # fmt: skip
+    """``constraint_jacobian(t, x, p, out)``: G = ∂g/∂v of the velocity rows (eqs. 4.4, 4.88), m × nv;
+    ``position_jacobian(t, x, p, out)``: ∂φ/∂q of the position rows, h × nq."""
+    entries = [row.jacobian[i] for row in rows for i in range(width)]
     lines, results = _KernelWriter(eom, arrays=arrays).body(entries)
-    body = list(lines) + [f"    out[{e // n}, {e % n}] = {value}" for e, value in enumerate(results)]
-    return _function(f"constraint_jacobian{suffix}(t, x, p, out)", body, arrays, decorator)
-
-
+    body = list(lines) + [f"    out[{e // width}, {e % width}] = {value}" for e, value in enumerate(results)]
+    return _function(f"{kernel}{suffix}(t, x, p, out)", body, arrays, decorator)
 def _function(signature: str, body: list[str], arrays: bool, decorator: str | None) -> str:
     if arrays:  # plain numpy, for the checks at the initial state: inf and NaN are reported there
         body = _quietly(body)

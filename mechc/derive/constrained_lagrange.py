@@ -47,6 +47,7 @@ from ..errors import Diagnostic, ModelError
 from ..system import MechanicalSystem
 from .equations_of_motion import EquationsOfMotion, LinearSolve
 from .integrability import integrability_warning
+from .state_layout import Invariant
 from .lagrange import derive_lagrange
 
 STAGE = "deriving (constrained lagrange)"
@@ -144,8 +145,19 @@ def derive_constrained_lagrange(system: MechanicalSystem, *, location=None) -> E
         observed_extra={**free.observed_extra, **observed},
         warnings=free.warnings + tuple(warnings),
         constraints=rows,
+        layout=replace(free.layout, invariants=_invariants(rows)),
         recursive_solve=None,  # the recursion knows no constraints: the saddle-point system is solved
     )
+
+
+def _invariants(rows: ConstraintRows) -> tuple[Invariant, ...]:
+    """The position rows f = 0 (Jacobian ∂f/∂q) of the holonomic constraints, then the velocity rows
+    g = G q̇ + G_t = 0 (Jacobian G) of every constraint, in constraint order (v = q̇, N = I)."""
+    position = tuple(Invariant(rows.names[k], "holonomic", "position", rows.position_residuals[k], rows.jacobian[k])
+                     for k in rows.holonomic_rows)  # fmt: skip
+    velocity = tuple(Invariant(name, kind, "velocity", g, G)
+                     for name, kind, g, G in zip(rows.names, rows.kinds, rows.velocity_residuals, rows.jacobian))  # fmt: skip
+    return position + velocity
 
 
 def _require_affine(system: MechanicalSystem, constraint, row, location) -> None:

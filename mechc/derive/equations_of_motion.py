@@ -11,13 +11,18 @@ The state derivative is given in two steps, as the generated kernel computes it:
    eq. 4.87 with ``v = (q̈, λ)``; for a Legendre transform ``M q̇ = p``, eq. 4.149);
 2. ``rates``: ``ẋ_i`` as expressions of ``t, x, p`` and ``v``.
 
-Nothing is inverted symbolically.
+Nothing is inverted symbolically. ``layout`` says what the state is: positions q,
+velocities v with q̇ = N(q) v, other states, and the invariants with their residuals
+and Jacobians (:mod:`.state_layout`), from which projection and the constraint kernels
+are generated.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
 from typing import Any
+
+from .state_layout import StateLayout
 
 
 @dataclass(frozen=True)
@@ -124,6 +129,14 @@ class EquationsOfMotion:
     # (an explicit H(q, p), a port-Hamiltonian state). With constraints the solve's matrix is the KKT
     # matrix [[M, −Gᵀ], [G, 0]] (eq. 4.87); M is what must be positive definite.
     mass_matrix: tuple[tuple[Any, ...], ...] | None = None
+    # x = (q, v, z) with q̇ = N(q) v and the invariants (constraint rows, unit norms): ``state_layout.py``.
+    layout: StateLayout | None = None
+
+    def __post_init__(self) -> None:
+        if self.layout is None:
+            object.__setattr__(self, "layout", StateLayout(positions=(), others=tuple(self.state)))
+        if tuple(self.layout.state) != tuple(self.state):
+            raise ValueError("the layout's (positions, velocities, others) must be the state, in its order")
 
     @property
     def energy(self) -> Any:

@@ -16,6 +16,7 @@ import symengine as se
 from ..errors import Diagnostic, ModelError
 from ..system import MechanicalSystem
 from .equations_of_motion import EnergyBalance, EquationsOfMotion, LinearSolve
+from .state_layout import StateLayout
 
 
 def derive_lagrange(system: MechanicalSystem, *, location=None) -> EquationsOfMotion:
@@ -83,6 +84,7 @@ def derive_lagrange(system: MechanicalSystem, *, location=None) -> EquationsOfMo
         body_poses=system.body_poses,
         recursive_solve=_recursive_solve(system),
         mass_matrix=tuple(tuple(row) for row in mass),
+        layout=StateLayout(positions=tuple(q), velocities=tuple(qd)),
     )
 
 

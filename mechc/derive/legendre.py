@@ -20,6 +20,7 @@ import symengine as se
 from ..errors import Diagnostic, ModelError
 from ..system import MechanicalSystem
 from .equations_of_motion import EnergyBalance, EquationsOfMotion, LinearSolve
+from .state_layout import StateLayout
 from .lagrange import _require_rate_independent_mass
 
 
@@ -90,4 +91,5 @@ def derive_legendre(system: MechanicalSystem, *, location=None) -> EquationsOfMo
         observed_extra=observed,
         initial_momenta=tuple(momentum_expressions),
         mass_matrix=tuple(tuple(row) for row in mass),
+        layout=StateLayout(positions=tuple(q), others=momenta),
     )

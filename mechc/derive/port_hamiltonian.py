@@ -18,6 +18,7 @@ import symengine as se
 
 from ..system import PortHamiltonianSystem
 from .equations_of_motion import EnergyBalance, EquationsOfMotion, HamiltonianStructure
+from .state_layout import StateLayout
 from .structure_checks import check_positive_semidefinite, check_skew_symmetric, energy_maximum_warning
 
 
@@ -105,6 +106,7 @@ def derive_port_hamiltonian(system: PortHamiltonianSystem, *, location=None) -> 
         stop_conditions=system.stop_conditions,
         observed_extra=observed,
         warnings=tuple(warnings),
+        layout=StateLayout(positions=tuple(x[:n]), others=tuple(x[n:])),
         structure=HamiltonianStructure(
             gradient=tuple(gradient),
             structure=tuple(tuple(row) for row in structure),
