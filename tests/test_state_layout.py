@@ -190,3 +190,15 @@ def test_a_layout_with_more_positions_than_velocities_needs_its_kinematics():
         StateLayout(positions=q, velocities=v)
     with pytest.raises(ValueError, match="4 × 3"):
         StateLayout(positions=q, velocities=v, kinematics=((1, 0, 0),) * 3)
+
+
+def test_a_vehicle_state_fits_the_layout_and_a_holonomic_row_gets_its_velocity_jacobian():
+    """Planar vehicle η = (x, y, ψ), ν = (u, v, r) body velocities, η̇ = J(ψ) ν: the row f = y − c has
+    ḟ = ∂f/∂η J ν = sin ψ u + cos ψ v, so its velocity row is ∂f/∂η J = (sin ψ, cos ψ, 0)."""
+    x, y, psi, u, v, r, c = se.symbols("x y psi u v r c")
+    J = ((se.cos(psi), -se.sin(psi), 0), (se.sin(psi), se.cos(psi), 0), (0, 0, 1))
+    layout = StateLayout(positions=(x, y, psi), velocities=(u, v, r), kinematics=J)
+    assert layout.position_rates() == (se.cos(psi) * u - se.sin(psi) * v, se.sin(psi) * u + se.cos(psi) * v, r)
+    f = y - c
+    row = layout.velocity_jacobian([f.diff(s) for s in layout.positions])
+    assert [se.expand(e - g) for e, g in zip(row, (se.sin(psi), se.cos(psi), 0))] == [0, 0, 0]
