@@ -19,7 +19,7 @@ def check_run_start(compiled, parameters: np.ndarray, x0: np.ndarray) -> None:
 
     Each body's mass properties at these numbers, and no free joint starting at the Euler-angle singularity.
     """
-    model = compiled.model
+    model = getattr(compiled, "model", None)  # simulate() takes any object with the CompiledModel layout
     if model is None or mechanism_of(model.dynamics) is None:
         return
     from .euler_singularity import check_euler_angles

@@ -20,7 +20,8 @@ from ..schema.dynamics import mechanism_of
 def body_logger(compiled, run) -> Callable[[Any], None] | None:
     """An ``extra_logger(rec)`` for ``write_rrd`` when the model has bodies, else None."""
     names = tuple(getattr(compiled.module, "BODY_NAMES", ()))
-    mechanism = mechanism_of(compiled.model.dynamics) if compiled.model is not None else None
+    model = getattr(compiled, "model", None)
+    mechanism = mechanism_of(model.dynamics) if model is not None else None
     if not names or mechanism is None:
         return None
 

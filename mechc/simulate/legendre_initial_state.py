@@ -23,7 +23,7 @@ from ..schema.names import rate_name
 
 def is_legendre(compiled: Any) -> bool:
     """Whether ``compiled`` is a Lagrangian model simulated in (q, p) by the Legendre transform."""
-    model = compiled.model
+    model = getattr(compiled, "model", None)  # simulate() takes any object with the CompiledModel layout
     return model is not None and isinstance(simulated_plant(model.dynamics), LegendreTransform)
 
 
