@@ -31,11 +31,19 @@ def test_huge_gravity_is_a_run_outcome_not_a_division_error(integrator):
     assert "blew up" in result.output or "step size fell below" in result.output
 
 
-def test_mass_near_the_largest_float_is_a_run_outcome(tmp_path):
+def test_mass_near_the_largest_float_in_the_file_is_a_located_error(tmp_path):
+    # m*g = 9.81e308 overflows at the default values written in the file: refused where it stands.
     heavy = tmp_path / "heavy.yaml"
     heavy.write_text((MODELS / "pendulum.yaml").read_text().replace(
         "m: {value: 1.0, unit: kg, description: mass of the bob}", "m: 1.0e308"))  # fmt: skip
     result = _simulate(heavy)
+    assert result.exit_code == 2, result.output
+    assert "`m*g` is not finite at the default parameter values" in result.output
+
+
+def test_mass_near_the_largest_float_set_for_a_run_is_a_run_outcome():
+    # The same mass given for one run (no validation at defaults) ends as an outcome, not a ZeroDivisionError.
+    result = _simulate(MODELS / "pendulum.yaml", "--set", "m=1e308")
     assert result.exit_code == 1, result.output
     assert "The state became NaN or infinite" in result.output
 

@@ -14,12 +14,14 @@ import numpy as np
 
 from ..expr import evaluate
 from ..kinematics.rotation import quaternion_from_matrix
+from ..schema.dynamics import mechanism_of
 
 
 def body_logger(compiled, run) -> Callable[[Any], None] | None:
     """An ``extra_logger(rec)`` for ``write_rrd`` when the model has bodies, else None."""
     names = tuple(getattr(compiled.module, "BODY_NAMES", ()))
-    mechanism = getattr(compiled.model, "mechanism", None)
+    model = getattr(compiled, "model", None)
+    mechanism = mechanism_of(model.dynamics) if model is not None else None
     if not names or mechanism is None:
         return None
 
