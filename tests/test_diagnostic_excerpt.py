@@ -8,7 +8,7 @@ stays under the character the message is about.
 from __future__ import annotations
 
 import pytest
-from hypothesis import given
+from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from mechc.errors import EXCERPT_WIDTH, Diagnostic, ModelError, SourceSpan, excerpt
@@ -50,6 +50,8 @@ def test_a_file_of_one_huge_line_of_control_characters_gives_a_short_message():
     assert len(formatted) < 2000 and "\x01" not in formatted
 
 
+# Generation speed depends on the machine's load (CI shares its cores), not on the code under test.
+@settings(suppress_health_check=[HealthCheck.too_slow], deadline=None)
 @given(
     line=st.text(max_size=600),
     column=st.integers(min_value=1, max_value=700),
