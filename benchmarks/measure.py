@@ -26,20 +26,21 @@ DOPRI5_RTOL = 1e-8
 DOPRI5_ATOL = 1e-10
 RHS_LOOP_SECONDS = 0.3  # the timed rhs loop runs this long, so timer resolution does not matter
 
-_RHS_LOOP_SOURCE = '''"""Benchmark helper: calls the generated rhs in a jitted loop (no Python call overhead)."""
+_RHS_LOOP_SOURCE = '''"""Benchmark helper: calls the model's compiled rhs in a jitted loop (no Python call overhead)."""
 import numpy as np
 from numba import njit
-from {module} import N_STATE, rhs
+from {drivers} import address
 
 
 @njit
-def rhs_loop(x0, p, count):
+def rhs_loop(rhs, x0, p, n_rates, count):
     """``count`` rhs evaluations; each state is nudged by the last derivative, so none can be hoisted."""
+    n = x0.shape[0]
     x = x0.copy()
-    dx = np.zeros(N_STATE)
+    dx = np.zeros(n_rates)
     for _ in range(count):
-        rhs(0.0, x, p, dx)
-        for i in range(N_STATE):
+        rhs(0.0, address(x), address(p), address(dx))
+        for i in range(n):
             x[i] = x0[i] + 1e-9 * dx[i]
     return dx
 '''
@@ -73,25 +74,24 @@ def _inputs(compiled):
 
 
 def _first_calls(compiled) -> dict:
-    """Seconds of the first call of rhs, the RK4 loop, the dopri5 loop and observe_all (compile or cache load).
+    """Seconds of the first use of the rhs kernel, the RK4 driver, the dopri5 driver and the observe kernel
+    (compile or cache load), in that order.
 
     Also the CPU seconds of all four (``first_calls_cpu_s``): on a shared machine they say
     what the compilation itself cost, whatever else ran beside it.
     """
     import numpy as np
 
-    from mechc.simulate import simulate
     from mechc.simulate.integrators import RK4, Dopri5
 
-    module = compiled.module
+    kernels = compiled.kernels
     x0, p, directions = _inputs(compiled)
     one = np.zeros(1)
     cpu = time.process_time()
-    _, rhs_s = _timed(module.rhs, 0.0, x0.copy(), p, np.zeros_like(x0))
-    _, rk4_s = _timed(RK4(step=RK4_STEP).run, module, x0, p, one, 1, directions)
-    _, dopri5_s = _timed(Dopri5(rtol=DOPRI5_RTOL, atol=DOPRI5_ATOL).run, module, x0, p, one, 1, directions)
-    # A one-step run: what is left to compile is observe_all's jitted state_rates_all.
-    _, observe_s = _timed(simulate, compiled, integrator=RK4(step=RK4_STEP), duration=RK4_STEP, dt=RK4_STEP)
+    _, rhs_s = _timed(kernels.native, "rhs")
+    _, rk4_s = _timed(RK4(step=RK4_STEP).run, kernels, x0, p, one, 1, directions)
+    _, dopri5_s = _timed(Dopri5(rtol=DOPRI5_RTOL, atol=DOPRI5_ATOL).run, kernels, x0, p, one, 1, directions)
+    _, observe_s = _timed(kernels.native, "observe")
     cpu = time.process_time() - cpu
     return {
         "first_rhs_s": rhs_s,
@@ -103,10 +103,11 @@ def _first_calls(compiled) -> dict:
 
 
 def _rhs_loop(compiled, cache_dir: Path):
-    """The jitted loop of ``_RHS_LOOP_SOURCE`` for this model, written beside the generated module."""
-    module_name = compiled.module.__name__
-    path = cache_dir / f"bench_rhs_loop_{module_name}.py"
-    path.write_text(_RHS_LOOP_SOURCE.format(module=module_name), encoding="utf-8")
+    """The jitted loop of ``_RHS_LOOP_SOURCE``, written beside the generated modules."""
+    from mechc.simulate.driver_module import driver_module
+
+    path = cache_dir / "bench_rhs_loop.py"
+    path.write_text(_RHS_LOOP_SOURCE.format(drivers=driver_module().__name__), encoding="utf-8")
     spec = importlib.util.spec_from_file_location(path.stem, path)
     helper = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(helper)
@@ -117,11 +118,12 @@ def _rhs_ns(compiled, cache_dir: Path, repeats: int) -> float:
     """Nanoseconds per rhs evaluation, from a jitted loop sized to run ~RHS_LOOP_SECONDS."""
     rhs_loop = _rhs_loop(compiled, cache_dir)
     x0, p, _ = _inputs(compiled)
-    rhs_loop(x0, p, 1)  # compile
+    rhs, n_rates = compiled.kernels.native("rhs"), compiled.kernels.n_rates
+    rhs_loop(rhs, x0, p, n_rates, 1)  # compile
     count = 1000
-    _, seconds = _timed(rhs_loop, x0, p, count)
+    _, seconds = _timed(rhs_loop, rhs, x0, p, n_rates, count)
     count = max(1000, int(count * RHS_LOOP_SECONDS / max(seconds, 1e-9)))
-    _, best = _best(lambda: rhs_loop(x0, p, count), repeats)
+    _, best = _best(lambda: rhs_loop(rhs, x0, p, n_rates, count), repeats)
     return best / count * 1e9
 
 
@@ -145,12 +147,11 @@ def _steady_state(compiled, cache_dir: Path, duration: float, repeats: int) -> d
     rk4 = RK4(step=RK4_STEP)
     dopri5 = Dopri5(rtol=DOPRI5_RTOL, atol=DOPRI5_ATOL)
     t_out = output_times(duration, RK4_STEP)
-    loop, loop_s = _best(lambda: rk4.run(compiled.module, x0, p, t_out, 10**9, directions), repeats)
+    loop, loop_s = _best(lambda: rk4.run(compiled.kernels, x0, p, t_out, 10**9, directions), repeats)
     figures = {"rhs_ns": _rhs_ns(compiled, cache_dir, repeats), "rk4_step_us": loop_s / loop.steps * 1e6}
-    # simulate() runs observe_all over every stored row after the loop: its share of the 10 s run.
-    observed = np.full((loop.times.shape[0], len(compiled.observed_names)), np.nan)
-    observe = compiled.module.observe_all
-    _, figures["observe_all_s"] = _best(lambda: observe(loop.times, loop.states, p, observed), repeats)
+    # simulate() evaluates the observed quantities at every stored row inside the driver: their share.
+    _, observing_s = _best(lambda: rk4.run(compiled.kernels, x0, p, t_out, 10**9, directions, observe=True), repeats)
+    figures["observe_s"] = max(observing_s - loop_s, 0.0)
     figures["rows"] = int(loop.times.shape[0])
     for name, integrator in (("rk4", rk4), ("dopri5", dopri5)):
         def one_run(integrator=integrator):
@@ -188,10 +189,13 @@ def cold(path: Path, cache_dir: Path, duration: float, repeats: int) -> dict:
     return figures
 
 
-def _numba_cache_misses(module) -> list[str]:
-    """The jitted entry points that numba compiled in this process instead of loading from its cache."""
-    names = ("rhs", "rk4_loop", "dopri5_loop", "state_rates_all")
-    return [n for n in names if sum(getattr(module, n).stats.cache_misses.values()) > 0]
+def _numba_cache_misses(compiled) -> list[str]:
+    """The kernels and drivers that numba compiled in this process instead of loading from its cache."""
+    from mechc.simulate.driver_module import driver_module
+
+    kernels = [n for n in ("rhs", "observe") if compiled.kernels.native(n).cache_hits == 0]
+    drivers = [n for n in ("rk4_driver", "dopri5_driver") if sum(getattr(driver_module(), n).stats.cache_misses.values())]
+    return kernels + drivers
 
 
 def warm(path: Path, cache_dir: Path, expect_digest: str | None) -> dict:
@@ -205,7 +209,7 @@ def warm(path: Path, cache_dir: Path, expect_digest: str | None) -> dict:
     figures["digest"] = compiled.content_hash
     figures["digest_matches"] = expect_digest is None or expect_digest == compiled.content_hash
     figures["derived_again"] = compiled.equations is not None  # a cache miss derives
-    figures["numba_cache_misses"] = _numba_cache_misses(compiled.module)
+    figures["numba_cache_misses"] = _numba_cache_misses(compiled)
     return figures
 
 

@@ -69,13 +69,13 @@ compiled = generate(eom, model, cache_dir=Path({str(cache)!r}))
 from mechc.simulate import RK4
 c0 = time.perf_counter(); compiled.simulate(duration=0.01); c1 = time.perf_counter()
 w0 = time.perf_counter(); run = compiled.simulate(); w1 = time.perf_counter()
-# The RK4 loop alone (as benchmarks/run.py measures it): the 10 s run without observe_all.
+# The RK4 loop alone (as benchmarks/run.py measures it): the 10 s run without the observed quantities.
 from mechc.simulate.run import output_times
 x0, p = compiled.initial_state.copy(), compiled.parameters()
 dirs = np.asarray(compiled.event_directions, dtype=np.int64)
 t_out = output_times(10.0, 1e-3)
 loop = min(
-    (lambda s: (RK4(step=1e-3).run(compiled.module, x0, p, t_out, 10**8, dirs), time.perf_counter() - s)[1])(time.perf_counter())
+    (lambda s: (RK4(step=1e-3).run(compiled.kernels, x0, p, t_out, 10**8, dirs), time.perf_counter() - s)[1])(time.perf_counter())
     for _ in range(3)
 )
 print(json.dumps(dict(derive=t1 - t0, compile=c1 - c0, wall=w1 - w0, steps=run.steps, loop=loop)))

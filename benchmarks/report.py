@@ -104,7 +104,7 @@ def _run_rows(models: list[dict]) -> list[list[str]]:
     for m in models:
         c = m["cold"]
         rows.append([
-            m["name"], _g(c["rhs_ns"]), _g(c["rk4_step_us"]), _g(c["observe_all_s"]), _g(c["rk4_wall_s"]),
+            m["name"], _g(c["rhs_ns"]), _g(c["rk4_step_us"]), _g(c["observe_s"]), _g(c["rk4_wall_s"]),
             _g(c["dopri5_wall_s"]), f"{c['dopri5_steps']} ({c['dopri5_rejected']})", _e(c["rk4_drift"]),
             _e(c["dopri5_drift"]),
         ])
@@ -165,7 +165,7 @@ def render(figures: dict, *, markdown: bool = False) -> str:
         ),
         _table(
             f"Run time: {duration:g} s simulated, output every 1 ms (RK4 step 1 ms; dopri5 rtol 1e-8, atol 1e-10).",
-            ["model", "ns/rhs", "µs/RK4 step", "observe_all s", "RK4 wall s", "dopri5 wall s",
+            ["model", "ns/rhs", "µs/RK4 step", "observe s", "RK4 wall s", "dopri5 wall s",
              "dopri5 steps (rejected)", "H drift RK4", "H drift dopri5"],
             _run_rows(models), markdown,
         ),

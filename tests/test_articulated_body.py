@@ -344,7 +344,11 @@ def test_a_constrained_tree_solves_the_saddle_point_system(tmp_path):
 
 
 def _module(eom, tmp_path, name):
-    return load_generated_module(module_source(eom, name), cache_dir=tmp_path / name, module_name=f"mechc_test_aba_{name}")
+    """The compiled kernels of ``eom``'s generated module (``kernels.rhs(t, x, p, dx)`` calls the machine code)."""
+    from mechc.codegen.native import ModelKernels
+
+    module = load_generated_module(module_source(eom, name), cache_dir=tmp_path / name, module_name=f"mechc_test_aba_{name}")
+    return ModelKernels(module)
 
 
 def _parameters(model, eom):
@@ -368,8 +372,8 @@ def test_compiled_kernel_uses_the_recursion_and_agrees_with_the_linear_solve(tmp
         assert with_solve.rhs(t, x, p, b) == 0
         np.testing.assert_allclose(a, b, rtol=1e-11, atol=1e-12)
         M_recursion, M_solve = np.empty((3, 3)), np.empty((3, 3))
-        with_recursion.mass_matrix(t, x, p, M_recursion)
-        with_solve.mass_matrix(t, x, p, M_solve)
+        with_recursion.module.mass_matrix(t, x, p, M_recursion)
+        with_solve.module.mass_matrix(t, x, p, M_solve)
         np.testing.assert_allclose(M_recursion, M_solve, rtol=1e-12, atol=1e-14)
 
 

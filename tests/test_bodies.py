@@ -34,13 +34,13 @@ def _random_states(compiled, count, seed):
 
 def _rates(compiled, x, p, t=0.0):
     dx = np.empty(len(x))
-    assert compiled.module.rhs(t, x, p, dx) == 0
+    assert compiled.kernels.rhs(t, x, p, dx) == 0
     return dx
 
 
 def _observed(compiled, x, p, t=0.0):
     out = np.empty(len(compiled.observed_names))
-    compiled.module.observe(t, x, p, out)
+    compiled.kernels.observe(t, x, p, out)
     return dict(zip(compiled.observed_names, out))
 
 

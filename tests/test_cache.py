@@ -19,12 +19,15 @@ from mechc.pipeline import compile_model
 compiled = compile_model(sys.argv[1])
 overrides = json.loads(sys.argv[2])
 run = compiled.simulate(integrator="rk4", duration=0.5, parameters=overrides)
-loop = compiled.module.rk4_loop
+from mechc.simulate.driver_module import driver_module
+loop = driver_module().rk4_driver
+rhs = compiled.kernels.native("rhs")
 print(json.dumps({
     "derived": compiled.equations is not None,
     "module": compiled.module.__file__,
     "cache_hits": sum(loop.stats.cache_hits.values()),
     "cache_misses": sum(loop.stats.cache_misses.values()),
+    "rhs_from_cache": rhs.cache_hits,
     "theta_end": float(run.column(run.state_names[0])[-1]),
 }))
 """
@@ -43,10 +46,10 @@ def test_second_process_reuses_module_and_machine_code(tmp_path):
     model = MODELS / "pendulum.yaml"
     cold = _probe(tmp_path, model)
     warm = _probe(tmp_path, model)
-    assert cold["derived"] and cold["cache_misses"] == 1
+    assert cold["derived"] and cold["cache_misses"] == 1 and cold["rhs_from_cache"] == 0
     assert not warm["derived"], "a warm start must not derive the equations again"
     assert warm["module"] == cold["module"]
-    assert warm["cache_hits"] == 1 and warm["cache_misses"] == 0
+    assert warm["cache_hits"] == 1 and warm["cache_misses"] == 0 and warm["rhs_from_cache"] == 1
     assert warm["theta_end"] == cold["theta_end"]
 
 
@@ -54,10 +57,10 @@ def test_parameter_override_does_not_recompile(tmp_path):
     model = MODELS / "pendulum.yaml"
     first = _probe(tmp_path, model)
     longer = _probe(tmp_path, model, {"l": 4.0})
-    assert not longer["derived"] and longer["cache_misses"] == 0
+    assert not longer["derived"] and longer["cache_misses"] == 0 and longer["rhs_from_cache"] == 1
     assert longer["module"] == first["module"]
     assert longer["theta_end"] != first["theta_end"]  # the override reached the kernel
-    assert len(list(tmp_path.glob("mechc_*.py"))) == 1
+    assert len(list(tmp_path.glob("mechc_pendulum_*.py"))) == 1
 
 
 def test_changed_expression_gets_a_new_module(tmp_path):
@@ -68,6 +71,8 @@ def test_changed_expression_gets_a_new_module(tmp_path):
     second = _probe(tmp_path / "cache", changed)
     assert second["derived"] and second["module"] != first["module"]
     assert second["theta_end"] != first["theta_end"]
+    # A new model's first run pays for its own kernels only: the integrator driver comes from the cache.
+    assert second["cache_hits"] == 1 and second["cache_misses"] == 0 and second["rhs_from_cache"] == 0
 
 
 def test_changed_initial_condition_reuses_the_module(tmp_path):

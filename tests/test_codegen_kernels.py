@@ -57,7 +57,7 @@ def test_rhs_equals_lambdified_solution(case):
     n = len(eom.coordinate_names)
     for t, x, p in _random_states(compiled, rng):
         dx = np.empty_like(x)
-        assert compiled.module.rhs(t, x, p, dx) == 0
+        assert compiled.kernels.rhs(t, x, p, dx) == 0
         args = (t, *x, *p)
         expected_acceleration = np.linalg.solve(np.array(oracle["M"](*args), dtype=float),
                                                 np.array(oracle["f"](*args), dtype=float).ravel())
@@ -74,19 +74,15 @@ def test_mass_matrix_equals_lambdified(case):
 
 
 def test_observed_quantities_equal_lambdified(case):
-    """T, V, E, H, q̇ᵀQ′, inputs and outputs over many rows at once (the numpy kernel)."""
+    """T, V, E, H, q̇ᵀQ′, inputs and outputs at one row (the jitted per-row kernel)."""
     compiled, eom, oracle = case
     rng = np.random.default_rng(11)
-    states = list(_random_states(compiled, rng))
-    p = states[0][2]
-    ts = np.array([s[0] for s in states])
-    xs = np.array([s[1] for s in states])
-    out = np.empty((len(ts), len(compiled.observed_names)))
-    assert compiled.module.observe_all(ts, xs, p, out) == 0
     names = list(eom.observed())
-    for row, (t, x) in enumerate(zip(ts, xs)):
+    out = np.empty(len(compiled.observed_names))
+    for t, x, p in _random_states(compiled, rng):
+        assert compiled.kernels.observe(t, x, p, out) == 0
         expected = np.array(oracle["observed"](t, *x, *p), dtype=float)
-        got = np.array([out[row, compiled.observed_names.index(name)] for name in names])
+        got = np.array([out[compiled.observed_names.index(name)] for name in names])
         np.testing.assert_allclose(got, expected, rtol=KERNEL_RTOL, atol=KERNEL_ATOL)
 
 
@@ -94,14 +90,11 @@ def test_power_residual_vanishes_for_derived_equations(case):
     """dH/dt from ∂H/∂x·ẋ equals q̇ᵀQ′ − ∂L/∂t (eq. 4.161) at any state, not only on trajectories."""
     compiled, _, _ = case
     rng = np.random.default_rng(3)
-    states = list(_random_states(compiled, rng))
-    ts = np.array([s[0] for s in states])
-    xs = np.array([s[1] for s in states])
-    out = np.empty((len(ts), len(compiled.observed_names)))
-    compiled.module.observe_all(ts, xs, compiled.parameter_defaults, out)
-    residual = out[:, compiled.observed_names.index("power_residual")]
-    scale = 1.0 + np.abs(out[:, compiled.observed_names.index("E")])
-    assert np.all(np.abs(residual) <= 1e-9 * scale)
+    out = np.empty(len(compiled.observed_names))
+    for t, x, _ in _random_states(compiled, rng):
+        compiled.kernels.observe(t, x, compiled.parameter_defaults, out)
+        residual = out[compiled.observed_names.index("power_residual")]
+        assert abs(residual) <= 1e-9 * (1.0 + abs(out[compiled.observed_names.index("E")]))
 
 
 def test_events_equal_stop_expressions():
@@ -109,7 +102,7 @@ def test_events_equal_stop_expressions():
     compiled = generate(derive_model(model), model)
     x = np.array([12.5, 0.3])
     out = np.empty(1)
-    compiled.module.events(0.0, x, compiled.parameter_defaults, out)
+    compiled.kernels.events(0.0, x, compiled.parameter_defaults, out)
     values = dict(zip(compiled.parameter_names, compiled.parameter_defaults))
     assert out[0] == pytest.approx(values["ell"] / values["r"] - 12.5, rel=1e-15)
 
@@ -121,16 +114,17 @@ def test_schur_complement_solve_equals_general_lu(name, tmp_path):
 
     from mechc.codegen.generate import module_source
     from mechc.codegen.module_loader import load_generated_module
+    from mechc.codegen.native import ModelKernels
 
     model = load_model(MODELS / f"{name}.yaml")
     eom = derive_model(model)
     assert eom.solve.saddle_point > 0
     schur = generate(eom, model)
     general = replace(eom, solve=replace(eom.solve, saddle_point=0))
-    lu = load_generated_module(module_source(general, "0" * 64), cache_dir=tmp_path, module_name=f"lu_{name}")
+    lu = ModelKernels(load_generated_module(module_source(general, "0" * 64), cache_dir=tmp_path, module_name=f"lu_{name}"))
     rng = np.random.default_rng(5)
     for t, x, p in _random_states(schur, rng):
         fast, oracle = np.empty_like(x), np.empty_like(x)
-        assert schur.module.rhs(t, x, p, fast) == 0
+        assert schur.kernels.rhs(t, x, p, fast) == 0
         assert lu.rhs(t, x, p, oracle) == 0
         np.testing.assert_allclose(fast, oracle, rtol=KERNEL_RTOL, atol=KERNEL_ATOL)

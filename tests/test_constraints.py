@@ -184,9 +184,9 @@ def test_drift_over_100_s_with_and_without_projection(compiled_models, integrato
     for name in ("rod_position_residual", "rod_velocity_residual"):
         assert np.max(np.abs(projected.column(name))) < PROJECTED_DRIFT_100S
         assert np.max(np.abs(free.column(name))) < UNPROJECTED_DRIFT_BOUND
-    signatures = len(compiled.module.dopri5_loop.signatures) + len(compiled.module.rk4_loop.signatures)
+    signatures = _driver_signatures()
     compiled.simulate(duration=1.0, integrator=integrator, constraint_projection=False)
-    assert len(compiled.module.dopri5_loop.signatures) + len(compiled.module.rk4_loop.signatures) == signatures
+    assert _driver_signatures() == signatures
 
 
 @pytest.mark.parametrize("name", ["pendulum_cartesian", "two_particles_rigid"])
@@ -249,7 +249,7 @@ def test_singular_constraints_during_a_run_end_it_with_the_partial_results(tmp_p
 def test_unconstrained_modules_project_nothing(compiled_models):
     compiled = compiled_models("pendulum")
     x = np.array([0.5, 0.1])
-    assert compiled.module.project(0.0, x, compiled.parameter_defaults) == 0
+    assert compiled.kernels.project(0.0, x, compiled.parameter_defaults) == 0
     assert list(x) == [0.5, 0.1]
 
 
@@ -272,3 +272,11 @@ def test_cli_refuses_a_violated_initial_state_and_projects_it_on_request(tmp_pat
     header, *rows = csv.read_text().splitlines()
     residual = header.split(",").index("rod_position_residual")
     assert max(abs(float(row.split(",")[residual])) for row in rows) < PROJECTED_DRIFT_100S
+
+
+def _driver_signatures() -> int:
+    """How many machine-code versions the drivers have in this process (one each: model-independent)."""
+    from mechc.simulate.driver_module import driver_module
+
+    module = driver_module()
+    return sum(len(getattr(module, name).signatures) for name in dir(module) if name.endswith("_driver"))

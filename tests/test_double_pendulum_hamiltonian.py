@@ -70,7 +70,7 @@ def test_hamilton_equations_equal_the_legendre_transform_at_random_states(tmp_pa
         x = rng.uniform([-np.pi, -np.pi, -5.0, -5.0], [np.pi, np.pi, 5.0, 5.0])
         p = rng.uniform(0.5, 2.0, size=len(explicit.parameter_names))
         a, b = np.zeros(4), np.zeros(4)
-        assert explicit.module.rhs(0.0, x, p, a) == 0 and legendre.module.rhs(0.0, x, p, b) == 0
+        assert explicit.kernels.rhs(0.0, x, p, a) == 0 and legendre.kernels.rhs(0.0, x, p, b) == 0
         np.testing.assert_allclose(a, b, rtol=SAME_RATES, atol=SAME_RATES)
 
 

@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+import json
 import math
+import os
 import subprocess
 import sys
 import textwrap
@@ -11,7 +13,8 @@ import numpy as np
 import pytest
 
 from mechc.codegen.module_loader import GENERATED_HEADER, load_generated_module
-from mechc.simulate import RK4, Dopri5, simulation_source
+from mechc.codegen.native import ModelKernels
+from mechc.simulate import RK4, Dopri5
 from mechc.simulate.integrators import AbstractIntegrator
 
 OMEGA = 1.3  # not 1, so that a mix-up of omega and omega**2 shows
@@ -21,65 +24,55 @@ ORDER_SLACK_DOPRI5 = 0.3
 TOLERANCE_FACTOR = 10.0  # DOPRI5's global error is a few times rtol on a short run
 EVENT_TIME_TOL = 1e-10  # both methods are exact for a quadratic; bisection to ~1e-13
 
+# Hand-written kernels in the calling convention of mechc.codegen.kernel_abi (plain functions of t and pointers).
 OSCILLATOR = """
 N_STATE = 2
+N_PARAM = 1
+N_RATES = 2
 N_EVENT = 0
-N_OBSERVED = 0
+N_OBSERVED = 1
+KERNELS = ("rhs", "observe")
 
 
-@njit(cache=True)
 def rhs(t, x, p, dx):
     dx[0] = x[1]
     dx[1] = -p[0] * p[0] * x[0]
     return 0
 
 
-@njit(cache=True)
-def events(t, x, p, out):
-    pass
-
-
-@njit(cache=True)
-def observe(t, x, p, out):
-    return 0
-
-
-@njit(cache=True)
-def project(t, x, p):
+def observe(t, x, p, rates, out):
+    out[0] = 0.5 * x[1] * x[1] + 0.5 * p[0] * p[0] * x[0] * x[0]
     return 0
 """
 
 FALLING_BODY = """
 N_STATE = 2
+N_PARAM = 1
+N_RATES = 2
 N_EVENT = 1
-N_OBSERVED = 0
+N_OBSERVED = 1
+KERNELS = ("rhs", "observe", "events")
 
 
-@njit(cache=True)
 def rhs(t, x, p, dx):
     dx[0] = x[1]
     dx[1] = -p[0]
     return 0
 
 
-@njit(cache=True)
 def events(t, x, p, out):
     out[0] = x[0]
-
-
-@njit(cache=True)
-def observe(t, x, p, out):
     return 0
 
 
-@njit(cache=True)
-def project(t, x, p):
+def observe(t, x, p, rates, out):
+    out[0] = rates[1]
     return 0
 """
 
 
-def build(kernels: str, cache_dir, module_name: str):
-    return load_generated_module(GENERATED_HEADER + kernels + "\n\n" + simulation_source(), cache_dir=cache_dir, module_name=module_name)
+def build(kernels: str, cache_dir, module_name: str) -> ModelKernels:
+    return ModelKernels(load_generated_module(GENERATED_HEADER + kernels, cache_dir=cache_dir, module_name=module_name))
 
 
 @pytest.fixture(scope="module")
@@ -185,28 +178,40 @@ def test_zero_at_the_start_does_not_fire_but_the_return_does(falling_body, integ
 
 
 CACHE_PROBE = """
-import sys
+import json, sys
 import numpy as np
 from pathlib import Path
 from mechc.codegen.module_loader import import_module_file
+from mechc.codegen.native import ModelKernels
 from mechc.simulate import RK4
+from mechc.simulate.driver_module import driver_module
 
-module = import_module_file(Path(sys.argv[1]), "mechc_test_cache_probe")
-RK4(step=0.1).run(module, np.array([1.0, 0.0]), np.array([1.0]), np.array([0.0, 1.0]), 100, np.zeros(0))
-stats = module.rk4_loop.stats
-print(sum(stats.cache_hits.values()), sum(stats.cache_misses.values()))
+kernels = ModelKernels(import_module_file(Path(sys.argv[1]), sys.argv[2]))
+RK4(step=0.1).run(kernels, np.array([1.0, 0.0]), np.array([1.0]), np.array([0.0, 1.0]), 100, np.zeros(0), observe=True)
+stats = driver_module().rk4_driver.stats
+rhs = kernels.native("rhs")
+print(json.dumps({"driver": [sum(stats.cache_hits.values()), sum(stats.cache_misses.values())],
+                  "rhs_from_cache": rhs.cache_hits}))
 """
 
 
-def test_second_process_loads_the_loop_from_numbas_cache(tmp_path):
+def test_drivers_compile_once_for_every_model_and_process(tmp_path):
+    """The second process loads the driver and the kernels from numba's cache; a different model in a
+    third process still pays no driver compile (the driver module lives in MECHC_CACHE_DIR)."""
     from mechc.codegen.module_loader import write_module
 
-    path = write_module(GENERATED_HEADER + OSCILLATOR + "\n\n" + simulation_source(), cache_dir=tmp_path, module_name="mechc_test_cache_probe")
+    env = {**os.environ, "MECHC_CACHE_DIR": str(tmp_path / "cache")}
+    paths = {name: write_module(GENERATED_HEADER + text, cache_dir=tmp_path / "models", module_name=name)
+             for name, text in (("mechc_test_probe_oscillator", OSCILLATOR), ("mechc_test_probe_falling", FALLING_BODY))}
 
-    def probe() -> tuple[int, int]:
-        done = subprocess.run([sys.executable, "-c", textwrap.dedent(CACHE_PROBE), str(path)], capture_output=True, text=True, check=True)
-        hits, misses = done.stdout.split()
-        return int(hits), int(misses)
+    def probe(name: str) -> dict:
+        done = subprocess.run([sys.executable, "-c", textwrap.dedent(CACHE_PROBE), str(paths[name]), name], env=env,
+                              capture_output=True, text=True, check=True)  # fmt: skip
+        return json.loads(done.stdout.strip().splitlines()[-1])
 
-    assert probe() == (0, 1)  # the first process compiles and writes the cache
-    assert probe() == (1, 0)  # the second one only loads it
+    first = probe("mechc_test_probe_oscillator")
+    assert first["driver"] == [0, 1] and first["rhs_from_cache"] == 0  # compiles the driver and the kernels
+    again = probe("mechc_test_probe_oscillator")
+    assert again["driver"] == [1, 0] and again["rhs_from_cache"] == 1  # loads both
+    other = probe("mechc_test_probe_falling")
+    assert other["driver"] == [1, 0] and other["rhs_from_cache"] == 0  # a new model: its kernels only

@@ -180,7 +180,7 @@ def test_a_point_in_another_bodys_frame_moves_with_the_relative_coordinate_only(
     rng = np.random.default_rng(11)
     for q1, q2, w1, w2 in rng.uniform(-2, 2, size=(10, 4)):
         out = np.empty(len(compiled.observed_names))
-        compiled.module.observe(0.0, np.array([q1, q2, w1, w2]), p, out)
+        compiled.kernels.observe(0.0, np.array([q1, q2, w1, w2]), p, out)
         seen = dict(zip(compiled.observed_names, out))
         local = [seen[f"tip_seen_from_link1_{c}"] for c in ("x", "y", "z", "vx", "vy", "vz")]
         expected = [l1 + l2 * math.cos(q2), l2 * math.sin(q2), 0.0, -l2 * w2 * math.sin(q2), l2 * w2 * math.cos(q2), 0.0]

@@ -77,10 +77,10 @@ def test_pendulum_small_amplitude_period(tmp_path):
 
 def test_pendulum_period_scales_with_length_without_recompiling(tmp_path):
     compiled = _with_stop(tmp_path, "pendulum", "  stop_when:\n    - {name: one_period, expression: theta_dot, direction: falling}\n")
-    signatures = len(compiled.module.dopri5_loop.signatures)
+    signatures = _driver_signatures()
     run = compiled.simulate(parameters={"l": 4.0}, initial_state={"theta": 1e-3}, integrator=TIGHT, duration=10.0)
     assert run.outcome_time == pytest.approx(2 * math.pi * math.sqrt(4.0 / 9.81), rel=1e-6)
-    assert len(compiled.module.dopri5_loop.signatures) == signatures
+    assert _driver_signatures() == signatures
 
 
 @pytest.mark.parametrize("name", ["pendulum", "double_pendulum", "mass_spring_2dof"])
@@ -151,3 +151,11 @@ def test_damped_pendulum_energy_rate_matches_supplied_power(compiled_models):
     assert np.max(np.abs(run.column("power_residual"))) < 1e-10
     values = run.parameters
     np.testing.assert_allclose(run.column("tau"), 1.5 * np.sin(values["omega"] * t), rtol=1e-12, atol=1e-14)
+
+
+def _driver_signatures() -> int:
+    """How many machine-code versions the drivers have in this process (one each: model-independent)."""
+    from mechc.simulate.driver_module import driver_module
+
+    module = driver_module()
+    return sum(len(getattr(module, name).signatures) for name in dir(module) if name.endswith("_driver"))

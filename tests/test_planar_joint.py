@@ -67,7 +67,7 @@ def test_points_move_in_the_tilted_plane(compiled_models):
     rng = np.random.default_rng(7)
     for x, y, th, vx, vy, w in rng.uniform(-2, 2, size=(10, 6)):
         out = np.empty(len(compiled.observed_names))
-        compiled.module.observe(0.0, np.array([x, y, th, vx, vy, w]), p, out)
+        compiled.kernels.observe(0.0, np.array([x, y, th, vx, vy, w]), p, out)
         seen = dict(zip(compiled.observed_names, out))
         centre, centre_v = R_o @ [x, y, 0.0], R_o @ [vx, vy, 0.0]
         arm = R_o @ [v["r"] * math.cos(th), v["r"] * math.sin(th), 0.0]

@@ -6,24 +6,27 @@ import math
 import subprocess
 import sys
 from dataclasses import dataclass, field
-from types import ModuleType, SimpleNamespace
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
 
 from mechc.codegen.module_loader import GENERATED_HEADER, load_generated_module
+from mechc.codegen.native import ModelKernels
 from mechc.errors import SimulationError
-from mechc.simulate import RK4, Dopri5, Outcome, integrator_from_name, output_times, simulate, simulation_source
+from mechc.simulate import RK4, Dopri5, Outcome, integrator_from_name, output_times, simulate
 
 BLOW_UP_TIME_TOL = 1e-6  # x' = x^2 blows up at t = 1; a run at rtol 1e-8 ends within ~1e-9 of it
 
 KERNELS = """
 N_STATE = 2
+N_PARAM = 3
+N_RATES = 2
 N_EVENT = 1
 N_OBSERVED = 1
+KERNELS = ("rhs", "events", "observe")
 
 
-@njit(cache=True)
 def rhs(t, x, p, dx):
     # p = [omega, growth, singular_at]: omega^2 for an oscillator in (x0, x1), growth for
     # x0' = x0^2 (blows up), and the mass matrix 'fails' once x0 reaches singular_at (0: never).
@@ -38,19 +41,13 @@ def rhs(t, x, p, dx):
     return 0
 
 
-@njit(cache=True)
 def events(t, x, p, out):
     out[0] = x[0] + 2.0
-
-
-@njit(cache=True)
-def observe(t, x, p, out):
-    out[0] = 0.5 * x[1] * x[1] + 0.5 * p[0] * p[0] * x[0] * x[0]
     return 0
 
 
-@njit(cache=True)
-def project(t, x, p):
+def observe(t, x, p, rates, out):
+    out[0] = 0.5 * x[1] * x[1] + 0.5 * p[0] * p[0] * x[0] * x[0]
     return 0
 """
 
@@ -59,7 +56,7 @@ def project(t, x, p):
 class FakeCompiledModel:
     """The attributes of a ``CompiledModel`` that ``simulate`` reads."""
 
-    module: ModuleType
+    kernels: ModelKernels
     name: str = "oscillator"
     state_names: tuple[str, ...] = ("q", "q_dot")
     parameter_names: tuple[str, ...] = ("omega", "growth", "singular_at")
@@ -74,12 +71,16 @@ class FakeCompiledModel:
     units: dict[str, str] = field(default_factory=lambda: {"q": "m"})
     source_text: str = "name: oscillator\n"
 
+    @property
+    def module(self):
+        return self.kernels.module
+
 
 @pytest.fixture(scope="module")
 def model(request):
     cache_dir = request.config.cache.mkdir("mechc-simulate-modules")
-    source = GENERATED_HEADER + KERNELS + "\n\n" + simulation_source()
-    return FakeCompiledModel(load_generated_module(source, cache_dir=cache_dir, module_name="mechc_test_outcomes"))
+    module = load_generated_module(GENERATED_HEADER + KERNELS, cache_dir=cache_dir, module_name="mechc_test_outcomes")
+    return FakeCompiledModel(ModelKernels(module))
 
 
 BOTH = ["rk4", "dopri5"]
@@ -96,12 +97,15 @@ def test_finished_run_matches_the_oscillator_and_its_energy(model):
 
 
 def test_parameter_override_changes_the_result_without_recompiling(model):
+    from mechc.simulate.driver_module import driver_module
+
     simulate(model)  # compile (or load) once
-    signatures = len(model.module.rk4_loop.signatures)
+    signatures = len(driver_module().rk4_driver.signatures)
     slow, fast = simulate(model, parameters={"omega": 1.0}), simulate(model, parameters={"omega": 3.0})
     np.testing.assert_allclose(slow.column("q"), np.cos(slow.times), atol=1e-8)
     np.testing.assert_allclose(fast.column("q"), np.cos(3.0 * fast.times), atol=1e-6)
-    assert len(model.module.rk4_loop.signatures) == signatures
+    assert len(driver_module().rk4_driver.signatures) == signatures
+    assert model.kernels.compile_seconds.keys() == {"rhs", "events", "observe"}  # each compiled once
 
 
 @pytest.mark.parametrize("name", BOTH)

@@ -39,8 +39,25 @@ def print_warnings(warnings) -> None:
         print(text, file=sys.stderr)
 
 
+class _Stage:
+    """What a running stage shows: ``update(text)`` changes its status line, ``summary`` its final line."""
+
+    def __init__(self, description: str):
+        self.summary = description
+        self._progress = None
+        self._task = None
+
+    def update(self, text: str) -> None:
+        if self._progress is not None:
+            self._progress.update(self._task, description=text + "…")
+
+
 class StageTimer:
-    """Prints one line per pipeline stage with its wall time: ``✓ derive   0.12 s``."""
+    """Prints one line per pipeline stage with its wall time: ``✓ derive   0.12 s``.
+
+    While a stage runs, a status line with a spinner and the elapsed time goes to stderr
+    (only on a terminal), so that a long compilation never looks like a hang.
+    """
 
     def __init__(self, out, *, quiet: bool = False):
         self.out = out
@@ -50,12 +67,25 @@ class StageTimer:
     @contextmanager
     def stage(self, name: str, description: str):
         started = time.perf_counter()
+        handle = _Stage(description)
         if self.quiet:
-            yield
+            yield handle
         else:
-            with self.out.status(f"{description}…", spinner="dots"):
-                yield
+            with _status_line() as progress:
+                handle._progress, handle._task = progress, progress.add_task(f"{description}…")
+                yield handle
         elapsed = time.perf_counter() - started
         self.timings[name] = elapsed
         if not self.quiet:
-            self.out.print(f"[green]✓[/green] {name:<9} {elapsed:8.3f} s  {description}")
+            self.out.print(f"[green]✓[/green] {name:<9} {elapsed:8.3f} s  {handle.summary}")
+
+
+def _status_line():
+    from rich.progress import Progress, ProgressColumn, SpinnerColumn, TextColumn
+    from rich.text import Text
+
+    class Seconds(ProgressColumn):
+        def render(self, task) -> Text:
+            return Text(f"{task.elapsed or 0.0:5.1f} s")
+
+    return Progress(SpinnerColumn(), Seconds(), TextColumn("{task.description}"), console=error_console(), transient=True)

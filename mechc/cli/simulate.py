@@ -8,6 +8,7 @@ from typing import Annotated, Optional
 import typer
 
 from ..errors import MechcError
+from ..schema.integrators import help_text as integrator_help
 from ._report import EXIT_RUN_FAILED, StageTimer, console, fail, print_warnings
 
 
@@ -19,10 +20,7 @@ def simulate(
     ] = None,
     duration: Annotated[Optional[float], typer.Option(help="Simulated time in seconds.")] = None,
     dt: Annotated[Optional[float], typer.Option(help="Output interval in seconds.")] = None,
-    integrator: Annotated[
-        Optional[str],
-        typer.Option(help="rk4, dopri5 (adaptive), implicit_midpoint, stormer_verlet or discrete_gradient."),
-    ] = None,
+    integrator: Annotated[Optional[str], typer.Option(help=integrator_help())] = None,
     step: Annotated[Optional[float], typer.Option(help="Step of fixed-step integrators (default: dt).")] = None,
     rtol: Annotated[Optional[float], typer.Option(help="Relative tolerance of adaptive integrators.")] = None,
     atol: Annotated[Optional[float], typer.Option(help="Absolute tolerance of adaptive integrators.")] = None,
@@ -62,9 +60,9 @@ def simulate(
 
 
 def _run(file, timer, assignments, duration, dt, integrator, step, rtol, atol, max_steps, constraints=None):
-    import numpy as np
-
     from ..codegen import generate, load_cached
+    from ..codegen.module_loader import default_cache_dir
+    from ..simulate.prepare import prepare, summary
     from ..derive.sanity import check_initial_state
     from ..pipeline import derive_model, load_model
     from ..simulate import simulate as run_simulation
@@ -77,16 +75,19 @@ def _run(file, timer, assignments, duration, dt, integrator, step, rtol, atol, m
     with timer.stage("derive", "deriving the equations of motion"):
         compiled = load_cached(model)
         equations = derive_model(model) if compiled is None else None
-    with timer.stage("compile", "generating and compiling kernels" if compiled is None else "loading cached kernels"):
+    with timer.stage("compile", "loading the cached kernels" if compiled is not None else "generating kernels") as stage:
         if compiled is None:
+            stage.update("generating the kernels' source (CSE, printing)")
             compiled = generate(equations, model)
         print_warnings(compiled.warnings)
         check_initial_state(compiled, model, project_initial=bool((constraints or {}).get("project_initial")))
         parameters, initial = split_overrides(compiled, values)
         chosen = _with_options(integrator_from_settings(model.simulation, integrator), step=step, rtol=rtol, atol=atol)
-        # Compile (or load from numba's cache) the chosen loop now, so "simulate" times only the run.
-        chosen.run(compiled.module, compiled.initial_state.copy(), compiled.parameters(), np.zeros(1), 1,
-                   np.asarray(compiled.event_directions, dtype=np.int64))
+        # Compile (or load from numba's cache) the kernels and the driver now, so "simulate" times only the run.
+        projection = (constraints or {}).get("constraint_projection")
+        projection = model.simulation.constraint_projection if projection is None else projection
+        prepared = prepare(compiled, chosen, projection=bool(projection), report=stage.update)
+        stage.summary = summary(prepared, default_cache_dir())
     with timer.stage("simulate", f"simulating with {chosen.name}"):
         run = run_simulation(
             compiled,

@@ -1,7 +1,8 @@
 """The static compiled model: kernels plus state and parameter layout and defaults.
 
 A ``CompiledModel`` never changes once built; the evolving state is a plain numpy
-array handed to its kernels (``rhs(t, x, p, dx)`` and the integrator loops).
+array handed to its kernels (``kernels``: the model's numba cfuncs, compiled on first
+use, which the integrator drivers call; ``kernels.rhs(t, x, p, dx)`` from Python).
 """
 
 from __future__ import annotations
@@ -17,6 +18,7 @@ import numpy as np
 class CompiledModel:
     name: str
     module: ModuleType
+    kernels: Any
     state_names: tuple[str, ...]
     parameter_names: tuple[str, ...]
     parameter_defaults: np.ndarray

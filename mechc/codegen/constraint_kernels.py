@@ -1,7 +1,7 @@
 """Kernels of the constraints: residuals, Jacobian G, and the projection onto the manifold.
 
-Every generated module defines ``project(t, x, p) -> int`` (a no-op returning 0 without
-constraints), so the integrator loops can always call it. With constraints it
+A model with constraints defines the kernel ``project(t, x, p, out) -> int``
+(:mod:`mechc.codegen.kernel_abi`; ``out`` is unused) that
 
 1. moves q onto f(q, t) = 0 (holonomic rows) by Gauss–Newton with the minimum-norm step
    Δq = −G_hᵀ (G_h G_hᵀ)⁻¹ f, up to ``PROJECTION_ITERATIONS`` times (quadratic
@@ -23,16 +23,8 @@ PROJECTION_ITERATIONS = 6
 # Stop Gauss–Newton when every holonomic residual is below this (relative to 1 + |q|).
 PROJECTION_TOLERANCE = 1e-15
 
-NO_CONSTRAINTS = f'''
-{KERNEL_DECORATOR}
-def project(t, x, p):
-    """No constraints: nothing to project."""
-    return 0
-'''
-
 PROJECT = f'''
-{KERNEL_DECORATOR}
-def project(t, x, p):
+def project(t, x, p, out):
     """Project q onto f(q, t) = 0 and then q_dot onto G q_dot + G_t = 0; 0, or 6 if G Gᵀ is singular."""
     n = N_COORDINATE
     m = N_CONSTRAINT
@@ -86,10 +78,10 @@ def project(t, x, p):
 
 
 def constraint_sources(eom: EquationsOfMotion) -> str:
-    """Constants and kernels of the constraints of ``eom`` (only ``project`` when there are none)."""
+    """Constants and kernels of the constraints of ``eom`` (only ``N_CONSTRAINT = 0`` when there are none)."""
     rows = eom.constraints
     if rows is None:
-        return "N_CONSTRAINT = 0\n\n\n" + NO_CONSTRAINTS.strip("\n") + "\n"
+        return "N_CONSTRAINT = 0\n"
     constants = [
         f"N_CONSTRAINT = {len(rows.names)}",
         f"N_COORDINATE = {len(eom.coordinate_names)}",

@@ -1,8 +1,10 @@
-"""Stage 5: equations of motion -> one generated, numba-compiled, cached Python module.
+"""Stage 5: equations of motion -> one generated, cached Python module of the model's kernels.
 
-The module holds the model's kernels and, pasted beside them, the integrator
-loops: numba caches a jitted loop only when it calls the right-hand side as a
-module-level global, so the loops must live in the same module as ``rhs``.
+The module holds the model's layout and its kernels (docs/architecture.md, stage
+``mechc.codegen``); :class:`~mechc.codegen.native.ModelKernels` compiles each kernel with
+numba when a run first needs it, and numba caches the machine code beside the module.
+The integrator drivers are not in it: they are compiled once for every model
+(``mechc.simulate.driver_module``) and call these kernels as first-class functions.
 """
 
 from __future__ import annotations
@@ -18,17 +20,10 @@ from .initial_state import hamiltonian_initial_state
 from .module_loader import GENERATED_HEADER, default_cache_dir, import_module_file, load_generated_module, module_path
 
 
-def _loop_sources() -> str:
-    """The integrator loops; ``observe_all`` comes from the kernels (numpy over rows, no JIT)."""
-    from ..simulate.generated_source import loop_sources
-
-    return loop_sources()
-
-
 def module_source(eom, digest: str) -> str:
-    """The whole generated module for ``eom``: layout constants, kernels, loops."""
-    from .kernels import kernel_sources, observed_names  # symengine: only on a cache miss
-    from .structure_kernels import structure_constants, structure_kernel_sources
+    """The whole generated module for ``eom``: layout constants and kernels."""
+    from .kernels import kernel_sources, observed_names, rate_count  # symengine: only on a cache miss
+    from .structure_kernels import structure_constants, structure_kernel_names, structure_kernel_sources
 
     names = observed_names(eom)
     constants = [
@@ -43,6 +38,8 @@ def module_source(eom, digest: str) -> str:
         f"N_PARAM = {len(eom.parameters)}",
         f"N_EVENT = {len(eom.stop_conditions)}",
         f"N_OBSERVED = {len(names)}",
+        f"N_RATES = {rate_count(eom)}",
+        f"KERNELS = {_kernel_names(eom) + structure_kernel_names(eom)!r}",
         f"STATE_NAMES = {tuple(eom.state_names)!r}",
         f"PARAMETER_NAMES = {tuple(eom.parameter_names)!r}",
         f"OBSERVED_NAMES = {tuple(names)!r}",
@@ -53,7 +50,17 @@ def module_source(eom, digest: str) -> str:
     from .constraint_kernels import constraint_sources
 
     kernels = "\n\n".join([kernel_sources(eom), structure_kernel_sources(eom), constraint_sources(eom)])
-    return GENERATED_HEADER + "\n".join(constants) + "\n\n\n" + kernels + "\n\n" + _loop_sources()
+    return GENERATED_HEADER + "\n".join(constants) + "\n\n\n" + kernels
+
+
+def _kernel_names(eom) -> tuple[str, ...]:
+    """The kernels of the calling convention (``kernel_abi``) the module defines, besides the structure ones."""
+    names = ("rhs", "observe")
+    if eom.stop_conditions:
+        names += ("events",)
+    if eom.constraints is not None:
+        names += ("project",)
+    return names
 
 
 def generate(eom, model, *, cache_dir: Path | None = None) -> CompiledModel:
@@ -78,6 +85,7 @@ def load_cached(model, *, cache_dir: Path | None = None) -> CompiledModel | None
 
 
 def _compiled(module, model, digest: str, eom) -> CompiledModel:
+    from .native import ModelKernels
     coordinates = model.coordinates
     units = {name: p.unit for name, p in model.parameters.items() if p.unit}
     units.update({name: c.unit for name, c in coordinates.items() if c.unit})
@@ -93,6 +101,7 @@ def _compiled(module, model, digest: str, eom) -> CompiledModel:
     return CompiledModel(
         name=model.name,
         module=module,
+        kernels=ModelKernels(module),
         state_names=tuple(module.STATE_NAMES),
         parameter_names=tuple(module.PARAMETER_NAMES),
         parameter_defaults=defaults,

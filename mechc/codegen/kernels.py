@@ -7,13 +7,14 @@ systems) and reports a mass matrix that is not positive definite with code 5; fo
 tree of bodies it evaluates the articulated-body recursion's named steps in order
 instead (``derive/articulated_body.py``), code 5 when a pivot D_i is not positive.
 
-The kernels used inside the time loop (``rhs``, ``events``) are numba-compiled.
-The observed quantities are evaluated once per stored row, after the loop, so
-``observe_all`` is plain numpy over all rows at once, and ``mass_matrix`` (used
-for checks at the initial state) is plain numpy too: neither costs JIT time,
-which for large models is longer than the run (measured: 12 s at n=12).
+The kernels the integrator drivers call (``rhs``, ``events``, ``observe``, and the
+structure and constraint kernels) are plain functions of scalars and pointers in the
+calling convention of :mod:`mechc.codegen.kernel_abi`; :mod:`mechc.codegen.native`
+compiles each with ``numba.cfunc`` when a run first needs it. ``observe`` evaluates the
+observed quantities (T, V, E, H, the power balance, inputs, outputs, extras) at one
+stored row from the rates there. ``mass_matrix`` and ``body_poses`` (checks at the
+initial state, the 3D view) stay plain numpy: they cost no JIT time.
 """
-
 from __future__ import annotations
 
 import symengine as se
@@ -21,84 +22,16 @@ import symengine as se
 from ..derive import EquationsOfMotion
 from .pose_kernel import body_poses_source
 from .printer import PythonPrinter
+from .solve_helpers import (
+    HELPERS,
+    KERNEL_DECORATOR,
+    LARGEST_UNROLLED_SOLVE,
+    PIVOT_TOLERANCE,
+    SINGULAR_CONSTRAINTS,
+    SINGULAR_MASS_MATRIX,
+)
 
-SINGULAR_MASS_MATRIX = 5
-SINGULAR_CONSTRAINTS = 6
-# Straight-line solves up to this size avoid two heap allocations per call (n=10 chain: 4.25 -> 3.87 us/step).
-LARGEST_UNROLLED_SOLVE = 12
-# A pivot below this fraction of its diagonal entry means M is singular to working precision.
-PIVOT_TOLERANCE = 1e-13
 OBSERVED_ENERGY_NAMES = ("T", "V", "E", "H", "power", "power_residual")
-
-KERNEL_DECORATOR = '@njit(cache=True, error_model="numpy")'
-
-HELPERS = f'''
-{KERNEL_DECORATOR}
-def _sign(value):
-    if value > 0.0:
-        return 1.0
-    if value < 0.0:
-        return -1.0
-    return 0.0
-
-
-{KERNEL_DECORATOR}
-def _solve_positive_definite(M, f):
-    """Solve M a = f in place (a overwrites f) by LDLᵀ; 0, or {SINGULAR_MASS_MATRIX} if M is not positive definite."""
-    n = f.shape[0]
-    for j in range(n):
-        d = M[j, j]
-        for k in range(j):
-            d -= M[j, k] * M[j, k] * M[k, k]
-        if not d > {PIVOT_TOLERANCE!r} * abs(M[j, j]):
-            return {SINGULAR_MASS_MATRIX}
-        M[j, j] = d
-        for i in range(j + 1, n):
-            s = M[i, j]
-            for k in range(j):
-                s -= M[i, k] * M[j, k] * M[k, k]
-            M[i, j] = s / d
-    for i in range(n):
-        for k in range(i):
-            f[i] -= M[i, k] * f[k]
-    for i in range(n):
-        f[i] /= M[i, i]
-    for i in range(n - 1, -1, -1):
-        for k in range(i + 1, n):
-            f[i] -= M[k, i] * f[k]
-    return 0
-
-
-{KERNEL_DECORATOR}
-def _solve_general(A, b):
-    """Solve A v = b in place (v overwrites b) by LU with partial pivoting; 0, or {SINGULAR_CONSTRAINTS} if singular."""
-    n = b.shape[0]
-    scale = 0.0
-    for i in range(n):
-        for j in range(n):
-            scale = max(scale, abs(A[i, j]))
-    for j in range(n):
-        pivot = j
-        for i in range(j + 1, n):
-            if abs(A[i, j]) > abs(A[pivot, j]):
-                pivot = i
-        if not abs(A[pivot, j]) > {PIVOT_TOLERANCE!r} * scale:
-            return {SINGULAR_CONSTRAINTS}
-        if pivot != j:
-            for k in range(n):
-                A[j, k], A[pivot, k] = A[pivot, k], A[j, k]
-            b[j], b[pivot] = b[pivot], b[j]
-        for i in range(j + 1, n):
-            factor = A[i, j] / A[j, j]
-            for k in range(j, n):
-                A[i, k] -= factor * A[j, k]
-            b[i] -= factor * b[j]
-    for i in range(n - 1, -1, -1):
-        for k in range(i + 1, n):
-            b[i] -= A[i, k] * b[k]
-        b[i] /= A[i, i]
-    return 0
-'''
 
 
 class _KernelWriter:
@@ -172,14 +105,18 @@ def _basic(value):
 
 
 def kernel_sources(eom: EquationsOfMotion) -> str:
-    """Source of ``rhs``, ``observe``, ``events`` and ``mass_matrix`` for ``eom``."""
+    """Source of ``rhs``, ``events``, ``observe``, ``mass_matrix`` and ``body_poses`` for ``eom``."""
     writer = _KernelWriter(eom)
     numpy_writer = _KernelWriter(eom, arrays=True)
     parts = [HELPERS.strip("\n"), _rhs(eom, writer), _events(eom, writer), _mass_matrix(eom, numpy_writer)]
-    parts += [_state_rates_all(eom), _observe_all(eom, _KernelWriter(eom, arrays=True, rows=True))]
-    parts.append(OBSERVE.strip("\n"))
+    parts.append(_observe(eom, _KernelWriter(eom)))
     parts.append(body_poses_source(eom, _KernelWriter(eom, arrays=True, rows=True)))
     return "\n\n\n".join(parts) + "\n"
+
+
+def rate_count(eom: EquationsOfMotion) -> int:
+    """N_RATES: ẋ, then the unknowns of the solve when logged quantities use them (kernel_abi)."""
+    return len(eom.state) + (len(eom.solve.unknowns) if eom.uses_unknowns_after_solve else 0)
 
 
 def _matrix_entries(solve) -> list[tuple[int, int]]:
@@ -239,12 +176,13 @@ def _rhs_body(eom: EquationsOfMotion, writer: _KernelWriter) -> tuple[list[str],
 
 
 def _rhs(eom: EquationsOfMotion, writer: _KernelWriter) -> str:
+    """``rhs(t, x, p, out)``: the rates ẋ into out[:N_STATE] and, when logged, the unknowns v after them."""
     lines, unknowns = _rhs_body(eom, writer)
-    kernels = [KERNEL_DECORATOR, "def rhs(t, x, p, dx):", *lines, "    return 0"]
+    stores = []
     if eom.uses_unknowns_after_solve:
-        stores = [f"    v[{i}] = {name}" for i, name in enumerate(unknowns.values())]
-        kernels += ["", "", KERNEL_DECORATOR, "def rhs_unknowns(t, x, p, dx, v):", *lines, *stores, "    return 0"]
-    return "\n".join(kernels)
+        n = len(eom.state)
+        stores = [f"    dx[{n + i}] = {name}" for i, name in enumerate(unknowns.values())]
+    return "\n".join(["def rhs(t, x, p, dx):", *lines, *stores, "    return 0"])
 
 
 def _unrolled_solve(n: int) -> list[str]:
@@ -325,50 +263,23 @@ def observed_names(eom: EquationsOfMotion) -> tuple[str, ...]:
     return OBSERVED_ENERGY_NAMES + tuple(eom.inputs) + tuple(eom.outputs) + tuple(eom.observed_extra)
 
 
-STATE_RATES_ALL = f'''
-{KERNEL_DECORATOR}
-def state_rates_all(ts, xs, p, out, vs):
-    """ẋ (and the solve's unknowns v, when logged) at every stored row; NaN where singular."""
-    status = 0
-    for k in range(ts.shape[0]):
-        code = RATES_CALL
-        if code != 0:
-            out[k, :] = np.nan
-            vs[k, :] = np.nan
-            status = code
-    return status
-'''
+def _observe(eom: EquationsOfMotion, writer: _KernelWriter) -> str:
+    """``observe(t, x, p, rates, out)``: the observed quantities at one row, given the rates there.
 
-
-def _state_rates_all(eom: EquationsOfMotion) -> str:
-    call = "rhs_unknowns(ts[k], xs[k], p, out[k], vs[k])" if eom.uses_unknowns_after_solve else "rhs(ts[k], xs[k], p, out[k])"
-    return STATE_RATES_ALL.strip("\n").replace("RATES_CALL", call)
-
-OBSERVE = '''
-def observe(t, x, p, out):
-    """The observed quantities at one state (see observe_all)."""
-    rows = np.empty((1, N_OBSERVED))
-    status = observe_all(np.array([t], dtype=np.float64), np.asarray(x, dtype=np.float64)[None, :], p, rows)
-    out[:] = rows[0]
-    return status
-'''
-
-
-def _observe_all(eom: EquationsOfMotion, writer: _KernelWriter) -> str:
+    ``rates`` is what ``rhs`` wrote at (t, x): ẋ, then the logged unknowns v.
+    """
     balance = eom.energy_balance
+    n = len(eom.state)
     named = list(eom.inputs.values()) + list(eom.outputs.values()) + list(eom.observed_extra.values())
-    unknowns = {}
-    loads = []
+    known = {}
     if eom.uses_unknowns_after_solve:
-        for i, symbol in enumerate(eom.solve.unknowns):
-            unknowns[symbol] = f"_v{i}"
-            loads.append(f"    _v{i} = vs[:, {i}]")
-    if balance.gradient is None:  # ∂H/∂x·ẋ = d/dε H(t, x + ε ẋ) at ε = 0, with ẋ the columns of dxs
-        directions = tuple(se.Dummy(f"xdot{i}") for i in range(len(eom.state)))
+        known = {symbol: f"rates[{n + i}]" for i, symbol in enumerate(eom.solve.unknowns)}
+    if balance.gradient is None:  # ∂H/∂x·ẋ = d/dε H(t, x + ε ẋ) at ε = 0, with ẋ = rates[:n]
+        directions = tuple(se.Dummy(f"xdot{i}") for i in range(n))
         epsilon = se.Dummy("epsilon")
         shifted = _basic(eom.hamiltonian).xreplace({x: x + epsilon * d for x, d in zip(eom.state, directions)})
         along = [shifted.diff(epsilon).xreplace({epsilon: se.Integer(0)})]
-        unknowns = {**unknowns, **{d: f"dxs[:, {i}]" for i, d in enumerate(directions)}}
+        known = {**known, **{d: f"rates[{i}]" for i, d in enumerate(directions)}}
     else:
         along = list(balance.gradient)
     expressions = [
@@ -382,37 +293,32 @@ def _observe_all(eom: EquationsOfMotion, writer: _KernelWriter) -> str:
         *along,
         *named,
     ]
-    lines, results = writer.body(expressions, known=unknowns)
+    lines, results = writer.body(expressions, known=known)
     T, V, E, H, supplied, explicit_time, dH_dt = results[:7]
     gradient = results[7 : 7 + len(along)]
     values = results[7 + len(along) :]
     if balance.gradient is None:
         rate = gradient[0]
     else:
-        rate = " + ".join(f"{g}*dxs[:, {i}]" for i, g in enumerate(gradient)) or "0.0"
-    n_unknowns = len(eom.solve.unknowns) if eom.uses_unknowns_after_solve else 0
+        rate = " + ".join(f"{g}*rates[{i}]" for i, g in enumerate(gradient)) or "0.0"
     body = [
-        "    dxs = np.empty_like(xs)",
-        f"    vs = np.empty((xs.shape[0], {n_unknowns}))",
-        "    status = state_rates_all(ts, xs, p, dxs, vs)",
-        *loads,
         *lines,
-        f"    out[:, 0] = {T}",
-        f"    out[:, 1] = {V}",
-        f"    out[:, 2] = {E}",
-        f"    out[:, 3] = {H}",
-        f"    out[:, 4] = {supplied}",
+        f"    out[0] = {T}",
+        f"    out[1] = {V}",
+        f"    out[2] = {E}",
+        f"    out[3] = {H}",
+        f"    out[4] = {supplied}",
         "    # dH/dt along the motion minus the power it should equal (notes eq. 4.161)",
-        f"    out[:, 5] = ({rate} + {dH_dt}) - ({supplied} + {explicit_time})",
+        f"    out[5] = ({rate} + {dH_dt}) - ({supplied} + {explicit_time})",
     ]
-    body += [f"    out[:, {6 + k}] = {value}" for k, value in enumerate(values)]
-    header = ["def observe_all(ts, xs, p, out):", '    """Observed quantities at every stored row, vectorised over rows with numpy."""']
-    return "\n".join(header + _quietly(body) + ["    return status"])
+    body += [f"    out[{6 + k}] = {value}" for k, value in enumerate(values)]
+    return "\n".join(["def observe(t, x, p, rates, out):", *body, "    return 0"])
 
 
 def _events(eom: EquationsOfMotion, writer: _KernelWriter) -> str:
+    """``events(t, x, p, out)``: the stop-condition values (a crossing of zero ends the run)."""
     lines, results = writer.body([stop.expression for stop in eom.stop_conditions])
-    out = [KERNEL_DECORATOR, "def events(t, x, p, out):", *lines]
+    out = ["def events(t, x, p, out):", *lines]
     out += [f"    out[{k}] = {value}" for k, value in enumerate(results)]
-    out.append("    return None")
+    out.append("    return 0")
     return "\n".join(out)

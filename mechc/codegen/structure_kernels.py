@@ -1,21 +1,22 @@
 """Kernels of the Hamiltonian structure, for the structure-preserving integrators.
 
-Every generated module defines all of them, so that every pasted integrator loop
-resolves its globals; numba compiles a kernel only when a loop that calls it runs.
+Kernels in the calling convention of :mod:`mechc.codegen.kernel_abi`, compiled when an
+integrator that needs them first runs:
 
-* ``hamiltonian_gradient(t, x, p, out)``: ∂H/∂x (eq. 4.172), jitted;
-* ``structure(t, x, p, S, f)``: S = J − R and f = g u + (0, Q), jitted;
+* ``hamiltonian_gradient(t, x, p, out)``: ∂H/∂x (eq. 4.172);
+* ``structure(t, x, p, out)``: S = J − R row by row into out[:N²], then f = g u + (0, Q);
 * ``initial_momenta(t, x, p, out)``: p = ∂L/∂q̇ at x = (q, q̇) for a Legendre transform
   (eq. 4.142), plain numpy, called once for the initial state.
 
-Models without the structure get stubs that return ``NO_STRUCTURE``; Python refuses
-those integrators for them before a loop is called.
+A model without the structure has neither kernel (``HAS_STRUCTURE = False``); Python
+refuses the integrators that need them before a driver is called, and the drivers get
+a stand-in that returns ``NO_STRUCTURE``.
 """
 
 from __future__ import annotations
 
 from ..derive import EquationsOfMotion
-from .kernels import KERNEL_DECORATOR, _KernelWriter
+from .kernels import _KernelWriter
 
 NO_STRUCTURE = 7
 
@@ -31,30 +32,33 @@ def structure_constants(eom: EquationsOfMotion) -> list[str]:
 
 
 def structure_kernel_sources(eom: EquationsOfMotion) -> str:
-    return "\n\n\n".join([_gradient(eom), _structure(eom), _initial_momenta(eom)]) + "\n"
+    parts = [_initial_momenta(eom)]
+    if eom.structure is not None:
+        parts = [_gradient(eom), _structure(eom), *parts]
+    return "\n\n\n".join(parts) + "\n"
+
+
+def structure_kernel_names(eom: EquationsOfMotion) -> tuple[str, ...]:
+    """The structure kernels the module of ``eom`` defines."""
+    return ("hamiltonian_gradient", "structure") if eom.structure is not None else ()
 
 
 def _gradient(eom: EquationsOfMotion) -> str:
-    header = [KERNEL_DECORATOR, "def hamiltonian_gradient(t, x, p, out):"]
-    if eom.structure is None:
-        return "\n".join(header + [f"    return {NO_STRUCTURE}"])
     lines, results = _KernelWriter(eom).body(list(eom.structure.gradient))
     body = lines + [f"    out[{i}] = {value}" for i, value in enumerate(results)]
-    return "\n".join(header + body + ["    return 0"])
+    return "\n".join(["def hamiltonian_gradient(t, x, p, out):", *body, "    return 0"])
 
 
 def _structure(eom: EquationsOfMotion) -> str:
-    header = [KERNEL_DECORATOR, "def structure(t, x, p, S, f):"]
-    if eom.structure is None:
-        return "\n".join(header + [f"    return {NO_STRUCTURE}"])
     s = eom.structure
     N = len(eom.state)
     entries = [s.structure[i][j] for i in range(N) for j in range(N)] + list(s.forcing)
     lines, results = _KernelWriter(eom).body(entries)
     body = list(lines)
-    body += [f"    S[{i}, {j}] = {results[i * N + j]}" for i in range(N) for j in range(N)]
-    body += [f"    f[{i}] = {value}" for i, value in enumerate(results[N * N :])]
-    return "\n".join(header + body + ["    return 0"])
+    body += [f"    out[{i * N + j}] = {results[i * N + j]}" for i in range(N) for j in range(N)]
+    body += [f"    out[{N * N + i}] = {value}" for i, value in enumerate(results[N * N :])]
+    return "\n".join(["def structure(t, x, p, out):", '    """S = J − R row by row, then f = g u + (0, Q)."""', *body,
+                      "    return 0"])  # fmt: skip
 
 
 def _initial_momenta(eom: EquationsOfMotion) -> str:

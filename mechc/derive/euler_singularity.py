@@ -25,7 +25,7 @@ def check_euler_angles(compiled, model) -> None:
     if not free:
         return
     values = np.zeros(len(names))
-    compiled.module.events(0.0, compiled.initial_state, compiled.parameter_defaults, values)
+    compiled.kernels.events(0.0, compiled.initial_state, compiled.parameter_defaults, values)
     limit = float(EULER_SINGULARITY_COS)
     for body in free:
         cos_theta = values[names.index(body.name + SINGULARITY_SUFFIX)] + limit

@@ -13,6 +13,10 @@ from typing import Annotated, Any, Literal, Union
 from pydantic import BaseModel, ConfigDict, Discriminator, Field, PlainValidator, Tag, WithJsonSchema, field_validator
 from pydantic_core import PydanticCustomError
 
+from .integrators import DEFAULT as DEFAULT_INTEGRATOR
+from .integrators import IntegratorName
+from .integrators import schema_description as integrator_description
+
 FORMAT_VERSION = 1
 _NAMES_IN_EXPRESSIONS = (
     "Names: parameters, coordinates `q` and their rates `q_dot`, definitions, inputs, "
@@ -118,12 +122,8 @@ class SimulateSpec(_Spec):
 
     duration: Positive = Field(description="Simulated time span, > 0.")
     dt: Positive = Field(description="Interval between logged samples, > 0 and <= `duration`.")
-    integrator: Literal["rk4", "dopri5", "implicit_midpoint", "stormer_verlet", "discrete_gradient"] = Field(
-        "dopri5",
-        description="`rk4` (fixed step) or `dopri5` (adaptive Dormand-Prince 5(4)); for Hamiltonian models also "
-        "`implicit_midpoint`, `stormer_verlet` (separable H) and `discrete_gradient` (port-Hamiltonian), fixed step.",
-    )
-    step: Positive | None = Field(None, description="Fixed step of `rk4`, > 0 and <= `dt` (default `dt`).")
+    integrator: IntegratorName = Field(DEFAULT_INTEGRATOR, description=integrator_description())
+    step: Positive | None = Field(None, description="Fixed step of the fixed-step integrators, > 0 and <= `dt` (default `dt`).")
     rtol: Annotated[float, Field(strict=True, gt=0, lt=1)] = Field(
         1e-8, description="Relative tolerance of `dopri5`, in (0, 1)."
     )

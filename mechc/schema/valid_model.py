@@ -12,6 +12,8 @@ from typing import Any, Literal
 from ..errors import SourceSpan
 from ..expr import Expression
 from ..source import SourceDocument
+from .integrators import DEFAULT as DEFAULT_INTEGRATOR
+from .integrators import IntegratorName
 from .model import ModelSpec
 from .hamiltonian_sections import HamiltonianSections
 from .names import NAMED_SECTIONS
@@ -66,11 +68,11 @@ class Constraint:
 
 @dataclass(frozen=True)
 class SimulationSettings:
-    """How to simulate; ``step`` is the fixed step of rk4 (``dt`` unless given)."""
+    """How to simulate; ``step`` is the fixed step of the fixed-step integrators (``dt`` unless given)."""
 
     duration: float
     dt: float
-    integrator: Literal["rk4", "dopri5"] = "dopri5"
+    integrator: IntegratorName = DEFAULT_INTEGRATOR
     step: float | None = None
     rtol: float = 1e-8
     atol: float = 1e-10

@@ -1,7 +1,8 @@
 """Stage ``mechc.simulate``: integrators, stop conditions and outcomes -> :class:`Trajectory`.
 
-Nothing here imports numba: the jitted loops live in the generated module
-(``compiled.module``), whose source the integrators provide as text.
+Nothing here imports numba until a run starts: the drivers live in the driver module
+(``mechc.simulate.driver_module``, compiled once for every model), whose source the
+integrators provide as text, and they call the model's kernels (``compiled.kernels``).
 """
 
 from .integrators import AbstractIntegrator as AbstractIntegrator
@@ -11,8 +12,6 @@ from .integrators import ImplicitMidpoint as ImplicitMidpoint
 from .integrators import StormerVerlet as StormerVerlet
 from .integrators import RK4 as RK4
 from .integrators import integrator_from_name as integrator_from_name
-from .generated_source import simulation_source as simulation_source
-from .observe_source import OBSERVE_ALL_SOURCE as OBSERVE_ALL_SOURCE
 from .outcome import Outcome as Outcome
 from .run import output_times as output_times
 from .run import simulate as simulate
@@ -24,12 +23,10 @@ __all__ = [
     "Dopri5",
     "ImplicitMidpoint",
     "StormerVerlet",
-    "OBSERVE_ALL_SOURCE",
     "Outcome",
     "RK4",
     "Trajectory",
     "integrator_from_name",
     "output_times",
-    "simulation_source",
     "simulate",
 ]

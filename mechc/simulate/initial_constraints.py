@@ -34,7 +34,7 @@ def constrained_initial_state(compiled, x0: np.ndarray, p: np.ndarray, *, projec
     if not project:
         raise ModelError(problems).with_stage(STAGE)
     x = np.array(x0, dtype=np.float64)
-    if module.project(0.0, x, np.ascontiguousarray(p, dtype=np.float64)) != 0:
+    if compiled.kernels.project(0.0, x, np.ascontiguousarray(p, dtype=np.float64)) != 0:
         raise SimulationError("cannot project the initial state onto the constraints: G Gᵀ is singular there")
     left = residual_problems(compiled, x, p, tolerance)
     if left:

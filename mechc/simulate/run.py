@@ -61,9 +61,8 @@ def simulate(
     directions = np.asarray(tuple(compiled.event_directions), dtype=np.int64)
 
     started = time.perf_counter()
-    result = integrator.run(compiled.module, x0, p, t_out, int(max_steps), directions, projection=projection)
-    observed = np.full((result.times.shape[0], len(compiled.observed_names)), np.nan)
-    compiled.module.observe_all(result.times, result.states, p, observed)
+    result = integrator.run(compiled.kernels, x0, p, t_out, int(max_steps), directions, projection=projection,
+                            observe=True)  # fmt: skip
     wall_time = time.perf_counter() - started
 
     outcome = Outcome.from_code(result.status)
@@ -71,7 +70,7 @@ def simulate(
         model_name=compiled.name,
         times=result.times,
         states=result.states,
-        observed=observed,
+        observed=result.observed,
         state_names=tuple(compiled.state_names),
         observed_names=tuple(compiled.observed_names),
         parameters=values,

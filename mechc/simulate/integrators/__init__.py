@@ -1,4 +1,4 @@
-"""Time-stepping methods; each one's loop is source text pasted into generated modules."""
+"""Time-stepping methods; each one's driver is source text pasted into the driver module, compiled once."""
 
 from .base import AbstractIntegrator as AbstractIntegrator
 from ._buffers import LoopResult as LoopResult

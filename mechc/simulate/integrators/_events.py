@@ -1,13 +1,15 @@
-"""Loop pieces shared by the integrators: stop-condition crossings and finiteness.
+"""Driver pieces shared by the integrators: stop-condition crossings, finiteness, stored rows.
 
-These are pasted into each integrator's ``LOOP_SOURCE`` under a prefixed name
-(``_rk4_first_crossing``, ``_dopri5_first_crossing``, ...) so that the sources of
-several integrators can live in one generated module.
+Pasted once into the driver module (:mod:`mechc.simulate.driver_source`); the kernels
+``rhs`` and ``observe`` are the model's, passed to the drivers as first-class functions
+and called with pointers (``address``), see :mod:`mechc.codegen.kernel_abi`.
 """
 
 from __future__ import annotations
 
 import math
+
+from ..driver_source import address
 
 
 def first_crossing(g_old, g_new, event_dir):
@@ -36,11 +38,34 @@ def first_non_finite(x):
     return -1
 
 
-def write_row(ts, xs, row, t, x):
-    """Store the state ``x`` at time ``t`` as row ``row``; returns the next row index."""
+def store_row(rhs, observe, ts, xs, obs, row, t, x, p, rates):
+    """Row ``row`` := (t, x) and, when ``obs`` has columns, the observed quantities there.
+
+    The observed quantities need the rates f(t, x), which are computed into ``rates``
+    (NaN where ``rhs`` fails, so that only the quantities that need them are NaN).
+    Returns the next row and whether ``rates`` now holds f(t, x), which the next
+    step may use as its first stage instead of calling ``rhs`` again.
+    """
     ts[row] = t
     for i in range(x.shape[0]):
         xs[row, i] = x[i]
+    if obs.shape[1] == 0:
+        return row + 1, False
+    code = rhs(t, address(x), address(p), address(rates))
+    if code != 0:
+        for i in range(rates.shape[0]):
+            rates[i] = math.nan
+    observe(t, address(x), address(p), address(rates), address(obs[row]))
+    return row + 1, code == 0
+
+
+def store_row_with_rates(observe, ts, xs, obs, row, t, x, p, rates):
+    """Row ``row`` := (t, x) and its observed quantities, with ``rates`` = f(t, x) already known."""
+    ts[row] = t
+    for i in range(x.shape[0]):
+        xs[row, i] = x[i]
+    if obs.shape[1] > 0:
+        observe(t, address(x), address(p), address(rates), address(obs[row]))
     return row + 1
 
 
@@ -56,9 +81,4 @@ def write_info(info, status, rows, steps, rejected, event_index, bad_variable, t
     info[7] = last_step
 
 
-SHARED_HELPERS = (first_crossing, first_non_finite, write_row, write_info)
-
-
-def prefixed_names(prefix: str) -> dict[str, str]:
-    """The pasted name of each shared helper for one integrator: ``first_crossing`` -> ``_rk4_first_crossing``."""
-    return {helper.__name__: f"_{prefix}_{helper.__name__}" for helper in SHARED_HELPERS}
+SHARED_HELPERS = (first_crossing, first_non_finite, store_row, store_row_with_rates, write_info)

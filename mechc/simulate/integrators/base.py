@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 from abc import ABC, abstractmethod
-from types import ModuleType
 
 import numpy as np
 
@@ -11,10 +10,11 @@ from ._buffers import LoopResult
 
 
 class AbstractIntegrator(ABC):
-    """A time-stepping method whose whole loop runs in one jitted call of a generated module.
+    """A time-stepping method whose whole loop runs in one call of a driver compiled for every model.
 
-    Concrete integrators are frozen keyword-only dataclasses with a class attribute
-    ``LOOP_SOURCE`` (the loop's source text, pasted into generated modules by codegen).
+    Concrete integrators are frozen keyword-only dataclasses with the class attributes
+    ``DRIVER`` (the driver's name in the driver module) and ``DRIVER_SOURCE`` (its text,
+    pasted into the driver module, ``mechc.simulate.driver_module``).
     """
 
     @property
@@ -25,7 +25,7 @@ class AbstractIntegrator(ABC):
     @abstractmethod
     def run(
         self,
-        module: ModuleType,
+        kernels,
         x0: np.ndarray,
         p: np.ndarray,
         t_out: np.ndarray,
@@ -33,8 +33,11 @@ class AbstractIntegrator(ABC):
         event_directions: np.ndarray,
         *,
         projection: bool = False,
+        observe: bool = False,
     ) -> LoopResult:
         """Integrate from ``t_out[0]`` with state ``x0``; rows at ``t_out`` plus a final row if ended early.
 
-        ``projection``: move the state back onto the model's constraints after every step.
+        ``kernels`` is the model's :class:`~mechc.codegen.native.ModelKernels`. ``projection``:
+        move the state back onto the model's constraints after every step. ``observe``: also
+        evaluate the observed quantities at every stored row (``LoopResult.observed``).
         """

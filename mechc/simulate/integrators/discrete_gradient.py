@@ -11,19 +11,18 @@ polynomial of degree <= 6 along the step (otherwise its error is O(h⁶) per ste
 from __future__ import annotations
 
 from dataclasses import dataclass
-from types import ModuleType
 from typing import ClassVar, final
 
 import numpy as np
 
 from ...errors import SimulationError
 from ._buffers import LoopResult
-from ._fixed_step_loop import fixed_step_loop_source, run_fixed_step
+from ._fixed_step_driver import fixed_step_driver_source, run_fixed_step
 from ._structure_steps import discrete_gradient_step
 from ._validate import require_positive, require_range
 from .base import AbstractIntegrator
 
-LOOP_SOURCE = fixed_step_loop_source("discrete_gradient", discrete_gradient_step)
+DRIVER_SOURCE = fixed_step_driver_source("discrete_gradient", discrete_gradient_step)
 
 
 @final
@@ -35,19 +34,20 @@ class DiscreteGradient(AbstractIntegrator):
     tolerance: float = 1e-13
 
     name: ClassVar[str] = "discrete_gradient"
-    LOOP_SOURCE: ClassVar[str] = LOOP_SOURCE
+    DRIVER: ClassVar[str] = "discrete_gradient_driver"
+    DRIVER_SOURCE: ClassVar[str] = DRIVER_SOURCE
 
     def __post_init__(self) -> None:
         require_positive("DiscreteGradient", "step", self.step, example="0.001", optional=True)
         require_range("DiscreteGradient", "tolerance", self.tolerance, low=1e-16, high=1e-3,
                       rule="between 1e-16 and 1e-3", example="1e-12")  # fmt: skip
 
-    def run(self, module: ModuleType, x0: np.ndarray, p: np.ndarray, t_out: np.ndarray, max_steps: int,
-            event_directions: np.ndarray, *, projection: bool = False) -> LoopResult:  # fmt: skip
-        if not getattr(module, "HAS_STRUCTURE", False):
+    def run(self, kernels, x0: np.ndarray, p: np.ndarray, t_out: np.ndarray, max_steps: int,
+            event_directions: np.ndarray, *, projection: bool = False, observe: bool = False) -> LoopResult:  # fmt: skip
+        if not getattr(kernels.module, "HAS_STRUCTURE", False):
             raise SimulationError(
                 "discrete_gradient needs an explicit Hamiltonian structure (a `hamiltonian:` or `port_hamiltonian:` "
                 "model); this model has none. Use --integrator implicit_midpoint."
             )
-        return run_fixed_step(module, "discrete_gradient_loop", self.step, self.tolerance, x0, p, t_out, max_steps,
-                              event_directions, projection)  # fmt: skip
+        return run_fixed_step(kernels, self.DRIVER, self.step, self.tolerance, x0, p, t_out, max_steps, event_directions,
+                              projection=projection, observe=observe, structure=True)  # fmt: skip

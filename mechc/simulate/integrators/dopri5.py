@@ -10,25 +10,23 @@ and stop conditions between steps use the 4th-order continuous extension
 from __future__ import annotations
 
 from dataclasses import dataclass
-from types import ModuleType
 from typing import ClassVar, final
 
 import numpy as np
 
-from . import _dopri5_loop
-from ..loop_source import njit_source
-from ._buffers import LoopResult, allocate, loop_arguments, read_result
-from ._events import SHARED_HELPERS, prefixed_names
+from . import _dopri5_driver
+from ..driver_source import njit_source
+from ._buffers import LoopResult, allocate, loop_arguments, model_kernels, read_result
 from ._validate import require_positive, require_range
 from .base import AbstractIntegrator
 
-LOOP_SOURCE = njit_source(*SHARED_HELPERS, rename=prefixed_names("dopri5")) + "\n\n" + njit_source(
-    _dopri5_loop._dopri5_initial_step,
-    _dopri5_loop._dopri5_stages,
-    _dopri5_loop._dopri5_error,
-    _dopri5_loop._dopri5_dense_coefficients,
-    _dopri5_loop._dopri5_dense,
-    _dopri5_loop.dopri5_loop,
+DRIVER_SOURCE = njit_source(
+    _dopri5_driver._dopri5_initial_step,
+    _dopri5_driver._dopri5_stages,
+    _dopri5_driver._dopri5_error,
+    _dopri5_driver._dopri5_dense_coefficients,
+    _dopri5_driver._dopri5_dense,
+    _dopri5_driver.dopri5_driver,
 )
 
 
@@ -53,7 +51,8 @@ class Dopri5(AbstractIntegrator):
     beta: float = 0.04
 
     name: ClassVar[str] = "dopri5"
-    LOOP_SOURCE: ClassVar[str] = LOOP_SOURCE
+    DRIVER: ClassVar[str] = "dopri5_driver"
+    DRIVER_SOURCE: ClassVar[str] = DRIVER_SOURCE
 
     def __post_init__(self) -> None:
         require_positive("Dopri5", "rtol", self.rtol, example="1e-8")
@@ -68,14 +67,14 @@ class Dopri5(AbstractIntegrator):
         require_range("Dopri5", "beta", self.beta, low=0.0, high=0.2, rule="between 0 and 0.2", example="0.04")
 
     def controller(self, t_out: np.ndarray) -> np.ndarray:
-        """``[safety, min_factor, max_factor, max_step, beta]`` as passed to ``dopri5_loop``."""
+        """``[safety, min_factor, max_factor, max_step, beta]`` as passed to ``dopri5_driver``."""
         span = float(abs(t_out[-1] - t_out[0])) or 1.0
         max_step = float(self.max_step) if self.max_step is not None else span
         return np.array([self.safety, self.min_factor, self.max_factor, max_step, self.beta], dtype=np.float64)
 
     def run(
         self,
-        module: ModuleType,
+        kernels,
         x0: np.ndarray,
         p: np.ndarray,
         t_out: np.ndarray,
@@ -83,12 +82,14 @@ class Dopri5(AbstractIntegrator):
         event_directions: np.ndarray,
         *,
         projection: bool = False,
+        observe: bool = False,
     ) -> LoopResult:
+        from ..driver_module import run_driver
+
         x0, p, t_out, event_dir = loop_arguments(x0, p, t_out, event_directions)
-        xs, ts, info = allocate(t_out, x0.shape[0])
+        xs, ts, obs, info = allocate(t_out, x0.shape[0], kernels.n_observed if observe else 0)
         h0 = float(self.first_step) if self.first_step is not None else 0.0
-        module.dopri5_loop(
-            x0, p, t_out, float(self.rtol), float(self.atol), h0, int(max_steps), event_dir, xs, ts, info,
-            self.controller(t_out), int(projection),
-        )
-        return read_result(xs, ts, info)
+        (rhs, events, project, _, _, observed), projection = model_kernels(kernels, projection=projection, observe=observe)
+        run_driver(self.DRIVER, rhs, events, project, observed, x0, p, t_out, float(self.rtol), float(self.atol), h0,
+                   int(max_steps), event_dir, xs, ts, obs, info, self.controller(t_out), projection, kernels.n_rates)  # fmt: skip
+        return read_result(xs, ts, obs, info)

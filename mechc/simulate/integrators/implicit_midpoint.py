@@ -2,7 +2,7 @@
 
     x' = x + h f(t + h/2, (x + x')/2)
 
-solved by simplified Newton inside numba (see ``_fixed_step_loop``) to ``tolerance``
+solved by simplified Newton inside numba (see ``_fixed_step_driver``) to ``tolerance``
 relative. It preserves quadratic invariants exactly and, being symplectic, keeps the
 energy error of a conservative system bounded over long times (no drift). It applies
 to every model, including those with a mass-matrix solve.
@@ -11,18 +11,17 @@ to every model, including those with a mass-matrix solve.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from types import ModuleType
 from typing import ClassVar, final
 
 import numpy as np
 
 from ._buffers import LoopResult
-from ._fixed_step_loop import fixed_step_loop_source, run_fixed_step
+from ._fixed_step_driver import fixed_step_driver_source, run_fixed_step
 from ._structure_steps import implicit_midpoint_step
 from ._validate import require_positive, require_range
 from .base import AbstractIntegrator
 
-LOOP_SOURCE = fixed_step_loop_source("implicit_midpoint", implicit_midpoint_step)
+DRIVER_SOURCE = fixed_step_driver_source("implicit_midpoint", implicit_midpoint_step)
 
 
 @final
@@ -34,14 +33,15 @@ class ImplicitMidpoint(AbstractIntegrator):
     tolerance: float = 1e-13
 
     name: ClassVar[str] = "implicit_midpoint"
-    LOOP_SOURCE: ClassVar[str] = LOOP_SOURCE
+    DRIVER: ClassVar[str] = "implicit_midpoint_driver"
+    DRIVER_SOURCE: ClassVar[str] = DRIVER_SOURCE
 
     def __post_init__(self) -> None:
         require_positive("ImplicitMidpoint", "step", self.step, example="0.001", optional=True)
         require_range("ImplicitMidpoint", "tolerance", self.tolerance, low=1e-16, high=1e-3,
                       rule="between 1e-16 and 1e-3", example="1e-12")  # fmt: skip
 
-    def run(self, module: ModuleType, x0: np.ndarray, p: np.ndarray, t_out: np.ndarray, max_steps: int,
-            event_directions: np.ndarray, *, projection: bool = False) -> LoopResult:  # fmt: skip
-        return run_fixed_step(module, "implicit_midpoint_loop", self.step, self.tolerance, x0, p, t_out, max_steps,
-                              event_directions, projection)  # fmt: skip
+    def run(self, kernels, x0: np.ndarray, p: np.ndarray, t_out: np.ndarray, max_steps: int,
+            event_directions: np.ndarray, *, projection: bool = False, observe: bool = False) -> LoopResult:  # fmt: skip
+        return run_fixed_step(kernels, self.DRIVER, self.step, self.tolerance, x0, p, t_out, max_steps, event_directions,
+                              projection=projection, observe=observe)  # fmt: skip

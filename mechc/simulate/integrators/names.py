@@ -1,4 +1,7 @@
-"""Integrator names at the edges (YAML ``integrator: rk4``, CLI ``--integrator``) to objects."""
+"""Integrator names at the edges (YAML ``integrator: rk4``, CLI ``--integrator``) to objects.
+
+The names are those of ``mechc.schema.integrators`` (the one list behind the schema and the CLI help).
+"""
 
 from __future__ import annotations
 
@@ -7,6 +10,7 @@ from dataclasses import fields
 from typing import Any
 
 from ...errors import SimulationError
+from ...schema.integrators import DEFAULT, NAMES
 from .base import AbstractIntegrator
 from .dopri5 import Dopri5
 from .discrete_gradient import DiscreteGradient
@@ -14,12 +18,14 @@ from .implicit_midpoint import ImplicitMidpoint
 from .rk4 import RK4
 from .stormer_verlet import StormerVerlet
 
-_BY_NAME: dict[str, type[AbstractIntegrator]] = {RK4.name: RK4, Dopri5.name: Dopri5}
-_BY_NAME.update({cls.name: cls for cls in (ImplicitMidpoint, StormerVerlet, DiscreteGradient)})
+_CLASSES = (RK4, Dopri5, ImplicitMidpoint, StormerVerlet, DiscreteGradient)
+_BY_NAME: dict[str, type[AbstractIntegrator]] = {cls.name: cls for cls in _CLASSES}
+if tuple(_BY_NAME) != NAMES:  # the schema's list (mechc/schema/integrators.py) and the classes must agree
+    raise ImportError(f"integrator classes {tuple(_BY_NAME)} differ from the schema's integrators {NAMES}")
 
 
 def registered_integrators() -> tuple[type[AbstractIntegrator], ...]:
-    """Every integrator, in registration order (their loops are pasted into generated modules)."""
+    """Every integrator, in registration order (their drivers are pasted into the driver module)."""
     return tuple(_BY_NAME.values())
 
 
@@ -42,7 +48,7 @@ def integrator_from_settings(settings: Any, name: str | None = None) -> Abstract
     Only the settings that integrator takes are used, so a model's ``step`` does not
     disturb ``--integrator dopri5``, nor its ``rtol`` an RK4 run.
     """
-    name = name if name is not None else (getattr(settings, "integrator", None) or Dopri5.name)
+    name = name if name is not None else (getattr(settings, "integrator", None) or DEFAULT)
     cls = _class_for(name)
     chosen = {f.name: getattr(settings, f.name, None) for f in fields(cls)}
     return integrator_from_name(name, **chosen)

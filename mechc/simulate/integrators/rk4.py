@@ -10,21 +10,17 @@ stop condition is located by bisection over a fresh RK4 step from the step's sta
 from __future__ import annotations
 
 from dataclasses import dataclass
-from types import ModuleType
 from typing import ClassVar, final
 
 import numpy as np
 
-from . import _rk4_loop
-from ._buffers import LoopResult, allocate, loop_arguments, read_result
-from ._events import SHARED_HELPERS, prefixed_names
-from ..loop_source import njit_source
+from ._buffers import LoopResult
+from ._fixed_step_driver import fixed_step_driver_source, run_fixed_step
+from ._rk4_step import rk4_step
 from ._validate import require_positive
 from .base import AbstractIntegrator
 
-LOOP_SOURCE = njit_source(*SHARED_HELPERS, rename=prefixed_names("rk4")) + "\n\n" + njit_source(
-    _rk4_loop._rk4_step, _rk4_loop.rk4_loop
-)
+DRIVER_SOURCE = fixed_step_driver_source("rk4", rk4_step)
 
 
 @final
@@ -35,7 +31,8 @@ class RK4(AbstractIntegrator):
     step: float | None = None
 
     name: ClassVar[str] = "rk4"
-    LOOP_SOURCE: ClassVar[str] = LOOP_SOURCE
+    DRIVER: ClassVar[str] = "rk4_driver"
+    DRIVER_SOURCE: ClassVar[str] = DRIVER_SOURCE
 
     def __post_init__(self) -> None:
         require_positive("RK4", "step", self.step, example="0.001", optional=True)
@@ -48,18 +45,7 @@ class RK4(AbstractIntegrator):
             return float(t_out[1] - t_out[0])
         return 1.0
 
-    def run(
-        self,
-        module: ModuleType,
-        x0: np.ndarray,
-        p: np.ndarray,
-        t_out: np.ndarray,
-        max_steps: int,
-        event_directions: np.ndarray,
-        *,
-        projection: bool = False,
-    ) -> LoopResult:
-        x0, p, t_out, event_dir = loop_arguments(x0, p, t_out, event_directions)
-        xs, ts, info = allocate(t_out, x0.shape[0])
-        module.rk4_loop(x0, p, t_out, self.step_for(t_out), int(max_steps), event_dir, xs, ts, info, int(projection))
-        return read_result(xs, ts, info)
+    def run(self, kernels, x0: np.ndarray, p: np.ndarray, t_out: np.ndarray, max_steps: int,
+            event_directions: np.ndarray, *, projection: bool = False, observe: bool = False) -> LoopResult:  # fmt: skip
+        return run_fixed_step(kernels, self.DRIVER, self.step_for(np.asarray(t_out, dtype=np.float64)), 0.0, x0, p,
+                              t_out, max_steps, event_directions, projection=projection, observe=observe)  # fmt: skip

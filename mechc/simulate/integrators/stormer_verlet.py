@@ -9,19 +9,18 @@ the derivation records as ``SEPARABLE``; other models are refused.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from types import ModuleType
 from typing import ClassVar, final
 
 import numpy as np
 
 from ...errors import SimulationError
 from ._buffers import LoopResult
-from ._fixed_step_loop import fixed_step_loop_source, run_fixed_step
+from ._fixed_step_driver import fixed_step_driver_source, run_fixed_step
 from ._structure_steps import stormer_verlet_step
 from ._validate import require_positive
 from .base import AbstractIntegrator
 
-LOOP_SOURCE = fixed_step_loop_source("stormer_verlet", stormer_verlet_step)
+DRIVER_SOURCE = fixed_step_driver_source("stormer_verlet", stormer_verlet_step)
 
 
 @final
@@ -32,17 +31,18 @@ class StormerVerlet(AbstractIntegrator):
     step: float | None = None
 
     name: ClassVar[str] = "stormer_verlet"
-    LOOP_SOURCE: ClassVar[str] = LOOP_SOURCE
+    DRIVER: ClassVar[str] = "stormer_verlet_driver"
+    DRIVER_SOURCE: ClassVar[str] = DRIVER_SOURCE
 
     def __post_init__(self) -> None:
         require_positive("StormerVerlet", "step", self.step, example="0.001", optional=True)
 
-    def run(self, module: ModuleType, x0: np.ndarray, p: np.ndarray, t_out: np.ndarray, max_steps: int,
-            event_directions: np.ndarray, *, projection: bool = False) -> LoopResult:  # fmt: skip
-        if not getattr(module, "SEPARABLE", False):
+    def run(self, kernels, x0: np.ndarray, p: np.ndarray, t_out: np.ndarray, max_steps: int,
+            event_directions: np.ndarray, *, projection: bool = False, observe: bool = False) -> LoopResult:  # fmt: skip
+        if not getattr(kernels.module, "SEPARABLE", False):
             raise SimulationError(
                 "stormer_verlet needs a Hamiltonian model with separable H = T(p) + V(q) (q_dot free of q, p_dot free "
                 "of p); this model is not. Use --integrator implicit_midpoint."
             )
-        return run_fixed_step(module, "stormer_verlet_loop", self.step, 0.0, x0, p, t_out, max_steps,
-                              event_directions, projection)  # fmt: skip
+        return run_fixed_step(kernels, self.DRIVER, self.step, 0.0, x0, p, t_out, max_steps, event_directions,
+                              projection=projection, observe=observe)  # fmt: skip

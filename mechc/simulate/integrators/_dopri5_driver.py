@@ -1,8 +1,9 @@
-"""The Dormand–Prince 5(4) loop, as real Python that is pasted into generated modules.
+"""The Dormand–Prince 5(4) driver, as real Python pasted into the driver module.
 
 Coefficients, error norm, PI step-size control, initial step and dense output
 follow Hairer–Nørsett–Wanner I (II.4, II.5, II.6, Table 5.2) and their code DOPRI5.
-``rhs``, ``events``, ``N_STATE`` and ``N_EVENT`` are the generated module's globals.
+The model's kernels are first-class function arguments called with pointers
+(``address``); every size comes from the arrays.
 """
 
 from __future__ import annotations
@@ -11,29 +12,27 @@ import math
 
 import numpy as np
 
-from ..loop_source import N_EVENT, N_STATE, events, project, rhs
-from ._events import first_crossing as _dopri5_first_crossing
-from ._events import first_non_finite as _dopri5_first_non_finite
-from ._events import write_info as _dopri5_write_info
-from ._events import write_row as _dopri5_write_row
+from ..driver_source import address
+from ._events import first_crossing, first_non_finite, store_row, store_row_with_rates, write_info
 
 
-def _dopri5_initial_step(t, x, p, f0, rtol, atol, h_max, x1, f1):
+def _dopri5_initial_step(rhs, t, x, p, f0, rtol, atol, h_max, x1, f1):
     """Starting step from the sizes of x, f and an estimate of f' (HNW I, II.4, "Starting step size")."""
+    n = x.shape[0]
     dnf = 0.0
     dny = 0.0
-    for i in range(N_STATE):
+    for i in range(n):
         sk = atol + rtol * abs(x[i])
         dnf += (f0[i] / sk) ** 2
         dny += (x[i] / sk) ** 2
     h = 1e-6 if dnf <= 1e-10 or dny <= 1e-10 else 0.01 * math.sqrt(dny / dnf)
     h = min(h, h_max)
-    for i in range(N_STATE):
+    for i in range(n):
         x1[i] = x[i] + h * f0[i]
-    if rhs(t + h, x1, p, f1) != 0:
+    if rhs(t + h, address(x1), address(p), address(f1)) != 0:
         return h
     der2 = 0.0
-    for i in range(N_STATE):
+    for i in range(n):
         sk = atol + rtol * abs(x[i])
         der2 += ((f1[i] - f0[i]) / sk) ** 2
     der12 = max(math.sqrt(der2) / h, math.sqrt(dnf))
@@ -43,31 +42,32 @@ def _dopri5_initial_step(t, x, p, f0, rtol, atol, h_max, x1, f1):
     return min(100.0 * h, h1, h_max)
 
 
-def _dopri5_stages(t, x, p, h, k1, k2, k3, k4, k5, k6, k7, stage, x_new):
+def _dopri5_stages(rhs, t, x, p, h, k1, k2, k3, k4, k5, k6, k7, stage, x_new):
     """Stages 2..7 from k1 = f(t, x); x_new is the 5th-order solution, k7 = f(t + h, x_new) (FSAL)."""
-    for i in range(N_STATE):
+    n = x.shape[0]
+    for i in range(n):
         stage[i] = x[i] + h * (1.0 / 5.0) * k1[i]
-    code = rhs(t + h / 5.0, stage, p, k2)
+    code = rhs(t + h / 5.0, address(stage), address(p), address(k2))
     if code != 0:
         return code
-    for i in range(N_STATE):
+    for i in range(n):
         stage[i] = x[i] + h * (3.0 / 40.0 * k1[i] + 9.0 / 40.0 * k2[i])
-    code = rhs(t + 3.0 * h / 10.0, stage, p, k3)
+    code = rhs(t + 3.0 * h / 10.0, address(stage), address(p), address(k3))
     if code != 0:
         return code
-    for i in range(N_STATE):
+    for i in range(n):
         stage[i] = x[i] + h * (44.0 / 45.0 * k1[i] - 56.0 / 15.0 * k2[i] + 32.0 / 9.0 * k3[i])
-    code = rhs(t + 4.0 * h / 5.0, stage, p, k4)
+    code = rhs(t + 4.0 * h / 5.0, address(stage), address(p), address(k4))
     if code != 0:
         return code
-    for i in range(N_STATE):
+    for i in range(n):
         stage[i] = x[i] + h * (
             19372.0 / 6561.0 * k1[i] - 25360.0 / 2187.0 * k2[i] + 64448.0 / 6561.0 * k3[i] - 212.0 / 729.0 * k4[i]
         )
-    code = rhs(t + 8.0 * h / 9.0, stage, p, k5)
+    code = rhs(t + 8.0 * h / 9.0, address(stage), address(p), address(k5))
     if code != 0:
         return code
-    for i in range(N_STATE):
+    for i in range(n):
         stage[i] = x[i] + h * (
             9017.0 / 3168.0 * k1[i]
             - 355.0 / 33.0 * k2[i]
@@ -75,10 +75,10 @@ def _dopri5_stages(t, x, p, h, k1, k2, k3, k4, k5, k6, k7, stage, x_new):
             + 49.0 / 176.0 * k4[i]
             - 5103.0 / 18656.0 * k5[i]
         )
-    code = rhs(t + h, stage, p, k6)
+    code = rhs(t + h, address(stage), address(p), address(k6))
     if code != 0:
         return code
-    for i in range(N_STATE):
+    for i in range(n):
         x_new[i] = x[i] + h * (
             35.0 / 384.0 * k1[i]
             + 500.0 / 1113.0 * k3[i]
@@ -86,13 +86,14 @@ def _dopri5_stages(t, x, p, h, k1, k2, k3, k4, k5, k6, k7, stage, x_new):
             - 2187.0 / 6784.0 * k5[i]
             + 11.0 / 84.0 * k6[i]
         )
-    return rhs(t + h, x_new, p, k7)
+    return rhs(t + h, address(x_new), address(p), address(k7))
 
 
 def _dopri5_error(h, x, x_new, k1, k3, k4, k5, k6, k7, rtol, atol):
     """RMS of the embedded error estimate scaled by atol + rtol max(|x|, |x_new|) (HNW I, eq. 4.11)."""
+    n = x.shape[0]
     total = 0.0
-    for i in range(N_STATE):
+    for i in range(n):
         estimate = h * (
             71.0 / 57600.0 * k1[i]
             - 71.0 / 16695.0 * k3[i]
@@ -103,12 +104,13 @@ def _dopri5_error(h, x, x_new, k1, k3, k4, k5, k6, k7, rtol, atol):
         )
         sk = atol + rtol * max(abs(x[i]), abs(x_new[i]))
         total += (estimate / sk) ** 2
-    return math.sqrt(total / max(N_STATE, 1))
+    return math.sqrt(total / max(n, 1))
 
 
 def _dopri5_dense_coefficients(h, x, x_new, k1, k3, k4, k5, k6, k7, rcont):
     """Coefficients of the 4th-order continuous extension over the accepted step (HNW I, II.6)."""
-    for i in range(N_STATE):
+    n = x.shape[0]
+    for i in range(n):
         difference = x_new[i] - x[i]
         bspl = h * k1[i] - difference
         rcont[0, i] = x[i]
@@ -127,14 +129,16 @@ def _dopri5_dense_coefficients(h, x, x_new, k1, k3, k4, k5, k6, k7, rcont):
 
 def _dopri5_dense(rcont, theta, out):
     """The state at t + theta h, 0 <= theta <= 1, from the dense-output coefficients."""
+    n = out.shape[0]
     theta1 = 1.0 - theta
-    for i in range(N_STATE):
+    for i in range(n):
         out[i] = rcont[0, i] + theta * (
             rcont[1, i] + theta1 * (rcont[2, i] + theta * (rcont[3, i] + theta1 * rcont[4, i]))
         )
 
 
-def dopri5_loop(x0, p, t_out, rtol, atol, h0, max_steps, event_dir, xs, ts, info, controller, projection):
+def dopri5_driver(rhs, events, project, observe, x0, p, t_out, rtol, atol, h0, max_steps, event_dir, xs, ts, obs, info,
+                  controller, projection, n_rates):  # fmt: skip
     """Adaptive Dormand–Prince from t_out[0] to t_out[-1]; rows at t_out from the dense output.
 
     ``controller`` = [safety, min_factor, max_factor, max_step, beta]: the new step is
@@ -142,6 +146,8 @@ def dopri5_loop(x0, p, t_out, rtol, atol, h0, max_steps, event_dir, xs, ts, info
     [min_factor, max_factor] h (PI control, HNW II, IV.2; beta = 0 is the standard one).
     ``projection`` != 0 moves every accepted step's end, and every row from the dense output,
     back onto the constraints (``project``); the next step then starts from f(t, x) anew.
+    When ``obs`` has columns, every stored row gets its observed quantities (``observe``), with
+    the rates of a step's end taken from k7 = f(t_new, x_new) (FSAL) and computed elsewhere.
     """
     safety = controller[0]
     min_factor = controller[1]
@@ -152,21 +158,24 @@ def dopri5_loop(x0, p, t_out, rtol, atol, h0, max_steps, event_dir, xs, ts, info
     t = t_out[0]
     t_end = t_out[n_out - 1]
     x = x0.copy()
-    x_new = np.empty(N_STATE)
-    x_dense = np.empty(N_STATE)
-    stage = np.empty(N_STATE)
-    k1 = np.empty(N_STATE)
-    k2 = np.empty(N_STATE)
-    k3 = np.empty(N_STATE)
-    k4 = np.empty(N_STATE)
-    k5 = np.empty(N_STATE)
-    k6 = np.empty(N_STATE)
-    k7 = np.empty(N_STATE)
-    rcont = np.empty((5, N_STATE))
-    g_old = np.empty(N_EVENT)
-    g_new = np.empty(N_EVENT)
-    g_try = np.empty(N_EVENT)
-    rows = _dopri5_write_row(ts, xs, 0, t, x)
+    n = x0.shape[0]
+    n_event = event_dir.shape[0]
+    x_new = np.empty(n)
+    x_dense = np.empty(n)
+    stage = np.empty(n)
+    k1 = np.empty(n_rates)
+    k2 = np.empty(n_rates)
+    k3 = np.empty(n_rates)
+    k4 = np.empty(n_rates)
+    k5 = np.empty(n_rates)
+    k6 = np.empty(n_rates)
+    k7 = np.empty(n_rates)
+    rates = np.empty(n_rates)
+    rcont = np.empty((5, n))
+    g_old = np.empty(n_event)
+    g_new = np.empty(n_event)
+    g_try = np.empty(n_event)
+    rows, _ = store_row(rhs, observe, ts, xs, obs, 0, t, x, p, rates)
     status = 0
     steps = 0
     rejected = 0
@@ -177,14 +186,14 @@ def dopri5_loop(x0, p, t_out, rtol, atol, h0, max_steps, event_dir, xs, ts, info
     h = 0.0
     next_out = 1
     if n_out > 1:
-        status = rhs(t, x, p, k1)
+        status = rhs(t, address(x), address(p), address(k1))
         if status == 0:
-            bad_variable = _dopri5_first_non_finite(k1)
+            bad_variable = first_non_finite(k1[:n])
             if bad_variable >= 0:
                 status = 3
-        if N_EVENT > 0:
-            events(t, x, p, g_old)
-        h = h0 if h0 > 0.0 else _dopri5_initial_step(t, x, p, k1, rtol, atol, max_step, stage, k2)
+        if n_event > 0:
+            events(t, address(x), address(p), address(g_old))
+        h = h0 if h0 > 0.0 else _dopri5_initial_step(rhs, t, x, p, k1, rtol, atol, max_step, stage, k2)
         h = min(h, max_step)
     expo1 = 0.2 - 0.75 * beta
     facold = 1e-4
@@ -202,7 +211,7 @@ def dopri5_loop(x0, p, t_out, rtol, atol, h0, max_steps, event_dir, xs, ts, info
         last = t + 1.01 * h >= t_end
         if last:
             h = t_end - t
-        code = _dopri5_stages(t, x, p, h, k1, k2, k3, k4, k5, k6, k7, stage, x_new)
+        code = _dopri5_stages(rhs, t, x, p, h, k1, k2, k3, k4, k5, k6, k7, stage, x_new)
         err = _dopri5_error(h, x, x_new, k1, k3, k4, k5, k6, k7, rtol, atol) if code == 0 else 0.0
         if code != 0 or not math.isfinite(err):
             # A trial stage can leave the region where M is positive definite, or overflow,
@@ -210,9 +219,9 @@ def dopri5_loop(x0, p, t_out, rtol, atol, h0, max_steps, event_dir, xs, ts, info
             trial_failure = code if code != 0 else 3
             trial_bad = -1
             if code == 0:
-                trial_bad = _dopri5_first_non_finite(x_new)
+                trial_bad = first_non_finite(x_new)
                 if trial_bad < 0:
-                    trial_bad = _dopri5_first_non_finite(k7)
+                    trial_bad = first_non_finite(k7[:n])
             rejected += 1
             h *= 0.2
             last_rejected = True
@@ -232,17 +241,17 @@ def dopri5_loop(x0, p, t_out, rtol, atol, h0, max_steps, event_dir, xs, ts, info
         t_new = t_end if last else t + h
         _dopri5_dense_coefficients(h, x, x_new, k1, k3, k4, k5, k6, k7, rcont)
         if projection != 0:
-            code = project(t_new, x_new, p)
+            code = project(t_new, address(x_new), address(p), address(x_new))
             if code == 0:
-                code = rhs(t_new, x_new, p, k7)
+                code = rhs(t_new, address(x_new), address(p), address(k7))
             if code != 0:
                 status = code
                 break
         t_limit = t_new
         theta_stop = 1.0
-        if N_EVENT > 0:
-            events(t_new, x_new, p, g_new)
-            event_index = _dopri5_first_crossing(g_old, g_new, event_dir)
+        if n_event > 0:
+            events(t_new, address(x_new), address(p), address(g_new))
+            event_index = first_crossing(g_old, g_new, event_dir)
             if event_index >= 0:
                 # Bisection on the dense output down to ~1e-13 relative in t.
                 lo = 0.0
@@ -251,29 +260,31 @@ def dopri5_loop(x0, p, t_out, rtol, atol, h0, max_steps, event_dir, xs, ts, info
                         break
                     mid = 0.5 * (lo + theta_stop)
                     _dopri5_dense(rcont, mid, x_dense)
-                    events(t + mid * h, x_dense, p, g_try)
-                    if _dopri5_first_crossing(g_old, g_try, event_dir) >= 0:
+                    events(t + mid * h, address(x_dense), address(p), address(g_try))
+                    if first_crossing(g_old, g_try, event_dir) >= 0:
                         theta_stop = mid
                     else:
                         lo = mid
                 t_limit = t + theta_stop * h if theta_stop < 1.0 else t_new
         while next_out < n_out and (t_out[next_out] < t_limit or (event_index < 0 and t_out[next_out] == t_new)):
-            if t_out[next_out] == t_new:
-                rows = _dopri5_write_row(ts, xs, rows, t_new, x_new)
+            if t_out[next_out] == t_new and (projection != 0 or t_new == t + h):
+                rows = store_row_with_rates(observe, ts, xs, obs, rows, t_new, x_new, p, k7)  # k7 = f(t_new, x_new)
+            elif t_out[next_out] == t_new:
+                rows, _ = store_row(rhs, observe, ts, xs, obs, rows, t_new, x_new, p, rates)
             else:
                 _dopri5_dense(rcont, (t_out[next_out] - t) / h, x_dense)
                 if projection != 0:
-                    project(t_out[next_out], x_dense, p)
-                rows = _dopri5_write_row(ts, xs, rows, t_out[next_out], x_dense)
+                    project(t_out[next_out], address(x_dense), address(p), address(x_dense))
+                rows, _ = store_row(rhs, observe, ts, xs, obs, rows, t_out[next_out], x_dense, p, rates)
             next_out += 1
         if event_index >= 0:
             if theta_stop < 1.0:
                 _dopri5_dense(rcont, theta_stop, x_new)
-                events(t_limit, x_new, p, g_new)
-                event_index = max(_dopri5_first_crossing(g_old, g_new, event_dir), 0)
+                events(t_limit, address(x_new), address(p), address(g_new))
+                event_index = max(first_crossing(g_old, g_new, event_dir), 0)
             t = t_limit
             x[:] = x_new
-            rows = _dopri5_write_row(ts, xs, rows, t, x)
+            rows, _ = store_row(rhs, observe, ts, xs, obs, rows, t, x, p, rates)
             status = 1
             break
         if last_rejected:
@@ -282,12 +293,12 @@ def dopri5_loop(x0, p, t_out, rtol, atol, h0, max_steps, event_dir, xs, ts, info
         k1[:] = k7
         x[:] = x_new
         t = t_new
-        if N_EVENT > 0:
+        if n_event > 0:
             g_old[:] = g_new
         if last:
             break
         h = min(h_new, max_step)
     if status != 0 and status != 1 and t > ts[rows - 1]:
         # A failure keeps everything computed so far: the last good state ends the rows.
-        rows = _dopri5_write_row(ts, xs, rows, t, x)
-    _dopri5_write_info(info, status, rows, steps, rejected, event_index, bad_variable, t, h)
+        rows, _ = store_row(rhs, observe, ts, xs, obs, rows, t, x, p, rates)
+    write_info(info, status, rows, steps, rejected, event_index, bad_variable, t, h)

@@ -1,0 +1,144 @@
+"""A generated module's kernels as machine code: numba cfuncs, compiled on first use, cached on disk.
+
+``ModelKernels(module).native("rhs")`` compiles the module's plain function ``rhs`` with
+``numba.cfunc`` in the calling convention of :mod:`mechc.codegen.kernel_abi` (numba keeps
+the machine code beside the module, so a later process only loads it); that object is
+what the integrator drivers take. Only the kernels a run needs are compiled: a model's
+``structure`` costs nothing until an integrator asks for it.
+
+For Python (checks at the initial state, tests) the kernels are also callable with numpy
+arrays, e.g. ``kernels.rhs(t, x, p, dx)``; every array is checked against the model's
+sizes first, since the machine code trusts the buffers it is given.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import threading
+import time
+from types import ModuleType
+
+import numpy as np
+
+from .kernel_abi import KERNEL_NAMES, signature_of
+
+_COMPILE_LOCK = threading.Lock()
+_POINTER = ctypes.POINTER(ctypes.c_double)
+
+
+class ModelKernels:
+    """The kernels of one generated module; see the module docstring."""
+
+    def __init__(self, module: ModuleType):
+        self.module = module
+        self.names = tuple(getattr(module, "KERNELS", ()))
+        self.n_state = int(module.N_STATE)
+        self.n_param = int(module.N_PARAM)
+        self.n_rates = int(getattr(module, "N_RATES", module.N_STATE))
+        self.n_event = int(module.N_EVENT)
+        self.n_observed = int(module.N_OBSERVED)
+        self._native: dict[str, object] = {}
+        self.compile_seconds: dict[str, float] = {}
+
+    def has(self, name: str) -> bool:
+        """Whether the model defines kernel ``name`` (a model without constraints has no ``project``)."""
+        return name in self.names
+
+    def is_cached(self, name: str) -> bool:
+        """Whether ``native(name)`` is already in this process (then it costs nothing)."""
+        return name in self._native
+
+    def native(self, name: str):
+        """The compiled kernel ``name`` (a ``numba`` CFunc); compiled, or loaded from numba's cache, on first use."""
+        if name not in KERNEL_NAMES:
+            raise KeyError(f"unknown kernel `{name}`; the kernels are {', '.join(KERNEL_NAMES)}")
+        if not self.has(name):
+            raise KeyError(f"the model `{getattr(self.module, '__name__', '?')}` has no kernel `{name}`")
+        compiled = self._native.get(name)
+        if compiled is None:
+            with _COMPILE_LOCK:
+                compiled = self._native.get(name)
+                if compiled is None:
+                    from numba import cfunc
+
+                    started = time.perf_counter()
+                    compiled = cfunc(signature_of(name), cache=True, error_model="numpy")(getattr(self.module, name))
+                    self.compile_seconds[name] = time.perf_counter() - started
+                    self._native[name] = compiled
+        return compiled
+
+    def call(self, name: str, t: float, x: np.ndarray, p: np.ndarray, *outputs: np.ndarray) -> int:
+        """Call kernel ``name`` from Python: ``x`` may be updated in place (``project``), ``outputs`` are written.
+
+        ``outputs``: (out,) for the KERNEL signature, (rates, out) for ``observe``, () for ``project``.
+        """
+        n = self.n_state
+        sizes = {"rhs": (self.n_rates,), "events": (self.n_event,), "project": (), "observe": (self.n_rates, self.n_observed),
+                 "hamiltonian_gradient": (n,), "structure": (n * n + n,)}[name]  # fmt: skip
+        if len(outputs) != len(sizes):
+            raise TypeError(f"kernel `{name}` takes {len(sizes)} output arrays; got {len(outputs)}")
+        _check(x, n, "x", writable=name == "project")
+        _check(p, self.n_param, "p")
+        for array, size in zip(outputs, sizes):
+            _check(array, size, "out", writable=True)
+        pointers = [_pointer(a) for a in (x, p, *outputs)] + ([_pointer(x)] if not outputs else [])
+        return int(self.native(name).ctypes(float(t), *pointers))
+
+    # The kernels by name, for Python callers, with the arrays they had before the ABI of pointers.
+
+    def rhs(self, t: float, x: np.ndarray, p: np.ndarray, dx: np.ndarray) -> int:
+        """ẋ at (t, x) into ``dx`` (N_STATE values); 0, or 5/6 when the solve is singular."""
+        rates = np.empty(self.n_rates)
+        code = self.call("rhs", t, _input(x), _input(p), rates)
+        dx[: self.n_state] = rates[: self.n_state]
+        return code
+
+    def rates(self, t: float, x: np.ndarray, p: np.ndarray) -> tuple[int, np.ndarray]:
+        """(code, rates): ẋ and then the logged unknowns v, as the drivers see them."""
+        rates = np.empty(self.n_rates)
+        return self.call("rhs", t, _input(x), _input(p), rates), rates
+
+    def events(self, t: float, x: np.ndarray, p: np.ndarray, out: np.ndarray) -> int:
+        return self.call("events", t, _input(x), _input(p), out) if self.has("events") else 0
+
+    def project(self, t: float, x: np.ndarray, p: np.ndarray) -> int:
+        """Move ``x`` (writable, C-contiguous float64) onto the constraints in place; 0, or 6 when singular."""
+        return self.call("project", t, x, _input(p)) if self.has("project") else 0
+
+    def observe(self, t: float, x: np.ndarray, p: np.ndarray, out: np.ndarray) -> int:
+        """The observed quantities at (t, x), as a run stores them (NaN where they need rates that fail)."""
+        x, p = _input(x), _input(p)
+        code, rates = self.rates(t, x, p)
+        if code != 0:
+            rates[:] = np.nan
+        self.call("observe", t, x, p, rates, out)
+        return code
+
+    def hamiltonian_gradient(self, t: float, x: np.ndarray, p: np.ndarray, out: np.ndarray) -> int:
+        return self.call("hamiltonian_gradient", t, _input(x), _input(p), out)
+
+    def structure(self, t: float, x: np.ndarray, p: np.ndarray, S: np.ndarray, f: np.ndarray) -> int:
+        """S = J − R and f = g u + (0, Q) at (t, x)."""
+        n = self.n_state
+        out = np.empty(n * n + n)
+        code = self.call("structure", t, _input(x), _input(p), out)
+        S[:, :] = out[: n * n].reshape(n, n)
+        f[:] = out[n * n :]
+        return code
+
+
+def _input(a) -> np.ndarray:
+    return np.ascontiguousarray(a, dtype=np.float64)
+
+
+def _check(a, size: int, name: str, *, writable: bool = False) -> None:
+    if not isinstance(a, np.ndarray) or a.dtype != np.float64 or not a.flags.c_contiguous:
+        raise TypeError(f"`{name}` must be a C-contiguous float64 numpy array; got {type(a).__name__}")
+    if a.size < size:
+        raise ValueError(f"`{name}` needs at least {size} values; got {a.size}")
+    if writable and not a.flags.writeable:
+        raise ValueError(f"`{name}` is written by the kernel and must be writable")
+
+
+def _pointer(a: np.ndarray):
+    return a.ctypes.data_as(_POINTER)
