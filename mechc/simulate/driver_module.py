@@ -28,7 +28,7 @@ from types import ModuleType
 from ..codegen.kernel_abi import signature_source
 from ..codegen.solve_helpers import SOLVE_GENERAL
 from .driver_source import njit_source
-from .integrators._events import SHARED_HELPERS
+from .integrators._events import INLINED, SHARED_HELPERS
 from .integrators._fixed_step_driver import NEWTON_HELPERS
 
 NO_STRUCTURE = 7
@@ -74,7 +74,7 @@ def driver_module_source() -> str:
     """The whole text of the driver module."""
     from .integrators.names import registered_integrators  # the registry imports the integrators
 
-    parts = [HEADER, SOLVE_GENERAL.strip("\n"), njit_source(*SHARED_HELPERS), njit_source(*NEWTON_HELPERS)]
+    parts = [HEADER, SOLVE_GENERAL.strip("\n"), njit_source(*SHARED_HELPERS, inline=INLINED), njit_source(*NEWTON_HELPERS)]
     parts += [cls.DRIVER_SOURCE for cls in registered_integrators()]
     return "\n\n".join(part.strip("\n") for part in parts) + "\n"
 
@@ -91,21 +91,38 @@ def driver_module() -> ModuleType:
 
 
 def run_driver(name: str, *arguments) -> None:
-    """Call driver ``name`` of the driver module; its first call compiles it (or loads it from numba's cache)."""
-    driver = getattr(driver_module(), name)
+    """Call driver ``name`` of the driver module; its first call compiles it (or loads it from numba's cache).
+
+    Later calls go straight to the compiled entry point: numba's own dispatch would type
+    the six first-class function arguments on every call (about 0.1 ms, 0.01 µs per step
+    of a 10 000-step run). The arrays always come in the dtypes of ``loop_arguments``.
+    """
+    entry = _ENTRIES.get(name)
+    if entry is None:
+        entry = _compiled_entry(name, arguments)
+    entry(*arguments)
+
+
+_ENTRIES: dict[str, object] = {}
+
+
+def _compiled_entry(name: str, arguments: tuple):
+    """Compile (or load) driver ``name`` for the types of ``arguments``, loop vectorizer off; its entry point."""
     import numba
 
+    driver = getattr(driver_module(), name)
     types = tuple(numba.typeof(a) for a in arguments)
-    if types not in driver.overloads:
-        with _LOCK, warnings.catch_warnings():
-            warnings.simplefilter("ignore", numba.NumbaExperimentalFeatureWarning)  # first-class function types
+    with _LOCK, warnings.catch_warnings():
+        warnings.simplefilter("ignore", numba.NumbaExperimentalFeatureWarning)  # first-class function types
+        if types not in driver.overloads:
             saved = numba.config.LOOP_VECTORIZE
             numba.config.LOOP_VECTORIZE = 0
             try:
                 driver.compile(types)
             finally:
                 numba.config.LOOP_VECTORIZE = saved
-    driver(*arguments)
+        _ENTRIES[name] = driver.overloads[types].entry_point
+    return _ENTRIES[name]
 
 
 def is_driver_cached(name: str) -> bool:

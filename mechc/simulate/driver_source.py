@@ -22,7 +22,7 @@ from __future__ import annotations
 import inspect
 import re
 import textwrap
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Collection, Mapping
 
 DRIVER_DECORATOR = '@njit(cache=True, nogil=True, error_model="numpy")'
 
@@ -32,10 +32,11 @@ def address(array):  # pragma: no cover - stand-in, see module docstring
     raise NotImplementedError("address is defined by the driver module")
 
 
-def njit_source(*functions: Callable, rename: Mapping[str, str] | None = None) -> str:
+def njit_source(*functions: Callable, rename: Mapping[str, str] | None = None, inline: Collection[str] = ()) -> str:
     """The source of ``functions``, each preceded by :data:`DRIVER_DECORATOR`, ready to paste.
 
-    ``rename`` maps a function's name to the name it gets in the pasted text.
+    ``rename`` maps a function's name to the name it gets in the pasted text; the functions
+    named in ``inline`` get ``inline="always"`` (numba inlines them into their callers).
     """
     rename = dict(rename or {})
     pieces = []
@@ -45,5 +46,6 @@ def njit_source(*functions: Callable, rename: Mapping[str, str] | None = None) -
             raise ValueError(f"{function.__name__} must be a plain function; njit_source adds the decorator")
         new_name = rename.get(function.__name__, function.__name__)
         text = re.sub(rf"^def {function.__name__}\(", f"def {new_name}(", text, count=1)
-        pieces.append(DRIVER_DECORATOR + "\n" + text)
+        decorator = DRIVER_DECORATOR.replace(")", ', inline="always")') if function.__name__ in inline else DRIVER_DECORATOR
+        pieces.append(decorator + "\n" + text)
     return "\n\n".join(pieces) + "\n"

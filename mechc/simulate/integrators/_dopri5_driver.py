@@ -13,7 +13,7 @@ import math
 import numpy as np
 
 from ..driver_source import address
-from ._events import first_crossing, first_non_finite, store_row, store_row_with_rates, write_info
+from ._events import first_crossing, first_non_finite, observe_row, observe_row_with_rates, write_info, write_row
 
 
 def _dopri5_initial_step(rhs, t, x, p, f0, rtol, atol, h_max, x1, f1):
@@ -175,7 +175,10 @@ def dopri5_driver(rhs, events, project, observe, x0, p, t_out, rtol, atol, h0, m
     g_old = np.empty(n_event)
     g_new = np.empty(n_event)
     g_try = np.empty(n_event)
-    rows, _ = store_row(rhs, observe, ts, xs, obs, 0, t, x, p, rates)
+    observing = obs.shape[1] > 0
+    rows = write_row(ts, xs, 0, t, x)
+    if observing:
+        observe_row(rhs, observe, obs, 0, t, x, p, rates)
     status = 0
     steps = 0
     rejected = 0
@@ -267,15 +270,19 @@ def dopri5_driver(rhs, events, project, observe, x0, p, t_out, rtol, atol, h0, m
                         lo = mid
                 t_limit = t + theta_stop * h if theta_stop < 1.0 else t_new
         while next_out < n_out and (t_out[next_out] < t_limit or (event_index < 0 and t_out[next_out] == t_new)):
-            if t_out[next_out] == t_new and (projection != 0 or t_new == t + h):
-                rows = store_row_with_rates(observe, ts, xs, obs, rows, t_new, x_new, p, k7)  # k7 = f(t_new, x_new)
-            elif t_out[next_out] == t_new:
-                rows, _ = store_row(rhs, observe, ts, xs, obs, rows, t_new, x_new, p, rates)
+            if t_out[next_out] == t_new:
+                rows = write_row(ts, xs, rows, t_new, x_new)
+                if observing and (projection != 0 or t_new == t + h):  # k7 = f(t_new, x_new) (FSAL)
+                    observe_row_with_rates(observe, obs, rows - 1, t_new, x_new, p, k7)
+                elif observing:
+                    observe_row(rhs, observe, obs, rows - 1, t_new, x_new, p, rates)
             else:
                 _dopri5_dense(rcont, (t_out[next_out] - t) / h, x_dense)
                 if projection != 0:
                     project(t_out[next_out], address(x_dense), address(p), address(x_dense))
-                rows, _ = store_row(rhs, observe, ts, xs, obs, rows, t_out[next_out], x_dense, p, rates)
+                rows = write_row(ts, xs, rows, t_out[next_out], x_dense)
+                if observing:
+                    observe_row(rhs, observe, obs, rows - 1, t_out[next_out], x_dense, p, rates)
             next_out += 1
         if event_index >= 0:
             if theta_stop < 1.0:
@@ -284,7 +291,9 @@ def dopri5_driver(rhs, events, project, observe, x0, p, t_out, rtol, atol, h0, m
                 event_index = max(first_crossing(g_old, g_new, event_dir), 0)
             t = t_limit
             x[:] = x_new
-            rows, _ = store_row(rhs, observe, ts, xs, obs, rows, t, x, p, rates)
+            rows = write_row(ts, xs, rows, t, x)
+            if observing:
+                observe_row(rhs, observe, obs, rows - 1, t, x, p, rates)
             status = 1
             break
         if last_rejected:
@@ -300,5 +309,7 @@ def dopri5_driver(rhs, events, project, observe, x0, p, t_out, rtol, atol, h0, m
         h = min(h_new, max_step)
     if status != 0 and status != 1 and t > ts[rows - 1]:
         # A failure keeps everything computed so far: the last good state ends the rows.
-        rows, _ = store_row(rhs, observe, ts, xs, obs, rows, t, x, p, rates)
+        rows = write_row(ts, xs, rows, t, x)
+        if observing:
+            observe_row(rhs, observe, obs, rows - 1, t, x, p, rates)
     write_info(info, status, rows, steps, rejected, event_index, bad_variable, t, h)

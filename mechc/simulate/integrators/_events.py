@@ -1,5 +1,9 @@
 """Driver pieces shared by the integrators: stop-condition crossings, finiteness, stored rows.
 
+A stored row is written with ``write_row`` and, when the run stores observed quantities,
+completed with ``observe_row`` (two calls rather than one with every argument: at a few
+states a call that passes a dozen arrays costs as much as the RK4 step around it).
+
 Pasted once into the driver module (:mod:`mechc.simulate.driver_source`); the kernels
 ``rhs`` and ``observe`` are the model's, passed to the drivers as first-class functions
 and called with pointers (``address``), see :mod:`mechc.codegen.kernel_abi`.
@@ -38,35 +42,32 @@ def first_non_finite(x):
     return -1
 
 
-def store_row(rhs, observe, ts, xs, obs, row, t, x, p, rates):
-    """Row ``row`` := (t, x) and, when ``obs`` has columns, the observed quantities there.
-
-    The observed quantities need the rates f(t, x), which are computed into ``rates``
-    (NaN where ``rhs`` fails, so that only the quantities that need them are NaN).
-    Returns the next row and whether ``rates`` now holds f(t, x), which the next
-    step may use as its first stage instead of calling ``rhs`` again.
-    """
+def write_row(ts, xs, row, t, x):
+    """Store the state ``x`` at time ``t`` as row ``row``; returns the next row index."""
     ts[row] = t
     for i in range(x.shape[0]):
         xs[row, i] = x[i]
-    if obs.shape[1] == 0:
-        return row + 1, False
+    return row + 1
+
+
+def observe_row(rhs, observe, obs, row, t, x, p, rates):
+    """The observed quantities of row ``row`` = (t, x) into ``obs[row]``; True when ``rates`` = f(t, x) now.
+
+    They need the rates f(t, x), computed into ``rates`` (NaN where ``rhs`` fails, so that only
+    the quantities that need them are NaN); the next step may use them as its first stage.
+    Called only when ``obs`` has columns: a run without observed quantities pays nothing.
+    """
     code = rhs(t, address(x), address(p), address(rates))
     if code != 0:
         for i in range(rates.shape[0]):
             rates[i] = math.nan
     observe(t, address(x), address(p), address(rates), address(obs[row]))
-    return row + 1, code == 0
+    return code == 0
 
 
-def store_row_with_rates(observe, ts, xs, obs, row, t, x, p, rates):
-    """Row ``row`` := (t, x) and its observed quantities, with ``rates`` = f(t, x) already known."""
-    ts[row] = t
-    for i in range(x.shape[0]):
-        xs[row, i] = x[i]
-    if obs.shape[1] > 0:
-        observe(t, address(x), address(p), address(rates), address(obs[row]))
-    return row + 1
+def observe_row_with_rates(observe, obs, row, t, x, p, rates):
+    """The observed quantities of row ``row`` = (t, x), with ``rates`` = f(t, x) already known."""
+    observe(t, address(x), address(p), address(rates), address(obs[row]))
 
 
 def write_info(info, status, rows, steps, rejected, event_index, bad_variable, t_stop, last_step):
@@ -81,4 +82,6 @@ def write_info(info, status, rows, steps, rejected, event_index, bad_variable, t
     info[7] = last_step
 
 
-SHARED_HELPERS = (first_crossing, first_non_finite, store_row, store_row_with_rates, write_info)
+SHARED_HELPERS = (first_crossing, first_non_finite, write_row, observe_row, observe_row_with_rates, write_info)
+# Pasted with inline="always": a call per step of these costs more than they do (measured, RK4 at 4 states).
+INLINED = ("first_non_finite",)

@@ -29,7 +29,7 @@ import re
 import numpy as np
 
 from ..driver_source import address, njit_source
-from ._events import first_crossing, first_non_finite, store_row, write_info
+from ._events import first_crossing, first_non_finite, observe_row, write_info, write_row
 
 NEWTON_NOT_CONVERGED = 8
 NEWTON_MAX_ITERATIONS = 50
@@ -99,8 +99,10 @@ def fixed_step_driver(rhs, events, project, gradient, structure, observe, x0, p,
     g_old = np.empty(n_event)
     g_new = np.empty(n_event)
     g_try = np.empty(n_event)
+    observing = obs.shape[1] > 0
     t = t_out[0]
-    rows, known = store_row(rhs, observe, ts, xs, obs, 0, t, x, p, W[0])
+    rows = write_row(ts, xs, 0, t, x)
+    known = observing and observe_row(rhs, observe, obs, 0, t, x, p, W[0])
     status = 0
     steps = 0
     event_index = -1
@@ -166,28 +168,38 @@ def fixed_step_driver(rhs, events, project, gradient, structure, observe, x0, p,
                     event_index = max(first_crossing(g_old, g_new, event_dir), 0)
                 t = t_new
                 x[:] = x_new
-                rows, known = store_row(rhs, observe, ts, xs, obs, rows, t, x, p, W[0])
+                rows = write_row(ts, xs, rows, t, x)
+                if observing:
+                    observe_row(rhs, observe, obs, rows - 1, t, x, p, W[0])
                 status = 1
                 break
             g_old[:] = g_new
         t = t_new
         x[:] = x_new
         if landing:
-            rows, known = store_row(rhs, observe, ts, xs, obs, rows, t, x, p, W[0])
+            rows = write_row(ts, xs, rows, t, x)
+            if observing:
+                known = observe_row(rhs, observe, obs, rows - 1, t, x, p, W[0])
             next_out += 1
     if status != 0 and status != 1 and t > ts[rows - 1]:
         # A failure keeps everything computed so far: the last good state ends the rows.
-        rows, known = store_row(rhs, observe, ts, xs, obs, rows, t, x, p, W[0])
+        rows = write_row(ts, xs, rows, t, x)
+        if observing:
+            observe_row(rhs, observe, obs, rows - 1, t, x, p, W[0])
     write_info(info, status, rows, steps, 0, event_index, bad_variable, t, step)
 
 
-def fixed_step_driver_source(name: str, step) -> str:
+def fixed_step_driver_source(name: str, step, *, inline_step: bool = False) -> str:
     """``step`` and the fixed-step driver around it, named ``<name>_step`` and ``<name>_driver``.
 
-    The Newton helpers and the shared pieces are pasted once for all methods (see
+    ``inline_step``: numba inlines the step into the driver (for a short explicit step, whose
+    call would cost a tenth of it at a few states: RK4 at 4 states, 0.252 -> 0.240 µs). The
+    Newton helpers and the shared pieces are pasted once for all methods (see
     ``mechc.simulate.driver_module``).
     """
-    text = njit_source(step, fixed_step_driver, rename={step.__name__: f"{name}_step"})
+    text = njit_source(step, inline=(step.__name__,) if inline_step else ())
+    text += "\n\n" + njit_source(fixed_step_driver)
+    text = re.sub(rf"\bdef {step.__name__}\(", f"def {name}_step(", text)
     text = re.sub(r"\b_fs_step\b", f"{name}_step", text)
     return re.sub(r"\bfixed_step_driver\b", f"{name}_driver", text)
 

@@ -20,7 +20,7 @@ from ._rk4_step import rk4_step
 from ._validate import require_positive
 from .base import AbstractIntegrator
 
-DRIVER_SOURCE = fixed_step_driver_source("rk4", rk4_step)
+DRIVER_SOURCE = fixed_step_driver_source("rk4", rk4_step, inline_step=True)
 
 
 @final

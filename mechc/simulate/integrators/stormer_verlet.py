@@ -20,7 +20,7 @@ from ._structure_steps import stormer_verlet_step
 from ._validate import require_positive
 from .base import AbstractIntegrator
 
-DRIVER_SOURCE = fixed_step_driver_source("stormer_verlet", stormer_verlet_step)
+DRIVER_SOURCE = fixed_step_driver_source("stormer_verlet", stormer_verlet_step, inline_step=True)
 
 
 @final
