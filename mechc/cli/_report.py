@@ -68,10 +68,11 @@ class StageTimer:
     def stage(self, name: str, description: str):
         started = time.perf_counter()
         handle = _Stage(description)
-        if self.quiet:
+        status = None if self.quiet else error_console()
+        if status is None or not status.is_terminal:
             yield handle
         else:
-            with _status_line() as progress:
+            with _status_line(status) as progress:
                 handle._progress, handle._task = progress, progress.add_task(f"{description}…")
                 yield handle
         elapsed = time.perf_counter() - started
@@ -80,7 +81,7 @@ class StageTimer:
             self.out.print(f"[green]✓[/green] {name:<9} {elapsed:8.3f} s  {handle.summary}")
 
 
-def _status_line():
+def _status_line(console):
     from rich.progress import Progress, ProgressColumn, SpinnerColumn, TextColumn
     from rich.text import Text
 
@@ -88,4 +89,4 @@ def _status_line():
         def render(self, task) -> Text:
             return Text(f"{task.elapsed or 0.0:5.1f} s")
 
-    return Progress(SpinnerColumn(), Seconds(), TextColumn("{task.description}"), console=error_console(), transient=True)
+    return Progress(SpinnerColumn(), Seconds(), TextColumn("{task.description}"), console=console, transient=True)

@@ -61,6 +61,9 @@ class ModelKernels:
                 if compiled is None:
                     from numba import cfunc
 
+                    from .scalar_typing import install
+
+                    install()
                     started = time.perf_counter()
                     compiled = cfunc(signature_of(name), cache=True, error_model="numpy")(getattr(self.module, name))
                     self.compile_seconds[name] = time.perf_counter() - started

@@ -115,6 +115,9 @@ def _compiled_entry(name: str, arguments: tuple):
     with _LOCK, warnings.catch_warnings():
         warnings.simplefilter("ignore", numba.NumbaExperimentalFeatureWarning)  # first-class function types
         if types not in driver.overloads:
+            from ..codegen.scalar_typing import install
+
+            install()
             saved = numba.config.LOOP_VECTORIZE
             numba.config.LOOP_VECTORIZE = 0
             try:
