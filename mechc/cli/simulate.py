@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import sys
 from pathlib import Path
 from typing import Annotated, Optional
 
@@ -9,7 +10,10 @@ import typer
 
 from ..errors import MechcError
 from ..schema.integrators import help_text as integrator_help
-from ._report import EXIT_RUN_FAILED, StageTimer, console, fail, print_warnings
+from ._report import EXIT_RUN_FAILED, StageTimer, console, error_console, fail, print_warnings
+from ._sizes import parse_size
+from .outputs import OutputTargets
+from ._signals import interrupted_exit_code
 
 
 def simulate(
@@ -24,9 +28,16 @@ def simulate(
     step: Annotated[Optional[float], typer.Option(help="Step of fixed-step integrators (default: dt).")] = None,
     rtol: Annotated[Optional[float], typer.Option(help="Relative tolerance of adaptive integrators.")] = None,
     atol: Annotated[Optional[float], typer.Option(help="Absolute tolerance of adaptive integrators.")] = None,
+    max_step: Annotated[
+        Optional[float], typer.Option(help="Largest step of dopri5 (default: the duration), e.g. to resolve stop conditions.")
+    ] = None,
     max_steps: Annotated[Optional[int], typer.Option(help="Stop after this many steps.")] = None,
+    max_memory: Annotated[
+        Optional[str],
+        typer.Option(help="Refuse a run whose rows need more memory than this (default 2GiB), e.g. 8GB."),
+    ] = None,
     out: Annotated[Optional[Path], typer.Option(help="The .rrd file (default: <model name>.rrd).")] = None,
-    csv: Annotated[Optional[Path], typer.Option(help="Also write the table as CSV.")] = None,
+    csv: Annotated[Optional[Path], typer.Option(help="Also write the table as CSV (`-`: standard output).")] = None,
     parquet: Annotated[Optional[Path], typer.Option(help="Also write the table as Parquet.")] = None,
     no_rrd: Annotated[bool, typer.Option("--no-rrd", help="Do not write the .rrd recording.")] = False,
     quiet: Annotated[bool, typer.Option("--quiet", "-q", help="Print only the summary.")] = False,
@@ -42,24 +53,34 @@ def simulate(
 
     Exit code 0 when the run reached its end time or a stop condition, 1 when it
     ended early (blow-up, singular mass matrix, max steps; the partial results are
-    still written), 2 when the model or an option is invalid.
+    still written), 2 when the model or an option is invalid, 130 when interrupted
+    by Ctrl-C (143 by SIGTERM; a run stops at once and its rows so far are written).
     """
-    out_console = console()
+    # With --csv -, the table is standard output: every message goes to standard error.
+    out_console = error_console() if csv is not None and str(csv) == "-" else console()
     timer = StageTimer(out_console, quiet=quiet)
     try:
         constraints = {"constraint_projection": project, "project_initial": project_initial or None}
-        compiled, run = _run(file, timer, set_ or [], duration, dt, integrator, step, rtol, atol, max_steps,
-                             constraints)  # fmt: skip
+        steps = {"step": step, "rtol": rtol, "atol": atol, "max_step": max_step}
+        limits = {"max_steps": max_steps, "max_memory": parse_size(max_memory) if max_memory is not None else None}
+        outputs = {"out": out, "csv": csv, "parquet": parquet, "no_rrd": no_rrd}
+        compiled, run, targets = _run(file, timer, set_ or [], duration, dt, integrator, steps, limits, outputs,
+                                      constraints)  # fmt: skip
         with timer.stage("write", "writing outputs"):
-            written = _write(compiled, run, out, csv, parquet, no_rrd)
+            written = targets.write(compiled, run)
     except MechcError as error:
         raise fail(error) from None
+    except KeyboardInterrupt:
+        print("Interrupted; outputs not finished were not written (none is left half-written).", file=sys.stderr)
+        raise typer.Exit(interrupted_exit_code()) from None
     _summary(out_console, run, written)
+    if run.outcome.name == "interrupted":
+        raise typer.Exit(interrupted_exit_code())
     if not run.outcome.ok:
         raise typer.Exit(EXIT_RUN_FAILED)
 
 
-def _run(file, timer, assignments, duration, dt, integrator, step, rtol, atol, max_steps, constraints=None):
+def _run(file, timer, assignments, duration, dt, integrator, step_options, limits, outputs, constraints=None):
     from ..codegen import generate, load_cached
     from ..codegen.module_loader import default_cache_dir
     from ..simulate.prepare import prepare, summary
@@ -72,6 +93,9 @@ def _run(file, timer, assignments, duration, dt, integrator, step, rtol, atol, m
     with timer.stage("load", "reading and validating the model"):
         model = load_model(file)
         values = parse_assignments(assignments)
+        _check_step(step_options.get("step"), dt if dt is not None else model.simulation.dt)
+        targets = OutputTargets.from_options(model.name, **outputs)
+        targets.check()
     with timer.stage("derive", "deriving the equations of motion"):
         compiled = load_cached(model)
         equations = derive_model(model) if compiled is None else None
@@ -82,7 +106,7 @@ def _run(file, timer, assignments, duration, dt, integrator, step, rtol, atol, m
         print_warnings(compiled.warnings)
         check_initial_state(compiled, model, project_initial=bool((constraints or {}).get("project_initial")))
         parameters, initial = split_overrides(compiled, values)
-        chosen = _with_options(integrator_from_settings(model.simulation, integrator), step=step, rtol=rtol, atol=atol)
+        chosen = _with_options(integrator_from_settings(model.simulation, integrator), **step_options)
         # Compile (or load from numba's cache) the kernels and the driver now, so "simulate" times only the run.
         projection = (constraints or {}).get("constraint_projection")
         projection = model.simulation.constraint_projection if projection is None else projection
@@ -96,12 +120,23 @@ def _run(file, timer, assignments, duration, dt, integrator, step, rtol, atol, m
             duration=duration,
             dt=dt,
             integrator=chosen,
-            max_steps=max_steps,
+            **limits,
             **(constraints or {}),
         )
     for note in run.notes:
         print_warnings((note,))
-    return compiled, run
+    return compiled, run, targets
+
+
+def _check_step(step, dt) -> None:
+    """``--step`` must not exceed the output interval, as ``simulate.step`` in a model must not."""
+    from ..errors import SimulationError
+
+    if step is not None and step > dt:
+        raise SimulationError(
+            f"--step ({step:g}) must not exceed dt ({dt:g}): fixed-step integrators take at least one step per "
+            "logged row. Use a --step <= --dt (a larger --dt logs fewer rows)."
+        )
 
 
 def _with_options(chosen, **options):
@@ -115,30 +150,17 @@ def _with_options(chosen, **options):
     given = {k: v for k, v in options.items() if v is not None}
     ignored = sorted(set(given) - accepted)
     if ignored:
-        takes = ", ".join(f"--{name}" for name in sorted(accepted & set(options))) or "none of them"
+        takes = ", ".join(_option(name) for name in sorted(accepted & set(options))) or "none of them"
         raise SimulationError(
-            f"--{ignored[0]} does not apply to the integrator `{chosen.name}`; it takes {takes}. "
+            f"{_option(ignored[0])} does not apply to the integrator `{chosen.name}`; it takes {takes}. "
             "Drop the option or choose another --integrator."
         )
     return integrator_from_name(chosen.name, **{**asdict(chosen), **given}) if given else chosen
 
 
-def _write(compiled, run, out, csv, parquet, no_rrd) -> list[Path]:
-    from ..log import write_csv, write_parquet, write_rrd
-
-    written = []
-    if not no_rrd:
-        target = out if out is not None else Path(f"{run.model_name}.rrd")
-        inputs = {name: "inputs" for name in compiled.model.inputs}
-        from ..log.rerun_bodies import body_logger
-
-        bodies = body_logger(compiled, run)
-        written.append(write_rrd(run, target, groups=inputs or None, extra_logger=bodies, spatial=bodies is not None))
-    if csv is not None:
-        written.append(write_csv(run, csv))
-    if parquet is not None:
-        written.append(write_parquet(run, parquet))
-    return written
+def _option(setting: str) -> str:
+    """``max_step`` -> ``--max-step``: a setting by its command-line name."""
+    return "--" + setting.replace("_", "-")
 
 
 def _summary(out, run, written) -> None:
@@ -164,4 +186,4 @@ def _summary(out, run, written) -> None:
         f"simulated in {run.wall_time:.3f} s; {energy}"
     )
     for path in written:
-        out.print(f"  wrote {escape(str(path))}")
+        out.print(f"  wrote {'standard output' if str(path) == '-' else escape(str(path))}")

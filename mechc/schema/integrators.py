@@ -24,7 +24,7 @@ class IntegratorEntry:
 _FIXED = ("fixed step", ("step",))
 INTEGRATORS = (
     IntegratorEntry("rk4", *_FIXED, "classic Runge–Kutta 4, for fast fixed-step runs of any model"),
-    IntegratorEntry("dopri5", "adaptive", ("rtol", "atol"), "Dormand–Prince 5(4) with dense output, any model"),
+    IntegratorEntry("dopri5", "adaptive", ("rtol", "atol", "max_step"), "Dormand–Prince 5(4) with dense output, any model"),
     IntegratorEntry("implicit_midpoint", *_FIXED, "symplectic, order 2, Newton inside numba, any model"),
     IntegratorEntry("stormer_verlet", *_FIXED, "symplectic leapfrog, order 2, separable H = T(p) + V(q)"),
     IntegratorEntry("discrete_gradient", *_FIXED,

@@ -25,16 +25,34 @@ from ..kinematics.tree import Body, Joint, body_frames
 from .mechanical_system import MechanicalSystem, StopExpression
 
 SINGULARITY_SUFFIX = "_euler_singularity"
-# A free joint's run stops where cos θ falls below this (θ within 0.06° of ±π/2). The
+# A free joint's run stops where |cos θ| falls to this, from either side (θ within 0.06° of ±π/2). The
 # motion touches the pole tangentially (θ turns back while φ and ψ jump by π), so cos θ
 # itself rarely changes sign; near the pole E_d (2.85) has det cos θ, the Euler rates
 # grow like 1/cos θ and the mass matrix's condition number like 1/cos² θ (1e6 here).
 EULER_SINGULARITY_COS = se.Rational(1, 1000)
 
 
-def exact_axis(axis) -> tuple:
-    """A unit axis of exact numbers: ±e_k stays integer, others are divided by their exact norm."""
-    parts = [se.Rational(Fraction(str(c)).numerator, Fraction(str(c)).denominator) for c in axis]
+def euler_singularity_stops(body: str, pitch) -> tuple[StopExpression, StopExpression]:
+    """The two zero crossings that end a run where |cos θ| falls to EULER_SINGULARITY_COS, one per side of the pole.
+
+    cos θ − ε falling catches the pitch coming from cos θ > 0 (θ → +π/2 from below, −π/2 from above), cos θ + ε
+    rising the pitch coming from cos θ < 0 (θ → +π/2 from above, −π/2 from below). Each value changes sign on
+    entering the band |cos θ| ≤ ε from its side, even when one step jumps the whole band, which a single event
+    |cos θ| − ε would not. Both carry the name ``<body>_euler_singularity``.
+    """
+    name = body + SINGULARITY_SUFFIX
+    return StopExpression(name, se.cos(pitch) - EULER_SINGULARITY_COS, -1), \
+        StopExpression(name, se.cos(pitch) + EULER_SINGULARITY_COS, 1)  # fmt: skip
+
+
+def exact_axis(axis, build=None) -> tuple:
+    """A unit axis, exact: ±e_k stays integer, others are divided by their exact norm.
+
+    Numbers become rationals; expressions of the parameters (``build`` turns them into
+    symengine) stay symbolic, so the axis follows the run's parameter values.
+    """
+    parts = [se.Rational(Fraction(str(c)).numerator, Fraction(str(c)).denominator) if isinstance(c, (int, float))
+             else build(c) for c in axis]  # fmt: skip
     norm_squared = sum((c * c for c in parts), se.Integer(0))
     if norm_squared == 1:
         return tuple(parts)
@@ -52,7 +70,7 @@ def mechanism_bodies(mechanism, symbols) -> tuple[list[Body], dict]:
         centre = vec(decl.centre_of_mass)
         orientation = IDENTITY
         if decl.orientation_axis is not None:
-            orientation = about_axis(exact_axis(decl.orientation_axis), build(decl.orientation_angle))
+            orientation = about_axis(exact_axis(decl.orientation_axis, build), build(decl.orientation_angle))
         elif decl.orientation_zyx is not None:
             orientation = zyx(*vec(decl.orientation_zyx))
         shape = None
@@ -61,7 +79,7 @@ def mechanism_bodies(mechanism, symbols) -> tuple[list[Body], dict]:
             shape = (decl.shape.kind, dims)
             shapes[decl.name] = shape
         inertia = _inertia(decl.inertia, mass, centre, shape, build)
-        joint = Joint(decl.joint.kind, exact_axis(decl.joint.axis) if decl.joint.axis else None,
+        joint = Joint(decl.joint.kind, exact_axis(decl.joint.axis, build) if decl.joint.axis else None,
                       tuple(build(c) for c in decl.joint.coordinates))  # fmt: skip
         bodies.append(Body(decl.name, decl.parent, joint, vec(decl.offset), orientation, mass, centre, inertia))
     return bodies, shapes
@@ -134,7 +152,7 @@ def with_mechanism(system: MechanicalSystem, mechanism, symbols) -> MechanicalSy
     for body in bodies:
         if body.joint.kind == "free":
             pitch = body.joint.coordinates[4]
-            stops.append(StopExpression(body.name + SINGULARITY_SUFFIX, se.cos(pitch) - EULER_SINGULARITY_COS, -1))
+            stops.extend(euler_singularity_stops(body.name, pitch))
     poses = {body.name: (frames[body.name].rotation, frames[body.name].origin) for body in bodies}
     return replace(
         system,

@@ -13,7 +13,16 @@ import math
 import numpy as np
 
 from ..driver_source import address
-from ._events import first_crossing, first_non_finite, observe_row, observe_row_with_rates, write_info, write_row
+from ._events import (
+    failure_status,
+    first_crossing,
+    first_non_finite,
+    interrupted,
+    observe_row,
+    observe_row_with_rates,
+    write_info,
+    write_row,
+)
 
 
 def _dopri5_initial_step(rhs, t, x, p, f0, rtol, atol, h_max, x1, f1):
@@ -137,8 +146,46 @@ def _dopri5_dense(rcont, theta, out):
         )
 
 
+def _dopri5_crossing(events, rcont, t, h, t_new, p, g_old, g_new, event_dir, x_dense, g_lo, g_try):
+    """Fraction θ in (0, 1] of the accepted step where the first stop condition crosses zero, or -1.
+
+    g is also evaluated on the dense output at θ = 1/4, 1/2 and 3/4, so a step that spans two
+    crossings (g back at its starting sign: a spin through π/2 and 3π/2 in one step) still
+    stops at the first. The quarter where g first changes sign is bisected down to ~1e-13
+    relative in t; ``g_lo`` is left holding g at that quarter's start, the crossing's reference.
+    """
+    g_lo[:] = g_old
+    lo = 0.0
+    hi = -1.0
+    for quarter in range(1, 5):
+        theta = 0.25 * quarter
+        if quarter < 4:
+            _dopri5_dense(rcont, theta, x_dense)
+            events(t + theta * h, address(x_dense), address(p), address(g_try))
+        else:
+            g_try[:] = g_new
+        if first_crossing(g_lo, g_try, event_dir) >= 0:
+            hi = theta
+            break
+        lo = theta
+        g_lo[:] = g_try
+    if hi < 0.0:
+        return -1.0
+    for _ in range(200):
+        if (hi - lo) * h <= 1e-13 * max(abs(t_new), h):
+            break
+        mid = 0.5 * (lo + hi)
+        _dopri5_dense(rcont, mid, x_dense)
+        events(t + mid * h, address(x_dense), address(p), address(g_try))
+        if first_crossing(g_lo, g_try, event_dir) >= 0:
+            hi = mid
+        else:
+            lo = mid
+    return hi
+
+
 def dopri5_driver(rhs, events, project, observe, x0, p, t_out, rtol, atol, h0, max_steps, event_dir, xs, ts, obs, info,
-                  controller, projection, n_rates):  # fmt: skip
+                  controller, projection, n_rates, interrupt):  # fmt: skip
     """Adaptive Dormand–Prince from t_out[0] to t_out[-1]; rows at t_out from the dense output.
 
     ``controller`` = [safety, min_factor, max_factor, max_step, beta]: the new step is
@@ -148,6 +195,7 @@ def dopri5_driver(rhs, events, project, observe, x0, p, t_out, rtol, atol, h0, m
     back onto the constraints (``project``); the next step then starts from f(t, x) anew.
     When ``obs`` has columns, every stored row gets its observed quantities (``observe``), with
     the rates of a step's end taken from k7 = f(t_new, x_new) (FSAL) and computed elsewhere.
+    ``interrupt[0]`` != 0, set by another thread, ends the run (code 9) before the next step.
     """
     safety = controller[0]
     min_factor = controller[1]
@@ -160,9 +208,9 @@ def dopri5_driver(rhs, events, project, observe, x0, p, t_out, rtol, atol, h0, m
     x = x0.copy()
     n = x0.shape[0]
     n_event = event_dir.shape[0]
-    x_new = np.empty(n)
+    x_new = np.zeros(n)  # x_new or stage is the input of a failing stage (see failure_status)
     x_dense = np.empty(n)
-    stage = np.empty(n)
+    stage = np.zeros(n)
     k1 = np.empty(n_rates)
     k2 = np.empty(n_rates)
     k3 = np.empty(n_rates)
@@ -175,6 +223,7 @@ def dopri5_driver(rhs, events, project, observe, x0, p, t_out, rtol, atol, h0, m
     g_old = np.empty(n_event)
     g_new = np.empty(n_event)
     g_try = np.empty(n_event)
+    g_lo = np.empty(n_event)
     observing = obs.shape[1] > 0
     rows = write_row(ts, xs, 0, t, x)
     if observing:
@@ -205,6 +254,9 @@ def dopri5_driver(rhs, events, project, observe, x0, p, t_out, rtol, atol, h0, m
         if steps + rejected >= max_steps:
             status = 2
             break
+        if interrupted(interrupt):
+            status = 9
+            break
         if h < max(16.0 * 2.220446049250313e-16 * abs(t), 1e-300):
             # Failed trials all the way down to no step at all: the failure is the solution's own.
             status = trial_failure if trial_failure != 0 else 4
@@ -219,7 +271,7 @@ def dopri5_driver(rhs, events, project, observe, x0, p, t_out, rtol, atol, h0, m
         if code != 0 or not math.isfinite(err):
             # A trial stage can leave the region where M is positive definite, or overflow,
             # while the solution does not: retry a fifth as long, whatever min_factor says.
-            trial_failure = code if code != 0 else 3
+            trial_failure = failure_status(failure_status(code, stage), x_new) if code != 0 else 3
             trial_bad = -1
             if code == 0:
                 trial_bad = first_non_finite(x_new)
@@ -248,27 +300,22 @@ def dopri5_driver(rhs, events, project, observe, x0, p, t_out, rtol, atol, h0, m
             if code == 0:
                 code = rhs(t_new, address(x_new), address(p), address(k7))
             if code != 0:
-                status = code
+                status = failure_status(code, x_new)
                 break
+        bad_variable = first_non_finite(x_new)
+        if bad_variable >= 0:
+            status = 3  # an accurate step beyond ±1e150: the solution itself blows up
+            break
         t_limit = t_new
         theta_stop = 1.0
         if n_event > 0:
             events(t_new, address(x_new), address(p), address(g_new))
-            event_index = first_crossing(g_old, g_new, event_dir)
-            if event_index >= 0:
-                # Bisection on the dense output down to ~1e-13 relative in t.
-                lo = 0.0
-                for _ in range(200):
-                    if (theta_stop - lo) * h <= 1e-13 * max(abs(t_new), h):
-                        break
-                    mid = 0.5 * (lo + theta_stop)
-                    _dopri5_dense(rcont, mid, x_dense)
-                    events(t + mid * h, address(x_dense), address(p), address(g_try))
-                    if first_crossing(g_old, g_try, event_dir) >= 0:
-                        theta_stop = mid
-                    else:
-                        lo = mid
-                t_limit = t + theta_stop * h if theta_stop < 1.0 else t_new
+            theta_stop = _dopri5_crossing(events, rcont, t, h, t_new, p, g_old, g_new, event_dir, x_dense, g_lo, g_try)
+            event_index = -1 if theta_stop < 0.0 else 0  # which condition: decided at theta_stop below
+            if theta_stop < 0.0:
+                theta_stop = 1.0
+            elif theta_stop < 1.0:
+                t_limit = t + theta_stop * h
         while next_out < n_out and (t_out[next_out] < t_limit or (event_index < 0 and t_out[next_out] == t_new)):
             if t_out[next_out] == t_new:
                 rows = write_row(ts, xs, rows, t_new, x_new)
@@ -288,7 +335,7 @@ def dopri5_driver(rhs, events, project, observe, x0, p, t_out, rtol, atol, h0, m
             if theta_stop < 1.0:
                 _dopri5_dense(rcont, theta_stop, x_new)
                 events(t_limit, address(x_new), address(p), address(g_new))
-                event_index = max(first_crossing(g_old, g_new, event_dir), 0)
+            event_index = max(first_crossing(g_lo, g_new, event_dir), 0)
             t = t_limit
             x[:] = x_new
             rows = write_row(ts, xs, rows, t, x)

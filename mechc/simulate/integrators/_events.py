@@ -1,4 +1,4 @@
-"""Driver pieces shared by the integrators: stop-condition crossings, finiteness, stored rows.
+"""Driver pieces shared by the integrators: stop-condition crossings, blow-ups, interrupts, stored rows.
 
 A stored row is written with ``write_row`` and, when the run stores observed quantities,
 completed with ``observe_row`` (two calls rather than one with every argument: at a few
@@ -14,6 +14,10 @@ from __future__ import annotations
 import math
 
 from ..driver_source import address
+
+# |x| beyond this is a blow-up (the literal 1e150 in `first_non_finite`, which is pasted into
+# the driver module): the squares in the energies would overflow float64 (~1.8e308).
+BLOW_UP_LIMIT = 1e150
 
 
 def first_crossing(g_old, g_new, event_dir):
@@ -35,11 +39,34 @@ def first_crossing(g_old, g_new, event_dir):
 
 
 def first_non_finite(x):
-    """Index of the first NaN or infinite entry of ``x``, or -1 when all are finite."""
+    """Index of the first entry of ``x`` that is NaN, infinite or beyond ±BLOW_UP_LIMIT, or -1.
+
+    A state that grows without bound is a blow-up (code 3) before it overflows: a state of
+    1e197 stays finite under a bounded force (sin θ) and ran to the end time as "finished".
+    """
     for i in range(x.shape[0]):
-        if not math.isfinite(x[i]):
+        if not abs(x[i]) <= 1e150:  # NaN fails every comparison
             return i
     return -1
+
+
+def failure_status(code, stage):
+    """The status of a step that failed with ``code``: a singular solve (5, 6) at a stage state
+    that overflowed (an entry NaN or infinite) is a blow-up (3), not a singular configuration.
+
+    ``stage`` is the input of the evaluation that failed. An overflowed state makes M(q) NaN
+    (cos(inf)), which fails the positive-definiteness test like a singular matrix would.
+    """
+    if code == 5 or code == 6:
+        for i in range(stage.shape[0]):
+            if not math.isfinite(stage[i]):
+                return 3
+    return code
+
+
+def interrupted(flag):
+    """True once the caller has asked the loop to stop (Ctrl-C): ``flag[0]`` != 0, read once per step."""
+    return flag[0] != 0
 
 
 def write_row(ts, xs, row, t, x):
@@ -62,6 +89,9 @@ def observe_row(rhs, observe, obs, row, t, x, p, rates):
         for i in range(rates.shape[0]):
             rates[i] = math.nan
     observe(t, address(x), address(p), address(rates), address(obs[row]))
+    if code != 0:  # left finite: a NaN here would make the next step's failure look like a blow-up
+        for i in range(rates.shape[0]):
+            rates[i] = 0.0
     return code == 0
 
 
@@ -82,6 +112,7 @@ def write_info(info, status, rows, steps, rejected, event_index, bad_variable, t
     info[7] = last_step
 
 
-SHARED_HELPERS = (first_crossing, first_non_finite, write_row, observe_row, observe_row_with_rates, write_info)
+SHARED_HELPERS = (first_crossing, first_non_finite, failure_status, interrupted, write_row, observe_row,
+                  observe_row_with_rates, write_info)  # fmt: skip
 # Pasted with inline="always": a call per step of these costs more than they do (measured, RK4 at 4 states).
-INLINED = ("first_non_finite",)
+INLINED = ("first_non_finite", "interrupted")

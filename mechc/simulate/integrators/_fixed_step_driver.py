@@ -29,7 +29,7 @@ import re
 import numpy as np
 
 from ..driver_source import address, njit_source
-from ._events import first_crossing, first_non_finite, observe_row, write_info, write_row
+from ._events import failure_status, first_crossing, first_non_finite, interrupted, observe_row, write_info, write_row
 
 NEWTON_NOT_CONVERGED = 8
 NEWTON_MAX_ITERATIONS = 50
@@ -81,19 +81,20 @@ def newton_update(A, residual, work_matrix, y, tol):
 
 
 def fixed_step_driver(rhs, events, project, gradient, structure, observe, x0, p, t_out, h, max_steps, event_dir,
-                      xs, ts, obs, info, tol, projection, n_rates, n_coordinate):  # fmt: skip
+                      xs, ts, obs, info, tol, projection, n_rates, n_coordinate, interrupt):  # fmt: skip
     """Fixed step h from t_out[0] to t_out[-1], landing exactly on every output time.
 
     Rows (and, when ``obs`` has columns, the observed quantities) at every output time;
-    ``projection`` != 0 moves every step's end back onto the constraints (``project``).
+    ``projection`` != 0 moves every step's end back onto the constraints (``project``);
+    ``interrupt[0]`` != 0, set by another thread, ends the run (code 9) before the next step.
     """
     n = x0.shape[0]
     n_event = event_dir.shape[0]
     n_out = t_out.shape[0]
     x = x0.copy()
-    x_new = np.empty(n)
+    x_new = np.zeros(n)
     x_try = np.empty(n)
-    W = np.empty((8, n_rates))
+    W = np.zeros((8, n_rates))  # work rows; a failing stage's input is among them (see failure_status)
     A = np.empty((n, 2 * n))  # Newton matrix and its working copy
     S = np.empty(n * n + n)  # S = J − R and f of the structure kernel
     g_old = np.empty(n_event)
@@ -115,6 +116,9 @@ def fixed_step_driver(rhs, events, project, gradient, structure, observe, x0, p,
         if steps >= max_steps:
             status = 2
             break
+        if interrupted(interrupt):
+            status = 9
+            break
         target = t_out[next_out]
         step = h
         # A step that would end within a millionth of h of the output time (or past it)
@@ -125,7 +129,7 @@ def fixed_step_driver(rhs, events, project, gradient, structure, observe, x0, p,
         code = _fs_step(rhs, gradient, structure, t, x, p, step, tol, n_coordinate, W, A, S, x_new, known)
         steps += 1
         if code != 0:
-            status = code
+            status = failure_status(failure_status(code, x_new), W.ravel())
             break
         bad_variable = first_non_finite(x_new)
         if bad_variable >= 0:
@@ -135,7 +139,7 @@ def fixed_step_driver(rhs, events, project, gradient, structure, observe, x0, p,
         if projection != 0:
             code = project(t_new, address(x_new), address(p), address(x_try))
             if code != 0:
-                status = code
+                status = failure_status(code, x_new)
                 break
         known = False
         if n_event > 0:
@@ -209,7 +213,8 @@ NEWTON_HELPERS = (newton_matrix, newton_update)
 
 def run_fixed_step(kernels, driver, step, tolerance, x0, p, t_out, max_steps, event_directions, *, projection=False,
                    observe=False, structure=False):  # fmt: skip
-    """Call the fixed-step driver ``driver`` (``<name>_driver``) with the arrays in the dtypes it is compiled for."""
+    """Call the fixed-step driver ``driver`` (``<name>_driver``) with the arrays in the dtypes it is compiled for,
+    interruptibly (Ctrl-C ends it with code 9 and the rows so far)."""
     from ..driver_module import run_driver
     from ._buffers import allocate, loop_arguments, model_kernels, read_result
 
