@@ -82,9 +82,9 @@ def simulate(
 
 def _run(file, timer, assignments, duration, dt, integrator, step_options, limits, outputs, constraints=None):
     from ..codegen import generate, load_cached
+    from ..check import check_equations
     from ..codegen.module_loader import default_cache_dir
     from ..simulate.prepare import prepare, summary
-    from ..derive.sanity import check_initial_state
     from ..pipeline import derive_model, load_model
     from ..simulate import simulate as run_simulation
     from ..simulate.integrators import integrator_from_settings
@@ -104,7 +104,7 @@ def _run(file, timer, assignments, duration, dt, integrator, step_options, limit
             stage.update("generating the kernels' source (CSE, printing)")
             compiled = generate(equations, model)
         print_warnings(compiled.warnings)
-        check_initial_state(compiled, model, project_initial=bool((constraints or {}).get("project_initial")))
+        check_equations(compiled, model, project_initial=bool((constraints or {}).get("project_initial")))
         parameters, initial = split_overrides(compiled, values)
         chosen = _with_options(integrator_from_settings(model.simulation, integrator), **step_options)
         # Compile (or load from numba's cache) the kernels and the driver now, so "simulate" times only the run.

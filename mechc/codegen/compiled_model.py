@@ -18,7 +18,6 @@ import numpy as np
 class CompiledModel:
     name: str
     module: ModuleType
-    kernels: Any
     state_names: tuple[str, ...]
     parameter_names: tuple[str, ...]
     parameter_defaults: np.ndarray
@@ -32,6 +31,13 @@ class CompiledModel:
     content_hash: str
     model: Any = field(repr=False, default=None)
     equations: Any = field(repr=False, default=None)
+    kernels: Any = field(repr=False, default=None)  # ModelKernels(module) unless given
+
+    def __post_init__(self) -> None:
+        if self.kernels is None:
+            from .native import ModelKernels
+
+            object.__setattr__(self, "kernels", ModelKernels(self.module))
 
     @property
     def warnings(self) -> tuple[str, ...]:
@@ -68,11 +74,11 @@ class CompiledModel:
         return simulate(self, **overrides)
 
     def mass_matrix_at(self, x: np.ndarray | None = None, p: np.ndarray | None = None, t: float = 0.0) -> np.ndarray:
-        """The matrix of the model's linear solve (for Lagrange, M(t, q, p)) at a state.
+        """The mass matrix M(t, q, p) = ∂²T/∂q̇² at a state (0 x 0 for a formulation without one).
 
         Initial state and default parameters where omitted.
         """
-        n = self.module.N_UNKNOWN
+        n = self.module.N_MASS
         out = np.zeros((n, n))
         x = self.initial_state if x is None else np.asarray(x, dtype=float)
         p = self.parameter_defaults if p is None else np.asarray(p, dtype=float)

@@ -39,7 +39,7 @@ def module_source(eom, digest: str, *, warnings_for: str | None = None) -> str:
         f"FORMULATION = {eom.formulation!r}",
         f"N_STATE = {len(eom.state)}",
         f"N_UNKNOWN = {len(eom.solve.unknowns) if eom.solve is not None else 0}",
-        f"SOLVE_POSITIVE_DEFINITE = {bool(eom.solve is not None and eom.solve.positive_definite)!r}",
+        f"N_MASS = {len(eom.mass_matrix) if eom.mass_matrix is not None else 0}",
         f"COORDINATE_NAMES = {tuple(eom.coordinate_names)!r}",
         f"WARNINGS = {tuple(w.format() for w in eom.warnings)!r}",
         f"WARNINGS_FOR = {warnings_for if eom.warnings else None!r}",
@@ -66,7 +66,7 @@ def _kernel_names(eom) -> tuple[str, ...]:
     names = ("rhs", "observe")
     if eom.stop_conditions:
         names += ("events",)
-    if eom.constraints is not None:
+    if eom.layout.invariants:
         names += ("project",)
     return names
 
@@ -102,7 +102,6 @@ def located_in(model) -> str:
 
 
 def _compiled(module, model, digest: str, eom) -> CompiledModel:
-    from .native import ModelKernels
     coordinates = model.coordinates
     units = {name: p.unit for name, p in model.parameters.items() if p.unit}
     units.update({name: c.unit for name, c in coordinates.items() if c.unit})
@@ -115,7 +114,6 @@ def _compiled(module, model, digest: str, eom) -> CompiledModel:
     return CompiledModel(
         name=model.name,
         module=module,
-        kernels=ModelKernels(module),
         state_names=tuple(module.STATE_NAMES),
         parameter_names=tuple(module.PARAMETER_NAMES),
         parameter_defaults=defaults,

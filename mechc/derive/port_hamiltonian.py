@@ -18,12 +18,11 @@ import symengine as se
 
 from ..system import PortHamiltonianSystem
 from .equations_of_motion import EnergyBalance, EquationsOfMotion, HamiltonianStructure
+from .state_layout import StateLayout
 from .structure_checks import check_positive_semidefinite, check_skew_symmetric, energy_maximum_warning
 
 
-def derive_port_hamiltonian(
-    system: PortHamiltonianSystem, *, location=None, extra_force=None, extra_observed=None
-) -> EquationsOfMotion:
+def derive_port_hamiltonian(system: PortHamiltonianSystem, *, location=None) -> EquationsOfMotion:
     """ẋ = (J − R)∇H + g u + f with the power balance (4.174) in ``energy_balance``."""
     x, H, N = system.state, system.hamiltonian, len(system.state)
     zero = se.Integer(0)
@@ -48,7 +47,7 @@ def derive_port_hamiltonian(
     structure = [[system.J[i][j] - system.R[i][j] for j in range(N)] for i in range(N)]
     m = len(system.port_inputs)
     port = [sum((system.g[i][k] * system.port_inputs[k] for k in range(m)), zero) for i in range(N)]
-    force = [system.force[i] + (extra_force[i] if extra_force else zero) for i in range(N)]
+    force = list(system.force)
     forcing = [port[i] + force[i] for i in range(N)]
     rates = [sum((structure[i][j] * gradient[j] for j in range(N)), zero) + forcing[i] for i in range(N)]
 
@@ -69,7 +68,7 @@ def derive_port_hamiltonian(
         "dissipated_power": dissipated,
         "power_balance_residual": dH_dt - (supplied - dissipated + explicit_time),
         **outputs_y,
-        **(extra_observed or {}),
+        **system.observed_extra,
     }
     n = system.n_coordinates
     if n:
@@ -107,6 +106,7 @@ def derive_port_hamiltonian(
         stop_conditions=system.stop_conditions,
         observed_extra=observed,
         warnings=tuple(warnings),
+        layout=StateLayout(positions=tuple(x[:n]), others=tuple(x[n:])),
         structure=HamiltonianStructure(
             gradient=tuple(gradient),
             structure=tuple(tuple(row) for row in structure),
