@@ -68,10 +68,13 @@ def planar_cache(tmp_path_factory):
 def _at_start(compiled):
     """q_ddot, the observed quantities by name and M at the initial state with the default parameters."""
     x0, p = compiled.initial_state.copy(), compiled.parameter_defaults.copy()
-    dx = np.zeros_like(x0)
-    assert compiled.module.rhs.py_func(0.0, x0, p, dx) == 0
+    # The generated kernels are plain Python functions (numba compiles them for a run): evaluated
+    # as Python here, so that each edit costs no compile.
+    rates = np.zeros(compiled.kernels.n_rates)
+    assert compiled.module.rhs(0.0, x0, p, rates) == 0
+    dx = rates[: len(x0)]
     observed = np.zeros(len(compiled.observed_names))
-    compiled.module.observe(0.0, x0, p, observed)
+    compiled.module.observe(0.0, x0, p, rates, observed)
     n = len(compiled.coordinate_names)
     return dx[n:], dict(zip(compiled.observed_names, observed)), compiled.mass_matrix_at()
 
@@ -323,7 +326,7 @@ def _in_fresh_process(function, *args) -> str:
 
 
 def test_the_generator_digest_covers_every_module_of_mechc():
-    """Any source file of the package (the loops, the printer, the schema ...) is part of the key."""
+    """Any source file of the package (the drivers, the printer, the schema ...) is part of the key."""
     from pathlib import Path
 
     import mechc
@@ -333,4 +336,4 @@ def test_the_generator_digest_covers_every_module_of_mechc():
     covered = {path.relative_to(root).as_posix() for path in generator_files()}
     for path in root.rglob("*.py"):
         assert path.relative_to(root).as_posix() in covered
-    assert "simulate/loop_source.py" in covered
+    assert {"simulate/driver_source.py", "simulate/driver_module.py", "codegen/kernel_abi.py"} <= covered

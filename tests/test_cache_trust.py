@@ -34,14 +34,16 @@ model = load_model(sys.argv[1])
 warm = load_cached(model) is not None
 compiled = compile_model(model)
 run = compiled.simulate(integrator=sys.argv[2], duration=0.5, dt=0.1)
-loop = getattr(compiled.module, sys.argv[2] + "_loop")
+from mechc.simulate.driver_module import driver_module
+driver = getattr(driver_module(), sys.argv[2] + "_driver")
 print(json.dumps({
     "warm": warm,
     "module": compiled.module.__file__,
     "rows": len(run.times),
     "outcome": run.outcome.name,
     "theta_end": float(run.column("theta")[-1]),
-    "cache_hits": sum(loop.stats.cache_hits.values()),
+    "cache_hits": compiled.kernels.native("rhs").cache_hits,  # the model's machine code from numba's cache
+    "driver_cache_hits": sum(driver.stats.cache_hits.values()),
 }))
 """
 
@@ -229,9 +231,9 @@ def test_a_damaged_module_is_detected_and_rebuilt(warm_cache, tmp_path, damage):
     cache = _copy_of(warm_cache, tmp_path)
     module = _module_file(cache)
     text = module.read_text()
-    if damage == "truncated in the loops":  # used to "reach the end time" with 0 rows
-        cut = text.index("def rk4_loop")
-        damaged = text[: text.index("\n", text.index("for ", cut)) + 1]
+    if damage == "truncated in the loops":  # used to "reach the end time" with 0 rows (now: in a kernel body)
+        cut = text.index("def observe")
+        damaged = text[: text.index("\n", text.index("out[", cut)) + 1]
     elif damage == "truncated in the kernels":  # used to be a SyntaxError on every later run
         damaged = text[: text.index("def rhs") + 20]
     elif damage == "garbage":
@@ -285,8 +287,8 @@ class _Planted:
 
 
 def _numba_files(cache, suffix):
-    files = sorted((cache / "__pycache__").glob(f"mechc_pendulum_*.rk4_loop-*{suffix}"))
-    assert files, f"no {suffix} file of rk4_loop"
+    files = sorted((cache / "__pycache__").glob(f"mechc_pendulum_*.rhs-*{suffix}"))
+    assert files, f"no {suffix} file of the rhs kernel"
     return files
 
 
@@ -354,7 +356,7 @@ def test_numba_files_under_numba_cache_dir_are_checked_too(tmp_path):
     cache = tmp_path / "cache"
     _probe(cache, **settings)
     assert not list((cache / "__pycache__").glob("*.nbi"))
-    indexes = sorted(numba_dir.rglob("mechc_pendulum_*.rk4_loop-*.nbi"))
+    indexes = sorted(numba_dir.rglob("mechc_pendulum_*.rhs-*.nbi"))
     assert indexes
     warm, _ = _probe(cache, **settings)
     assert warm["cache_hits"] == 1

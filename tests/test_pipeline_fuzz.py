@@ -121,7 +121,9 @@ def test_generated_kernels_compile_and_run_under_numba(index, tmp_path):
 
     source, error = _pipeline(*NUMBA_CASES[index])
     assert error is None, error.format()
-    module = load_generated_module(source, cache_dir=tmp_path, module_name=f"fuzzed_numba_{index}")
+    from mechc.codegen.native import ModelKernels
+
+    kernels = ModelKernels(load_generated_module(source, cache_dir=tmp_path, module_name=f"fuzzed_numba_{index}"))
     dx = np.empty(2)
-    assert module.rhs(0.0, np.array([0.5, 0.1]), np.array([1.0, 1.0, 9.81]), dx) == 0
+    assert kernels.rhs(0.0, np.array([0.5, 0.1]), np.array([1.0, 1.0, 9.81]), dx) == 0  # numba's machine code
     assert np.all(np.isfinite(dx))

@@ -122,7 +122,7 @@ def test_the_layout_has_four_positions_three_velocities_and_one_position_invaria
 
 def test_projection_moves_the_quaternion_onto_the_unit_sphere_and_leaves_omega(top):
     x = np.concatenate([1.3 * Q0, OMEGA0])
-    assert top.module.project(0.0, x, top.parameter_defaults) == 0
+    assert top.kernels.project(0.0, x, top.parameter_defaults) == 0
     np.testing.assert_allclose(np.linalg.norm(x[:4]), 1.0, rtol=0, atol=UNIT_NORM_ATOL)
     np.testing.assert_allclose(x[:4], Q0, rtol=0, atol=1e-12)  # Δq ∥ q: the same direction
     np.testing.assert_array_equal(x[4:], OMEGA0)  # no velocity rows: ω is not touched

@@ -33,7 +33,7 @@ def check_euler_angles(compiled, model, *, parameters=None, state=None) -> None:
     values = np.zeros(len(names))
     state = compiled.initial_state if state is None else np.asarray(state, dtype=np.float64)
     parameters = compiled.parameter_defaults if parameters is None else np.asarray(parameters, dtype=np.float64)
-    compiled.module.events(0.0, state, parameters, values)
+    compiled.kernels.events(0.0, state, parameters, values)
     limit = float(EULER_SINGULARITY_COS)
     for body in free:
         cos_theta = values[names.index(body.name + SINGULARITY_SUFFIX)] + limit

@@ -1,7 +1,8 @@
 """The static compiled model: kernels plus state and parameter layout and defaults.
 
 A ``CompiledModel`` never changes once built; the evolving state is a plain numpy
-array handed to its kernels (``rhs(t, x, p, dx)`` and the integrator loops).
+array handed to its kernels (``kernels``: the model's numba cfuncs, compiled on first
+use, which the integrator drivers call; ``kernels.rhs(t, x, p, dx)`` from Python).
 """
 
 from __future__ import annotations
@@ -30,6 +31,13 @@ class CompiledModel:
     content_hash: str
     model: Any = field(repr=False, default=None)
     equations: Any = field(repr=False, default=None)
+    kernels: Any = field(repr=False, default=None)  # ModelKernels(module) unless given
+
+    def __post_init__(self) -> None:
+        if self.kernels is None:
+            from .native import ModelKernels
+
+            object.__setattr__(self, "kernels", ModelKernels(self.module))
 
     @property
     def warnings(self) -> tuple[str, ...]:

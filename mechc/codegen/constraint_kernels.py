@@ -2,8 +2,8 @@
 
 They are generated from ``eom.layout`` (``mechc.derive.state_layout``), x = (q, v, z) with
 nq positions and nv velocities, so that q̇ = N(q) v with nq ≠ nv (unit quaternions) needs
-nothing special. Every generated module defines ``project(t, x, p) -> int`` (a no-op
-returning 0 without invariants), so the integrator loops can always call it. Otherwise it
+nothing special. A model whose layout has invariants defines the kernel
+``project(t, x, p, out) -> int`` (:mod:`mechc.codegen.kernel_abi`; ``out`` is unused) that
 
 1. moves q onto the position rows φ(t, q) = 0 (holonomic constraints f, unit norms) by
    Gauss–Newton with the minimum-norm step Δq = −Jᵀ (J Jᵀ)⁻¹ φ, J = ∂φ/∂q, up to
@@ -26,16 +26,8 @@ PROJECTION_ITERATIONS = 6
 # Stop Gauss–Newton when every holonomic residual is below this (relative to 1 + |q|).
 PROJECTION_TOLERANCE = 1e-15
 
-NO_CONSTRAINTS = f'''
-{KERNEL_DECORATOR}
-def project(t, x, p):
-    """No constraints: nothing to project."""
-    return 0
-'''
-
 PROJECT = f'''
-{KERNEL_DECORATOR}
-def project(t, x, p):
+def project(t, x, p, out):
     """Project q onto the position rows φ(t, q) = 0 and then v onto the velocity rows g = 0; 0, or 6 if singular."""
     nq = N_POSITION
     nv = N_VELOCITY
@@ -93,7 +85,7 @@ def project(t, x, p):
 
 
 def constraint_sources(eom: EquationsOfMotion) -> str:
-    """Constants and kernels of the invariants of ``eom``\'s layout (only ``project`` when there are none)."""
+    """Constants and kernels of the invariants of ``eom``\'s layout (only the constants when there are none)."""
     layout = eom.layout
     rows = eom.constraints
     constants = [
@@ -102,7 +94,7 @@ def constraint_sources(eom: EquationsOfMotion) -> str:
         f"N_VELOCITY = {layout.nv}",
     ]
     if not layout.invariants:
-        return "\n".join(constants) + "\n\n\n" + NO_CONSTRAINTS.strip("\n") + "\n"
+        return "\n".join(constants) + "\n"
     constants += [
         f"N_POSITION_ROW = {len(layout.position_rows)}",
         f"N_VELOCITY_ROW = {len(layout.velocity_rows)}",

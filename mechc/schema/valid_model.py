@@ -13,6 +13,8 @@ from typing import Literal
 from ..errors import SourceSpan
 from ..expr import Expression
 from ..source import SourceDocument
+from .integrators import DEFAULT as DEFAULT_INTEGRATOR
+from .integrators import IntegratorName
 from .model import ModelSpec
 from .dynamics import Constraint as Constraint
 from .dynamics import Dynamics, constraints_of
@@ -52,11 +54,11 @@ class StopCondition:
 
 @dataclass(frozen=True)
 class SimulationSettings:
-    """How to simulate; ``step`` is the fixed step of rk4 (``dt`` unless given)."""
+    """How to simulate; ``step`` is the fixed step of the fixed-step integrators (``dt`` unless given)."""
 
     duration: float
     dt: float
-    integrator: Literal["rk4", "dopri5"] = "dopri5"
+    integrator: IntegratorName = DEFAULT_INTEGRATOR
     step: float | None = None
     rtol: float = 1e-8
     atol: float = 1e-10

@@ -23,9 +23,6 @@ from .trajectory import Trajectory
 DEFAULT_MAX_STEPS = 1_000_000  # ~1 s of RK4 on a small model; a runaway adaptive run stops here
 _DIVIDES_RTOL = 1e-9  # dt "divides" duration when duration/dt is this close to an integer
 _INT64_MAX = 2**63 - 1  # the loops count steps in int64
-# observe_all is numpy code whose every common subexpression is an array over the rows it gets:
-# in chunks, those temporaries stay a few MB however long the run (1 row of 200 temporaries = 1.6 kB).
-_OBSERVE_CHUNK_ROWS = 16384
 
 
 def simulate(
@@ -76,11 +73,8 @@ def simulate(
     directions = np.asarray(tuple(compiled.event_directions), dtype=np.int64)
 
     started = time.perf_counter()
-    result = integrator.run(compiled.module, x0, p, t_out, int(max_steps), directions, projection=projection)
-    observed = np.full((result.times.shape[0], len(compiled.observed_names)), np.nan)
-    for start in range(0, result.times.shape[0], _OBSERVE_CHUNK_ROWS):  # numpy temporaries for a chunk at a time
-        rows = slice(start, start + _OBSERVE_CHUNK_ROWS)
-        compiled.module.observe_all(result.times[rows], result.states[rows], p, observed[rows])
+    result = integrator.run(compiled.kernels, x0, p, t_out, int(max_steps), directions, projection=projection,
+                            observe=True)  # fmt: skip
     wall_time = time.perf_counter() - started
 
     outcome = Outcome.from_code(result.status)
@@ -88,7 +82,7 @@ def simulate(
         model_name=compiled.name,
         times=result.times,
         states=result.states,
-        observed=observed,
+        observed=result.observed,
         state_names=tuple(compiled.state_names),
         observed_names=tuple(compiled.observed_names),
         parameters=values,

@@ -1,16 +1,22 @@
-"""Loop pieces shared by the integrators: stop-condition crossings, blow-ups and interrupts.
+"""Driver pieces shared by the integrators: stop-condition crossings, blow-ups, interrupts, stored rows.
 
-These are pasted into each integrator's ``LOOP_SOURCE`` under a prefixed name
-(``_rk4_first_crossing``, ``_dopri5_first_crossing``, ...) so that the sources of
-several integrators can live in one generated module.
+A stored row is written with ``write_row`` and, when the run stores observed quantities,
+completed with ``observe_row`` (two calls rather than one with every argument: at a few
+states a call that passes a dozen arrays costs as much as the RK4 step around it).
+
+Pasted once into the driver module (:mod:`mechc.simulate.driver_source`); the kernels
+``rhs`` and ``observe`` are the model's, passed to the drivers as first-class functions
+and called with pointers (``address``), see :mod:`mechc.codegen.kernel_abi`.
 """
 
 from __future__ import annotations
 
 import math
 
+from ..driver_source import address
+
 # |x| beyond this is a blow-up (the literal 1e150 in `first_non_finite`, which is pasted into
-# generated modules): the squares in the energies would overflow float64 (~1.8e308).
+# the driver module): the squares in the energies would overflow float64 (~1.8e308).
 BLOW_UP_LIMIT = 1e150
 
 
@@ -71,6 +77,29 @@ def write_row(ts, xs, row, t, x):
     return row + 1
 
 
+def observe_row(rhs, observe, obs, row, t, x, p, rates):
+    """The observed quantities of row ``row`` = (t, x) into ``obs[row]``; True when ``rates`` = f(t, x) now.
+
+    They need the rates f(t, x), computed into ``rates`` (NaN where ``rhs`` fails, so that only
+    the quantities that need them are NaN); the next step may use them as its first stage.
+    Called only when ``obs`` has columns: a run without observed quantities pays nothing.
+    """
+    code = rhs(t, address(x), address(p), address(rates))
+    if code != 0:
+        for i in range(rates.shape[0]):
+            rates[i] = math.nan
+    observe(t, address(x), address(p), address(rates), address(obs[row]))
+    if code != 0:  # left finite: a NaN here would make the next step's failure look like a blow-up
+        for i in range(rates.shape[0]):
+            rates[i] = 0.0
+    return code == 0
+
+
+def observe_row_with_rates(observe, obs, row, t, x, p, rates):
+    """The observed quantities of row ``row`` = (t, x), with ``rates`` = f(t, x) already known."""
+    observe(t, address(x), address(p), address(rates), address(obs[row]))
+
+
 def write_info(info, status, rows, steps, rejected, event_index, bad_variable, t_stop, last_step):
     """Fill ``info`` = [status, n_rows, n_steps, n_rejected, event_index, bad_variable_index, t_stop, last_step]."""
     info[0] = status
@@ -83,9 +112,7 @@ def write_info(info, status, rows, steps, rejected, event_index, bad_variable, t
     info[7] = last_step
 
 
-SHARED_HELPERS = (first_crossing, first_non_finite, failure_status, interrupted, write_row, write_info)
-
-
-def prefixed_names(prefix: str) -> dict[str, str]:
-    """The pasted name of each shared helper for one integrator: ``first_crossing`` -> ``_rk4_first_crossing``."""
-    return {helper.__name__: f"_{prefix}_{helper.__name__}" for helper in SHARED_HELPERS}
+SHARED_HELPERS = (first_crossing, first_non_finite, failure_status, interrupted, write_row, observe_row,
+                  observe_row_with_rates, write_info)  # fmt: skip
+# Pasted with inline="always": a call per step of these costs more than they do (measured, RK4 at 4 states).
+INLINED = ("first_non_finite", "interrupted")
