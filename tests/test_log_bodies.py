@@ -10,6 +10,7 @@ import pytest
 
 from mechc.log import write_rrd
 from mechc.log.colours import shade
+from mechc.schema.dynamics import mechanism_of
 
 from .test_log_rrd import read_entity
 
@@ -89,7 +90,7 @@ def test_default_camera_sees_every_body_and_point_over_the_run(compiled_models, 
     layout's 3D view on a 1920 x 1080 screen); a planar motion is seen along the normal of its plane (z)."""
     compiled, run, reader = _recording(compiled_models, tmp_path, name)
     positions = [_poses(reader, body)[0] for body in compiled.module.BODY_NAMES]
-    for point in compiled.model.mechanism.points:
+    for point in mechanism_of(compiled.model.dynamics).points:
         table = read_entity(reader, f"/world/points/{point.name}", static=False)
         positions.append(np.array(table["Points3D:positions"].combine_chunks().flatten().to_pylist()).reshape(-1, 3))
     everything = np.concatenate(positions)

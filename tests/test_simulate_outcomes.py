@@ -6,24 +6,27 @@ import math
 import subprocess
 import sys
 from dataclasses import dataclass, field
-from types import ModuleType, SimpleNamespace
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
 
 from mechc.codegen.module_loader import GENERATED_HEADER, load_generated_module
+from mechc.codegen.native import ModelKernels
 from mechc.errors import SimulationError
-from mechc.simulate import RK4, Dopri5, Outcome, integrator_from_name, output_times, simulate, simulation_source
+from mechc.simulate import RK4, Dopri5, Outcome, integrator_from_name, output_times, simulate
 
 BLOW_UP_TIME_TOL = 1e-6  # x' = x^2 blows up at t = 1; a run at rtol 1e-8 ends within ~1e-9 of it
 
 KERNELS = """
 N_STATE = 2
+N_PARAM = 3
+N_RATES = 2
 N_EVENT = 1
 N_OBSERVED = 1
+KERNELS = ("rhs", "events", "observe")
 
 
-@njit(cache=True)
 def rhs(t, x, p, dx):
     # p = [omega, growth, singular_at]: omega^2 for an oscillator in (x0, x1), growth for
     # x0' = x0^2 (blows up), and the mass matrix 'fails' once x0 reaches singular_at (0: never).
@@ -38,19 +41,13 @@ def rhs(t, x, p, dx):
     return 0
 
 
-@njit(cache=True)
 def events(t, x, p, out):
     out[0] = x[0] + 2.0
-
-
-@njit(cache=True)
-def observe(t, x, p, out):
-    out[0] = 0.5 * x[1] * x[1] + 0.5 * p[0] * p[0] * x[0] * x[0]
     return 0
 
 
-@njit(cache=True)
-def project(t, x, p):
+def observe(t, x, p, rates, out):
+    out[0] = 0.5 * x[1] * x[1] + 0.5 * p[0] * p[0] * x[0] * x[0]
     return 0
 """
 
@@ -59,7 +56,7 @@ def project(t, x, p):
 class FakeCompiledModel:
     """The attributes of a ``CompiledModel`` that ``simulate`` reads."""
 
-    module: ModuleType
+    kernels: ModelKernels
     name: str = "oscillator"
     state_names: tuple[str, ...] = ("q", "q_dot")
     parameter_names: tuple[str, ...] = ("omega", "growth", "singular_at")
@@ -74,12 +71,16 @@ class FakeCompiledModel:
     units: dict[str, str] = field(default_factory=lambda: {"q": "m"})
     source_text: str = "name: oscillator\n"
 
+    @property
+    def module(self):
+        return self.kernels.module
+
 
 @pytest.fixture(scope="module")
 def model(request):
     cache_dir = request.config.cache.mkdir("mechc-simulate-modules")
-    source = GENERATED_HEADER + KERNELS + "\n\n" + simulation_source()
-    return FakeCompiledModel(load_generated_module(source, cache_dir=cache_dir, module_name="mechc_test_outcomes"))
+    module = load_generated_module(GENERATED_HEADER + KERNELS, cache_dir=cache_dir, module_name="mechc_test_outcomes")
+    return FakeCompiledModel(ModelKernels(module))
 
 
 BOTH = ["rk4", "dopri5"]
@@ -96,12 +97,15 @@ def test_finished_run_matches_the_oscillator_and_its_energy(model):
 
 
 def test_parameter_override_changes_the_result_without_recompiling(model):
+    from mechc.simulate.driver_module import driver_module
+
     simulate(model)  # compile (or load) once
-    signatures = len(model.module.rk4_loop.signatures)
+    signatures = len(driver_module().rk4_driver.signatures)
     slow, fast = simulate(model, parameters={"omega": 1.0}), simulate(model, parameters={"omega": 3.0})
     np.testing.assert_allclose(slow.column("q"), np.cos(slow.times), atol=1e-8)
     np.testing.assert_allclose(fast.column("q"), np.cos(3.0 * fast.times), atol=1e-6)
-    assert len(model.module.rk4_loop.signatures) == signatures
+    assert len(driver_module().rk4_driver.signatures) == signatures
+    assert model.kernels.compile_seconds.keys() == {"rhs", "events", "observe"}  # each compiled once
 
 
 @pytest.mark.parametrize("name", BOTH)
@@ -120,7 +124,7 @@ def test_finite_time_blow_up_keeps_rows_and_ends_on_a_finite_state(model, name):
 def test_non_finite_state_names_the_variable(model):
     run = simulate(model, parameters={"growth": 1.0}, integrator=RK4(step=0.05), duration=3.0)
     assert run.outcome is Outcome.non_finite_state
-    assert run.outcome_detail == "variable `q` became NaN or infinite"
+    assert run.outcome_detail == "variable `q` became NaN, infinite or beyond ±1e150"
 
 
 @pytest.mark.parametrize("name", BOTH)
@@ -142,6 +146,14 @@ def test_max_steps_keeps_the_rows_up_to_there(model):
     assert run.outcome is Outcome.max_steps_reached and run.steps == 55
     np.testing.assert_allclose(run.times, [0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.55], atol=1e-12)
     assert "max_steps=55" in run.outcome_detail and "raise --max-steps" in run.message
+    assert "larger --step" in run.message and "adaptive" not in run.message
+
+
+def test_max_steps_under_dopri5_does_not_suggest_an_adaptive_integrator(model):
+    run = simulate(model, max_steps=5, integrator="dopri5")
+    assert run.outcome is Outcome.max_steps_reached
+    assert "raise --max-steps" in run.message and "--rtol/--atol" in run.message
+    assert "use an adaptive integrator" not in run.message
 
 
 @pytest.mark.parametrize("name", BOTH)
@@ -195,3 +207,14 @@ def test_importing_mechc_simulate_does_not_import_numba():
     code = "import sys, mechc.simulate; from mechc.simulate import simulate; print('numba' in sys.modules)"
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert done.stdout.strip() == "False"
+
+
+def test_a_run_beyond_max_memory_is_refused_before_it_runs(model):
+    with pytest.raises(SimulationError, match=r"would store 200,002 rows .* more than the memory budget of 977 KiB"):
+        simulate(model, dt=1e-5, duration=2.0, max_memory=1e6)
+
+
+def test_observed_quantities_of_a_long_run_are_computed_in_chunks_alike(model):
+    run = simulate(model, dt=2e-5, duration=2.0, integrator="dopri5")  # 100001 rows: several observe chunks
+    assert len(run.times) == 100001
+    np.testing.assert_allclose(run.column("E"), 0.5, rtol=1e-7)  # E = omega^2 q0^2 / 2 throughout

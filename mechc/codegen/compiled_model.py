@@ -1,7 +1,8 @@
 """The static compiled model: kernels plus state and parameter layout and defaults.
 
 A ``CompiledModel`` never changes once built; the evolving state is a plain numpy
-array handed to its kernels (``rhs(t, x, p, dx)`` and the integrator loops).
+array handed to its kernels (``kernels``: the model's numba cfuncs, compiled on first
+use, which the integrator drivers call; ``kernels.rhs(t, x, p, dx)`` from Python).
 """
 
 from __future__ import annotations
@@ -30,6 +31,13 @@ class CompiledModel:
     content_hash: str
     model: Any = field(repr=False, default=None)
     equations: Any = field(repr=False, default=None)
+    kernels: Any = field(repr=False, default=None)  # ModelKernels(module) unless given
+
+    def __post_init__(self) -> None:
+        if self.kernels is None:
+            from .native import ModelKernels
+
+            object.__setattr__(self, "kernels", ModelKernels(self.module))
 
     @property
     def warnings(self) -> tuple[str, ...]:
@@ -47,6 +55,18 @@ class CompiledModel:
             values[self.parameter_names.index(name)] = float(value)
         return values
 
+    def initial_state_at(self, p: np.ndarray) -> np.ndarray:
+        """x(0) at the parameter vector ``p``: ``initial_state`` unless an initial value is an
+        expression of parameters that ``p`` changes (``initial: pi/2 - alpha`` with ``alpha`` set)."""
+        if self.model is None or not getattr(self.model, "initial_expressions", None):
+            return self.initial_state
+        p = np.asarray(p, dtype=np.float64)
+        if np.array_equal(p, self.parameter_defaults):
+            return self.initial_state
+        from .initial_state import initial_state
+
+        return initial_state(self.model, self.module, p)
+
     def simulate(self, **overrides):
         """Simulate this model; keyword arguments as ``mechc.simulate.simulate`` (parameters, duration, ...)."""
         from ..simulate import simulate
@@ -54,11 +74,11 @@ class CompiledModel:
         return simulate(self, **overrides)
 
     def mass_matrix_at(self, x: np.ndarray | None = None, p: np.ndarray | None = None, t: float = 0.0) -> np.ndarray:
-        """The matrix of the model's linear solve (for Lagrange, M(t, q, p)) at a state.
+        """The mass matrix M(t, q, p) = ∂²T/∂q̇² at a state (0 x 0 for a formulation without one).
 
         Initial state and default parameters where omitted.
         """
-        n = self.module.N_UNKNOWN
+        n = self.module.N_MASS
         out = np.zeros((n, n))
         x = self.initial_state if x is None else np.asarray(x, dtype=float)
         p = self.parameter_defaults if p is None else np.asarray(p, dtype=float)

@@ -25,6 +25,7 @@ import numpy as np
 
 from ..expr.tree import Name
 from ..kinematics.rotation import quaternion_from_matrix
+from ..schema.dynamics import mechanism_of
 from .rerun_bodies import body_poses
 
 POSE_SUFFIXES = ("x", "y", "z", "qw", "qx", "qy", "qz", "phi", "theta", "psi")
@@ -40,7 +41,7 @@ def body_column_names(body: str, *, rates: bool = True) -> tuple[str, ...]:
 def body_columns(compiled: Any, run: Any) -> dict[str, np.ndarray]:
     """Column name -> values for every body of ``compiled`` (empty for a model without bodies)."""
     names = tuple(getattr(compiled.module, "BODY_NAMES", ()))
-    mechanism = getattr(compiled.model, "mechanism", None)
+    mechanism = mechanism_of(compiled.model.dynamics)
     if not names or mechanism is None or len(run.times) == 0:
         return {}
     poses = body_poses(compiled, run)
@@ -78,7 +79,7 @@ def continuous_quaternions(q: np.ndarray) -> np.ndarray:
 
 def angular_velocities(compiled: Any, run: Any, rotations: np.ndarray) -> np.ndarray | None:
     """(rows, bodies, 3) world angular velocities by the recursion of the module docstring, or None without rates."""
-    mechanism = compiled.model.mechanism
+    mechanism = mechanism_of(compiled.model.dynamics)
     names = tuple(compiled.module.BODY_NAMES)
     signals = _JointSignals(compiled, run)
     if not signals.has_rates:

@@ -5,6 +5,7 @@ from __future__ import annotations
 from typing import Any
 
 from ..expr.tree import Name
+from ..schema.dynamics import constraints_of, mechanism_of
 from .series_layout import ModelFacts
 
 
@@ -19,8 +20,9 @@ def model_facts(compiled: Any) -> ModelFacts:
     controller = getattr(getattr(model, "spec", None), "controller", None)
     if controller is not None:
         inputs.update(controller.ida_pbc.controls)
-    constraints = tuple(c.name for c in getattr(model, "constraints", ()) or ())
-    mechanism = getattr(model, "mechanism", None)
+    dynamics = getattr(model, "dynamics", None)
+    constraints = tuple(c.name for c in constraints_of(dynamics)) if dynamics is not None else ()
+    mechanism = mechanism_of(dynamics) if dynamics is not None else None
     bodies, coordinate_body, point_body = (), {}, {}
     if mechanism is not None:
         bodies = tuple(body.name for body in mechanism.bodies)

@@ -29,6 +29,7 @@ import numpy as np
 
 from ..expr import evaluate
 from ..kinematics.rotation import quaternion_from_matrix
+from ..schema.dynamics import mechanism_of
 from .colours import Colour, owner_hue, shade
 
 PLANAR_TOLERANCE = 1e-6  # relative spread across the plane below which a motion counts as planar
@@ -155,7 +156,8 @@ class BodyScene:
 def body_scene(compiled: Any, run: Any, colours: Mapping[str, Colour] | None = None) -> BodyScene | None:
     """The scene of a model with bodies, or None for a model without (or a run without rows)."""
     names = tuple(getattr(compiled.module, "BODY_NAMES", ()))
-    mechanism = getattr(compiled.model, "mechanism", None)
+    model = getattr(compiled, "model", None)
+    mechanism = mechanism_of(model.dynamics) if model is not None else None
     if not names or mechanism is None or len(run.times) == 0:
         return None
     values = dict(run.parameters)

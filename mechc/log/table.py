@@ -10,28 +10,39 @@ from __future__ import annotations
 
 import json
 import os
+import sys
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from ..schema.dynamics import constraints_of
 from ..simulate.trajectory import Trajectory
 from ._run_info import mechc_version, run_summary
-from .atomic import atomic_output, atomic_path
+from .atomic import STANDARD_OUTPUT, atomic_output, atomic_path
 from .body_columns import DEFAULT_BODY_LIMIT
 from .body_columns import body_columns as body_pose_columns
 from .series_layout import ModelFacts, constraint_names, lambda_label
 
 # 17 significant digits make every float64 round-trip exactly (IEEE 754 binary64).
 _EXACT_FLOAT = "%.17g"
+_CSV_BLOCK_ROWS = 16384
 
 
 def table_columns(
     trajectory: Trajectory, *, model: Any = None, body_columns: bool | None = None
 ) -> dict[str, np.ndarray]:
     """Column name -> float64 values, in table order (see the module docstring)."""
-    facts = ModelFacts(constraints=tuple(c.name for c in getattr(getattr(model, "model", None), "constraints", ())))
-    multipliers = set(constraint_names(trajectory.observed_names, facts if model is not None else ModelFacts()))
+    return {name: np.ascontiguousarray(values, dtype=np.float64)
+            for name, values in _column_views(trajectory, model, body_columns).items()}  # fmt: skip
+
+
+def _column_views(trajectory: Trajectory, model: Any, body_columns: bool | None) -> dict[str, np.ndarray]:
+    """The columns of :func:`table_columns`, as views of the trajectory where they can be (no copy)."""
+    compiled_model = getattr(model, "model", None)
+    constraints = tuple(c.name for c in constraints_of(compiled_model.dynamics)) if compiled_model is not None else ()
+    multipliers = set(constraint_names(trajectory.observed_names,
+                                       ModelFacts(constraints=constraints) if model is not None else ModelFacts()))  # fmt: skip
     # Validation refuses a declared `lambda_<constraint>`, so the renamed columns are new names.
     columns = {(lambda_label(name) if name in multipliers else name): trajectory.column(name)
                for name in trajectory.names}  # fmt: skip
@@ -39,26 +50,34 @@ def table_columns(
         bodies = tuple(getattr(model.module, "BODY_NAMES", ()))
         if body_columns or len(bodies) <= DEFAULT_BODY_LIMIT:
             columns.update(body_pose_columns(model, trajectory))  # `<body>.x`: a dot no declared name has
-    return {name: np.ascontiguousarray(values, dtype=np.float64) for name, values in columns.items()}
+    return columns
 
 
 def write_csv(
     trajectory: Trajectory, path: str | os.PathLike[str], *, model: Any = None, body_columns: bool | None = None
 ) -> Path:
-    """Write one row per time, with the columns of :func:`table_columns`; floats read back bit-identical."""
+    """Write one row per time, with the columns of :func:`table_columns`; floats read back bit-identical.
+
+    ``path`` ``"-"`` writes to standard output. The table is formatted a block of rows at
+    a time, so writing holds no second copy of a long run.
+    """
+    columns = _column_views(trajectory, model, body_columns)
+    if str(path) == STANDARD_OUTPUT:
+        _write_csv_rows(sys.stdout, trajectory, columns)
+        sys.stdout.flush()
+        return Path(STANDARD_OUTPUT)
     target = Path(path)
-    columns = table_columns(trajectory, model=model, body_columns=body_columns)
     with atomic_output(target, "w", encoding="utf-8", newline="") as file:
-        np.savetxt(
-            file,
-            np.column_stack(list(columns.values())),
-            fmt=_EXACT_FLOAT,
-            delimiter=",",
-            newline="\n",
-            header=",".join(columns),
-            comments="",
-        )
+        _write_csv_rows(file, trajectory, columns)
     return target
+
+
+def _write_csv_rows(file, trajectory: Trajectory, columns: dict[str, np.ndarray]) -> None:
+    file.write(",".join(columns) + "\n")
+    for start in range(0, trajectory.times.shape[0], _CSV_BLOCK_ROWS):
+        rows = slice(start, start + _CSV_BLOCK_ROWS)
+        block = np.column_stack([values[rows] for values in columns.values()])
+        np.savetxt(file, block, fmt=_EXACT_FLOAT, delimiter=",", newline="\n")
 
 
 def write_parquet(

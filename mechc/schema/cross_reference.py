@@ -16,14 +16,17 @@ from ..expr import Expression
 from ..source import SourceDocument
 from .dependencies import find_cycles, topological_order
 from .derived_quantities import refuse_derived_quantity_names
+from .expression_checks import ExpressionChecks, parameter_defaults
 from .expressions import ExpressionReader
-from .hamiltonian_sections import HamiltonianSections, read_hamiltonian_sections, visible_names
+from .dynamics import Constraint, Dynamics, assemble_dynamics, refuse_combinations
+from .hamiltonian_sections import read_hamiltonian_sections, visible_names
+from .initial_values import InitialValues, read_initial_values
 from .mass_properties import refuse_impossible_mass_properties
 from .mechanism import Mechanism, read_mechanism
 from .names import KIND, NAMED_SECTIONS, RATE_SUFFIX, article, did_you_mean, name_problem, rate_name
 from .constraints import read_constraints
 from .stop_conditions import read_stop_conditions
-from .valid_model import Constraint, StopCondition
+from .valid_model import StopCondition
 
 
 @dataclass
@@ -36,9 +39,10 @@ class References:
     forces: dict[str, Expression] = field(default_factory=dict)
     outputs: dict[str, Expression] = field(default_factory=dict)
     stop_conditions: list[StopCondition] = field(default_factory=list)
-    hamiltonian_sections: HamiltonianSections | None = None
     constraints: list[Constraint] = field(default_factory=list)
     mechanism: Mechanism | None = None
+    initial_values: InitialValues = field(default_factory=InitialValues)
+    dynamics: Dynamics | None = None
 
 
 def cross_reference(source: SourceDocument, diagnostics: list[Diagnostic]) -> References:
@@ -53,8 +57,13 @@ def cross_reference(source: SourceDocument, diagnostics: list[Diagnostic]) -> Re
     signals = visible_names(source.data, signals, rates)
 
     references = References()
+    references.initial_values = read_initial_values(reader, names, signals)
     references.definitions = _read_definitions(reader, names, signals)
     references.inputs = _named_expressions(reader, "inputs", names["inputs"], signals)
+    checks = ExpressionChecks(reader, parameter_defaults(source.data))  # size, nesting, constants
+    checks.named("definitions", references.definitions)
+    checks.named("inputs", references.inputs)
+    reader.after_read = checks.check
     references.energies = _read_energies(reader, signals)
     if "potential" in references.energies:
         _refuse_rates_in_potential(reader, references, rates)
@@ -63,13 +72,20 @@ def cross_reference(source: SourceDocument, diagnostics: list[Diagnostic]) -> Re
     simulate = _section(source.data, "simulate")
     references.stop_conditions = read_stop_conditions(reader, simulate.get("stop_when"), signals)
     _check_simulation(source, simulate, diagnostics)
-    references.hamiltonian_sections = read_hamiltonian_sections(reader, names, signals)
+    sections = read_hamiltonian_sections(reader, names, signals, references.initial_values.values)
     references.constraints = read_constraints(reader, names, signals, rate_use=_rates_used(references, rates))
     carriers = rates | {name for name, used in _rates_used(references, rates).items() if used}
     references.mechanism = read_mechanism(reader, names, signals, carriers)
-    if references.mechanism is not None:
+    if references.mechanism is not None and not diagnostics:
+        # Physics checks read numbers from fields that pydantic may have refused (a rod `axis: 1.0`).
         refuse_impossible_mass_properties(reader, references.mechanism, (references.definitions, references.inputs))
     refuse_derived_quantity_names(source, diagnostics)
+    if refuse_combinations(reader):
+        references.dynamics = assemble_dynamics(
+            source.data, energies=references.energies,
+            forces={q: references.forces[q] for q in _section(source.data, "coordinates") if q in references.forces},
+            constraints=tuple(references.constraints), mechanism=references.mechanism, sections=sections,
+        )  # fmt: skip
     return references
 
 
@@ -250,6 +266,14 @@ def _check_simulation(source: SourceDocument, settings: dict, diagnostics: list[
                 f"`dt` ({dt:g}) must not exceed `duration` ({duration:g})",
                 source.span(("simulate", "dt")),
                 "`dt` is the interval between logged samples: lower `dt` or raise `duration`",
+            )
+        )
+    if duration is not None and dt is not None and not duration / dt < 2.0**62:
+        diagnostics.append(
+            Diagnostic(
+                f"`duration`/`dt` = {duration:g}/{dt:g} = {duration / dt:.3g} output intervals, too many to store",
+                source.span(("simulate", "dt")),
+                "`dt` is the interval between logged samples: use a larger `dt` or a shorter `duration`",
             )
         )
     if step is not None and dt is not None and step > dt:

@@ -13,6 +13,10 @@ from typing import Annotated, Any, Literal, Union
 from pydantic import BaseModel, ConfigDict, Discriminator, Field, PlainValidator, Tag, WithJsonSchema, field_validator
 from pydantic_core import PydanticCustomError
 
+from .integrators import DEFAULT as DEFAULT_INTEGRATOR
+from .integrators import IntegratorName
+from .integrators import schema_description as integrator_description
+
 FORMAT_VERSION = 1
 _NAMES_IN_EXPRESSIONS = (
     "Names: parameters, coordinates `q` and their rates `q_dot`, definitions, inputs, "
@@ -23,6 +27,14 @@ _NAMES_IN_EXPRESSIONS = (
 def _expression(value: Any) -> str | float | int:
     if isinstance(value, bool) or not isinstance(value, (str, int, float)):
         raise PydanticCustomError("expression_type", "expected an expression (text or a number)")
+    if isinstance(value, float) and not math.isfinite(value):
+        raise PydanticCustomError("finite_number", "expected a finite number")
+    return value
+
+
+def _initial_value(value: Any) -> str | float | int:
+    if isinstance(value, bool) or not isinstance(value, (str, int, float)):
+        raise PydanticCustomError("initial_value_type", "expected a number or an expression of the parameters")
     if isinstance(value, float) and not math.isfinite(value):
         raise PydanticCustomError("finite_number", "expected a finite number")
     return value
@@ -48,6 +60,12 @@ Expression = Annotated[
     PlainValidator(_expression),
     WithJsonSchema({"type": ["string", "number"]}),
 ]
+InitialValue = Annotated[
+    Union[str, float],
+    PlainValidator(_initial_value),
+    WithJsonSchema({"type": ["string", "number"]}),
+]
+"""A number, or a constant expression of the parameters and `pi`, `e` (evaluated per run)."""
 Number = Annotated[float, Field(strict=True, allow_inf_nan=False)]
 Positive = Annotated[float, Field(strict=True, allow_inf_nan=False, gt=0)]
 Unit = Annotated[str | None, Field(description="Unit, for plots and logs only (e.g. `m`, `rad/s`); not checked.")]
@@ -69,8 +87,12 @@ class ParameterSpec(_Spec):
 class CoordinateSpec(_Spec):
     """A generalised coordinate `q`; its rate is written `q_dot` in expressions."""
 
-    initial: Number = Field(0.0, description="Initial value q(0) (default 0).")
-    rate: Number = Field(0.0, description="Initial rate q_dot(0) (default 0).")
+    initial: InitialValue = Field(
+        0.0, description="Initial value q(0): a number or an expression of the parameters, e.g. `pi/2` (default 0)."
+    )
+    rate: InitialValue = Field(
+        0.0, description="Initial rate q_dot(0): a number or an expression of the parameters (default 0)."
+    )
     unit: Unit = None
     description: Description = None
 
@@ -104,7 +126,7 @@ ParameterForm = Annotated[
     Union[Annotated[Number, Tag("short")], Annotated[ParameterSpec, Tag("mapping")]], Discriminator(_form)
 ]
 CoordinateForm = Annotated[
-    Union[Annotated[Number, Tag("short")], Annotated[CoordinateSpec, Tag("mapping")]], Discriminator(_form)
+    Union[Annotated[InitialValue, Tag("short")], Annotated[CoordinateSpec, Tag("mapping")]], Discriminator(_form)
 ]
 StopConditionForm = Annotated[
     Union[Annotated[Expression, Tag("short")], Annotated[StopConditionSpec, Tag("mapping")]], Discriminator(_form)
@@ -131,18 +153,19 @@ class SimulateSpec(_Spec):
 
     duration: Positive = Field(description="Simulated time span, > 0.")
     dt: Positive = Field(description="Interval between logged samples, > 0 and <= `duration`.")
-    integrator: Literal["rk4", "dopri5", "implicit_midpoint", "stormer_verlet", "discrete_gradient"] = Field(
-        "dopri5",
-        description="`rk4` (fixed step) or `dopri5` (adaptive Dormand-Prince 5(4)); for Hamiltonian models also "
-        "`implicit_midpoint`, `stormer_verlet` (separable H) and `discrete_gradient` (port-Hamiltonian), fixed step.",
-    )
-    step: Positive | None = Field(None, description="Fixed step of `rk4`, > 0 and <= `dt` (default `dt`).")
+    integrator: IntegratorName = Field(DEFAULT_INTEGRATOR, description=integrator_description())
+    step: Positive | None = Field(None, description="Fixed step of the fixed-step integrators, > 0 and <= `dt` (default `dt`).")
     rtol: Annotated[float, Field(strict=True, gt=0, lt=1)] = Field(
         1e-8, description="Relative tolerance of `dopri5`, in (0, 1)."
     )
     atol: Positive = Field(1e-10, description="Absolute tolerance of `dopri5`, > 0.")
-    max_steps: Annotated[int, Field(strict=True, ge=1)] = Field(
-        10_000_000, description="Most integrator steps before the run gives up, >= 1."
+    max_step: Positive | None = Field(
+        None,
+        description="Largest step of `dopri5`, > 0 (default: the whole duration). A stop condition is checked at "
+        "quarters of each step: bound the step when it could cross zero and back within a quarter.",
+    )
+    max_steps: Annotated[int, Field(strict=True, ge=1, le=2**63 - 1)] = Field(
+        10_000_000, description="Most integrator steps before the run gives up, from 1 to 2**63 - 1 (int64)."
     )
     stop_when: list[StopConditionForm] = Field(
         default_factory=list,
@@ -183,8 +206,9 @@ class HamiltonianSpec(_Spec):
         description="The Hamiltonian H(t, q, p); the momentum of coordinate `q` is written `p_q`. Names: parameters, "
         "coordinates, momenta `p_<q>`, definitions, inputs, `t`, `pi`, `e`."
     )
-    momenta: dict[str, Number] = Field(
-        default_factory=dict, description="Initial momenta: coordinate name -> p(0) (default 0)."
+    momenta: dict[str, InitialValue] = Field(
+        default_factory=dict,
+        description="Initial momenta: coordinate name -> p(0), a number or an expression of the parameters (default 0).",
     )
     D: Matrix | None = Field(
         None, description="Damping matrix D(q, p), n x n, symmetric >= 0: p_dot gets -D dH/dp (eq. 4.177)."
@@ -194,7 +218,9 @@ class HamiltonianSpec(_Spec):
 class PortHamiltonianSpec(_Spec):
     """x_dot = (J(x) - R(x)) dH/dx + g(x) u, y = g(x)^T dH/dx (eqs. 4.172-4.173)."""
 
-    states: dict[str, Number] = Field(description="State variables x: name -> initial value.")
+    states: dict[str, InitialValue] = Field(
+        description="State variables x: name -> initial value, a number or an expression of the parameters."
+    )
     H: Expression = Field(description="The stored energy H(x). Names: parameters, states, definitions, inputs, `t`.")
     J: Matrix = Field(description="Interconnection matrix J(x), square, skew-symmetric.")
     R: Matrix | None = Field(None, description="Dissipation matrix R(x), square, symmetric >= 0 (default 0).")
@@ -269,7 +295,8 @@ class ModelSpec(_Spec):
     coordinates: dict[str, CoordinateForm] = Field(
         default_factory=dict,
         description="Generalised coordinates q: name -> {initial, rate, unit, description}, or name -> initial "
-        "value (rate 0). The rate of `q` is written `q_dot` in expressions."
+        "value (rate 0); initial values may be expressions of the parameters. The rate of `q` is written `q_dot` "
+        "in expressions."
     )
     definitions: dict[str, Expression] = Field(
         default_factory=dict,

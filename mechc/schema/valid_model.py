@@ -6,14 +6,18 @@ errors that only they can find ("coordinate `theta` has no inertia").
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass, field
-from typing import Any, Literal
+from typing import Literal
 
 from ..errors import SourceSpan
 from ..expr import Expression
 from ..source import SourceDocument
+from .integrators import DEFAULT as DEFAULT_INTEGRATOR
+from .integrators import IntegratorName
 from .model import ModelSpec
-from .hamiltonian_sections import HamiltonianSections
+from .dynamics import Constraint as Constraint
+from .dynamics import Dynamics, constraints_of
 from .names import NAMED_SECTIONS
 
 Direction = Literal[-1, 0, 1]
@@ -31,7 +35,7 @@ class Parameter:
 
 @dataclass(frozen=True)
 class Coordinate:
-    """A generalised coordinate with its initial value and initial rate."""
+    """A generalised coordinate with its initial value and initial rate (at the default parameters)."""
 
     initial: float = 0.0
     rate: float = 0.0
@@ -49,31 +53,16 @@ class StopCondition:
 
 
 @dataclass(frozen=True)
-class Constraint:
-    """A named constraint: ``kind`` "holonomic" (f(t, q) = 0) or "nonholonomic" (G q̇ + G_t = 0).
-
-    ``alpha`` and ``beta`` are its Baumgarte gains in 1/s (see ``mechc.derive.constrained_lagrange``);
-    ``index`` is its position in the file's ``constraints:`` list.
-    """
-
-    name: str
-    kind: Literal["holonomic", "nonholonomic"]
-    expression: Expression
-    index: int
-    alpha: float = 10.0
-    beta: float = 10.0
-
-
-@dataclass(frozen=True)
 class SimulationSettings:
-    """How to simulate; ``step`` is the fixed step of rk4 (``dt`` unless given)."""
+    """How to simulate; ``step`` is the fixed step of the fixed-step integrators (``dt`` unless given)."""
 
     duration: float
     dt: float
-    integrator: Literal["rk4", "dopri5"] = "dopri5"
+    integrator: IntegratorName = DEFAULT_INTEGRATOR
     step: float | None = None
     rtol: float = 1e-8
     atol: float = 1e-10
+    max_step: float | None = None  # dopri5's largest step (None: the whole duration)
     max_steps: int = 10_000_000
     constraint_projection: bool = False
     project_initial: bool = False
@@ -96,17 +85,20 @@ class ValidModel:
     coordinates: dict[str, Coordinate]
     definitions: dict[str, Expression]
     inputs: dict[str, Expression]
-    kinetic: Expression | None
-    potential: Expression | None
-    lagrangian: Expression | None
-    forces: dict[str, Expression]
     outputs: dict[str, Expression]
     stop_conditions: tuple[StopCondition, ...]
     simulation: SimulationSettings
-    hamiltonian_sections: HamiltonianSections | None = None
-    constraints: tuple[Constraint, ...] = ()
-    mechanism: Any = None  # a ``Mechanism`` (schema/mechanism.py) when the model has `bodies`
-    output_units: dict[str, str] = field(default_factory=dict)  # output -> declared unit (long form only)
+    dynamics: Dynamics
+    """The formulation and its sections (energies, forces, constraints, bodies, controller): ``schema/dynamics.py``."""
+    initial_expressions: Mapping[str, Expression] = field(default_factory=dict)
+    """Initial values written as expressions of the parameters, by name (``q``, ``q_dot``, ``p_q``, a state).
+
+    Their values at the default parameters are in ``coordinates`` (and the Hamiltonian
+    sections); a run evaluates them at its own parameters (``schema.initial_values``).
+    They are runtime inputs, like the parameter values: they never shape generated code.
+    """
+    output_units: dict[str, str] = field(default_factory=dict)
+    """Output -> its declared unit (long form only)."""
 
     def location(self, loc: tuple) -> SourceSpan:
         """Where ``loc`` is in the model file.
@@ -131,7 +123,7 @@ class ValidModel:
 
     def constraint_location(self, name: str) -> SourceSpan:
         """Where the expression of the constraint ``name`` is written."""
-        for constraint in self.constraints:
+        for constraint in constraints_of(self.dynamics):
             if constraint.name == name:
                 return self.source.span(("constraints", constraint.index, constraint.kind))
         return self.source.span(("constraints",))

@@ -11,16 +11,18 @@ from typing import Any
 import numpy as np
 
 from .. import __version__
-from ..derive.sanity import check_run_start
+from ..check import check_run_start
 from ..errors import SimulationError
 from .initial_constraints import constrained_initial_state
 from .legendre_initial_state import legendre_initial_state
 from .integrators import AbstractIntegrator, LoopResult, integrator_from_settings
-from .outcome import Outcome
+from .outcome import Outcome, max_steps_advice
+from .run_size import check_run_size, output_rows
 from .trajectory import Trajectory
 
 DEFAULT_MAX_STEPS = 1_000_000  # ~1 s of RK4 on a small model; a runaway adaptive run stops here
 _DIVIDES_RTOL = 1e-9  # dt "divides" duration when duration/dt is this close to an integer
+_INT64_MAX = 2**63 - 1  # the loops count steps in int64
 
 
 def simulate(
@@ -34,38 +36,45 @@ def simulate(
     initial_state: Mapping[str, float] | Sequence[float] | None = None,
     constraint_projection: bool | None = None,
     project_initial: bool | None = None,
+    max_memory: int | float | None = None,
 ) -> Trajectory:
     """Integrate ``compiled`` from t = 0; arguments left as ``None`` come from the model's settings.
 
     Changing ``parameters`` never recompiles: they are the array ``p`` of the kernels.
     ``constraint_projection`` moves the state back onto the constraints after every step;
     ``project_initial`` projects an initial state that violates them (else it is an error).
-    Neither recompiles: both are arguments of the compiled loops.
+    Neither recompiles: both are arguments of the compiled loops. A run whose rows would
+    need more than ``max_memory`` bytes (default 2 GiB, see :mod:`.run_size`) is refused
+    before anything is allocated. Ctrl-C during the run ends it with ``Outcome.interrupted``
+    and the rows computed so far.
     """
     settings = compiled.settings
     duration = _positive("duration", duration if duration is not None else getattr(settings, "duration", None))
     dt = _positive("dt", dt if dt is not None else getattr(settings, "dt", None))
     max_steps = max_steps if max_steps is not None else getattr(settings, "max_steps", None) or DEFAULT_MAX_STEPS
-    if isinstance(max_steps, bool) or not isinstance(max_steps, (int, np.integer)) or max_steps < 1:
-        raise SimulationError(f"max_steps must be a positive integer; got {max_steps!r}. Use e.g. max_steps=1000000.")
+    if isinstance(max_steps, bool) or not isinstance(max_steps, (int, np.integer)) or not 1 <= max_steps <= _INT64_MAX:
+        raise SimulationError(
+            f"max_steps must be a whole number from 1 to {_INT64_MAX} (int64); got {max_steps!r}. "
+            "Use e.g. max_steps=1000000."
+        )
     if not isinstance(integrator, AbstractIntegrator):
         integrator = integrator_from_settings(settings, integrator)
     values = _parameter_values(compiled, parameters or {})
     p = np.array(list(values.values()), dtype=np.float64)
     x0 = legendre_initial_state(compiled, initial_state, p, _initial_state)  # p0 = M(q0) q̇0 at these p
-    x0 = _initial_state(compiled, initial_state) if x0 is None else x0
+    x0 = _initial_state(compiled, initial_state, p) if x0 is None else x0
     projection = bool(constraint_projection if constraint_projection is not None
                       else getattr(settings, "constraint_projection", False))  # fmt: skip
     project_initial = bool(project_initial if project_initial is not None else getattr(settings, "project_initial", False))
     x0, notes = constrained_initial_state(compiled, x0, p, project=project_initial)
     check_run_start(compiled, p, x0)  # bodies' mass properties, Euler-angle start: at this run's numbers
+    check_run_size(duration, dt, len(compiled.state_names), len(compiled.observed_names), max_memory)
     t_out = output_times(duration, dt)
     directions = np.asarray(tuple(compiled.event_directions), dtype=np.int64)
 
     started = time.perf_counter()
-    result = integrator.run(compiled.module, x0, p, t_out, int(max_steps), directions, projection=projection)
-    observed = np.full((result.times.shape[0], len(compiled.observed_names)), np.nan)
-    compiled.module.observe_all(result.times, result.states, p, observed)
+    result = integrator.run(compiled.kernels, x0, p, t_out, int(max_steps), directions, projection=projection,
+                            observe=True)  # fmt: skip
     wall_time = time.perf_counter() - started
 
     outcome = Outcome.from_code(result.status)
@@ -73,14 +82,14 @@ def simulate(
         model_name=compiled.name,
         times=result.times,
         states=result.states,
-        observed=observed,
+        observed=result.observed,
         state_names=tuple(compiled.state_names),
         observed_names=tuple(compiled.observed_names),
         parameters=values,
         integrator=integrator,
         outcome=outcome,
         outcome_time=result.t_stop,
-        outcome_detail=_detail(outcome, result, compiled, int(max_steps)),
+        outcome_detail=_detail(outcome, result, compiled, int(max_steps), integrator.name),
         steps=result.steps,
         rejected_steps=result.rejected_steps,
         wall_time=wall_time,
@@ -93,6 +102,7 @@ def simulate(
 
 def output_times(duration: float, dt: float) -> np.ndarray:
     """0, dt, 2 dt, ... up to ``duration``, always ending exactly at ``duration``."""
+    output_rows(duration, dt)  # refuses a duration/dt that overflows
     intervals = duration / dt
     whole = round(intervals)
     if whole >= 1 and abs(intervals - whole) <= _DIVIDES_RTOL * intervals:
@@ -127,9 +137,13 @@ def _parameter_values(compiled: Any, overrides: Mapping[str, float]) -> dict[str
     return values
 
 
-def _initial_state(compiled: Any, override: Mapping[str, float] | Sequence[float] | None) -> np.ndarray:
+def _initial_state(compiled: Any, override: Mapping[str, float] | Sequence[float] | None,
+                   p: np.ndarray | None = None) -> np.ndarray:  # fmt: skip
+    """x0: the model's initial state at the parameters ``p`` (its initial values may be
+    expressions of them), with ``override`` applied."""
     names = tuple(compiled.state_names)
-    values = _by_name(names, compiled.initial_state)
+    at_p = getattr(compiled, "initial_state_at", None)
+    values = _by_name(names, at_p(p) if at_p is not None and p is not None else compiled.initial_state)
     if isinstance(override, Mapping):
         for name, value in override.items():
             if name not in values:
@@ -163,13 +177,14 @@ def _did_you_mean(name: str, known: Sequence[str], what: str) -> str:
     return f"{hint} The {what} are: {listed}."
 
 
-def _detail(outcome: Outcome, result: LoopResult, compiled: Any, max_steps: int) -> str:
+def _detail(outcome: Outcome, result: LoopResult, compiled: Any, max_steps: int, integrator_name: str) -> str:
     if outcome is Outcome.stop_condition and 0 <= result.event_index < len(compiled.event_names):
         return f"stop condition `{compiled.event_names[result.event_index]}`"
     if outcome is Outcome.non_finite_state and 0 <= result.bad_variable_index < len(compiled.state_names):
-        return f"variable `{compiled.state_names[result.bad_variable_index]}` became NaN or infinite"
+        return f"variable `{compiled.state_names[result.bad_variable_index]}` became NaN, infinite or beyond ±1e150"
     if outcome is Outcome.max_steps_reached:
-        return f"after {result.steps + result.rejected_steps} steps (max_steps={max_steps})"
+        steps = result.steps + result.rejected_steps
+        return f"after {steps} steps (max_steps={max_steps}); {max_steps_advice(integrator_name)}"
     if outcome is Outcome.step_size_underflow:
         return f"at step size {result.last_step:.3g}"
     return ""
