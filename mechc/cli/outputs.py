@@ -15,17 +15,19 @@ from ..errors import OutputError
 
 @dataclass(frozen=True)
 class OutputTargets:
-    """Where the recording, the CSV table and the Parquet table go (``None``: not written)."""
+    """Where the recording, the CSV table and the Parquet table go (``None``: not written), and whether the
+    tables carry the body columns (``None``: up to ``DEFAULT_BODY_LIMIT`` bodies)."""
 
     rrd: Path | None
     csv: Path | None
     parquet: Path | None
+    body_columns: bool | None = None
 
     @classmethod
     def from_options(cls, model_name: str, *, out: Path | None, csv: Path | None, parquet: Path | None,
-                     no_rrd: bool) -> "OutputTargets":  # fmt: skip
+                     no_rrd: bool, body_columns: bool | None = None) -> "OutputTargets":  # fmt: skip
         rrd = None if no_rrd else (out if out is not None else Path(f"{model_name}.rrd"))
-        return cls(rrd=rrd, csv=csv, parquet=parquet)
+        return cls(rrd=rrd, csv=csv, parquet=parquet, body_columns=body_columns)
 
     @property
     def csv_to_standard_output(self) -> bool:
@@ -53,16 +55,12 @@ class OutputTargets:
     def write(self, compiled, run) -> list[Path]:
         """Write every chosen output of ``run``; the paths written, in order."""
         from ..log import write_csv, write_parquet, write_rrd
-        from ..log.rerun_bodies import body_logger
 
         written = []
         if self.rrd is not None:
-            inputs = {name: "inputs" for name in compiled.model.inputs}
-            bodies = body_logger(compiled, run)
-            written.append(write_rrd(run, self.rrd, groups=inputs or None, extra_logger=bodies,
-                                     spatial=bodies is not None))  # fmt: skip
+            written.append(write_rrd(run, self.rrd, model=compiled))  # inputs, units, bodies: from the model
         if self.csv is not None:
-            written.append(write_csv(run, self.csv))
+            written.append(write_csv(run, self.csv, model=compiled, body_columns=self.body_columns))
         if self.parquet is not None:
-            written.append(write_parquet(run, self.parquet))
+            written.append(write_parquet(run, self.parquet, model=compiled, body_columns=self.body_columns))
         return written

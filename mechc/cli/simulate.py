@@ -40,6 +40,11 @@ def simulate(
     csv: Annotated[Optional[Path], typer.Option(help="Also write the table as CSV (`-`: standard output).")] = None,
     parquet: Annotated[Optional[Path], typer.Option(help="Also write the table as Parquet.")] = None,
     no_rrd: Annotated[bool, typer.Option("--no-rrd", help="Do not write the .rrd recording.")] = False,
+    body_columns: Annotated[
+        Optional[bool],
+        typer.Option("--body-columns/--no-body-columns",
+                     help="Body poses and angular velocities in the CSV/Parquet tables (default: up to 6 bodies)."),
+    ] = None,
     quiet: Annotated[bool, typer.Option("--quiet", "-q", help="Print only the summary.")] = False,
     project: Annotated[
         Optional[bool],
@@ -63,7 +68,7 @@ def simulate(
         constraints = {"constraint_projection": project, "project_initial": project_initial or None}
         steps = {"step": step, "rtol": rtol, "atol": atol, "max_step": max_step}
         limits = {"max_steps": max_steps, "max_memory": parse_size(max_memory) if max_memory is not None else None}
-        outputs = {"out": out, "csv": csv, "parquet": parquet, "no_rrd": no_rrd}
+        outputs = {"out": out, "csv": csv, "parquet": parquet, "no_rrd": no_rrd, "body_columns": body_columns}
         compiled, run, targets = _run(file, timer, set_ or [], duration, dt, integrator, steps, limits, outputs,
                                       constraints)  # fmt: skip
         with timer.stage("write", "writing outputs"):

@@ -97,6 +97,8 @@ class ValidModel:
     sections); a run evaluates them at its own parameters (``schema.initial_values``).
     They are runtime inputs, like the parameter values: they never shape generated code.
     """
+    output_units: dict[str, str] = field(default_factory=dict)
+    """Output -> its declared unit (long form only)."""
 
     def location(self, loc: tuple) -> SourceSpan:
         """Where ``loc`` is in the model file.

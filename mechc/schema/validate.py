@@ -12,7 +12,7 @@ from pydantic import ValidationError
 from ..errors import Diagnostic, ModelError
 from ..source import SourceDocument
 from .cross_reference import References, cross_reference
-from .model import FORMAT_VERSION, CoordinateSpec, ModelSpec, ParameterSpec
+from .model import FORMAT_VERSION, CoordinateSpec, ModelSpec, OutputSpec, ParameterSpec
 from .names import rate_name
 from .pydantic_errors import diagnostics_from_validation_error
 from .valid_model import Coordinate, Parameter, SimulationSettings, ValidModel
@@ -81,6 +81,8 @@ def _valid_model(spec: ModelSpec, source: SourceDocument, references: References
         ),
         dynamics=references.dynamics,
         initial_expressions=dict(references.initial_values.expressions),
+        output_units={name: value.unit for name, value in spec.outputs.items()
+                      if isinstance(value, OutputSpec) and value.unit},  # fmt: skip
     )
 
 
