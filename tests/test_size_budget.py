@@ -113,6 +113,26 @@ def test_large_real_models_stay_well_below_the_budget(name, text):
     assert size * MARGIN <= MAX_EXPRESSION_SIZE, size
 
 
+def _expressions_in(node) -> list:
+    """Every ``Expression`` in a dynamics spec (dataclasses, mappings and sequences, walked)."""
+    import dataclasses
+
+    from mechc.expr import Expression
+
+    found, pending = [], [node]
+    while pending:
+        item = pending.pop()
+        if isinstance(item, Expression):
+            found.append(item)
+        elif dataclasses.is_dataclass(item) and not isinstance(item, type):
+            pending.extend(getattr(item, f.name) for f in dataclasses.fields(item))
+        elif isinstance(item, dict) or hasattr(item, "values") and callable(item.values):
+            pending.extend(item.values())
+        elif isinstance(item, (list, tuple)):
+            pending.extend(item)
+    return found
+
+
 @pytest.mark.parametrize("path", sorted(MODELS.glob("*.yaml")), ids=lambda path: path.stem)
 def test_shipped_models_are_far_below_every_limit(path):
     from mechc.expr.size import LEAF, VARYING_LEAF, measure
@@ -126,8 +146,9 @@ def test_shipped_models_are_far_below_every_limit(path):
 
     for name, expression in {**model.definitions, **model.inputs}.items():
         measures[name] = measure(expression, lookup)
-    expressions = [model.kinetic, model.potential, model.lagrangian, *model.forces.values(), *model.outputs.values()]
-    for expression in [e for e in expressions if e is not None] + list(model.definitions.values()):
+    expressions = [*_expressions_in(model.dynamics), *model.outputs.values()]
+    assert expressions, "every model has energies or a Hamiltonian to measure"
+    for expression in expressions + list(model.definitions.values()):
         m = measure(expression, lookup)
         assert m.derivative * 100 <= MAX_EXPRESSION_SIZE and m.depth * 4 <= MAX_NESTING
 
