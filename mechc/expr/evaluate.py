@@ -52,7 +52,7 @@ _BINARY: dict[str, Callable[[float, float], float]] = {
     "**": math.pow,
 }
 
-_COMPARE: dict[str, Callable[[float, float], bool]] = {
+COMPARISONS: dict[str, Callable[[float, float], bool]] = {
     "<": operator.lt,
     "<=": operator.le,
     ">": operator.gt,
@@ -102,7 +102,7 @@ def evaluate_node(node: Node, lookup: Callable[[str], float]) -> float | bool:
         return FLOAT_FUNCTIONS[node.function](*(evaluate_node(a, lookup) for a in node.args))
     if isinstance(node, Compare):
         left, right = evaluate_node(node.left, lookup), evaluate_node(node.right, lookup)
-        return _COMPARE[node.op](left, right)
+        return COMPARISONS[node.op](left, right)
     if isinstance(node, Logical):
         combine = all if node.op == "and" else any
         return combine(evaluate_node(operand, lookup) for operand in node.operands)

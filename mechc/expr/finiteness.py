@@ -33,6 +33,7 @@ from decimal import Decimal, localcontext
 from fractions import Fraction
 from typing import Callable
 
+from .evaluate import COMPARISONS, FLOAT_FUNCTIONS
 from .tree import Binary, Call, Compare, Expression, Logical, Name, Node, Not, Number, Unary, left_spine
 
 _ULP = 2.0**-53
@@ -325,7 +326,7 @@ class _Evaluator:
             refusal = _domain_problem(node.function, exact)
             if refusal is not None:
                 self.fail(node, refusal, exact, reachable)
-            return self.at_defaults(node, _FLOAT_FUNCTIONS[node.function], tuple(args), reachable)
+            return self.at_defaults(node, FLOAT_FUNCTIONS[node.function], tuple(args), reachable)
         return _APPROXIMATE_FUNCTIONS[node.function](self, node, *args)
 
     def where(self, node: Call, reachable: bool) -> Value | None:
@@ -349,10 +350,10 @@ class _Evaluator:
                 return None
             left, right = self.approximate(node.left, left), self.approximate(node.right, right)
             if left.as_float == right.as_float and left.error == right.error == 0.0:
-                return _COMPARE[node.op](0.0, 0.0)
+                return COMPARISONS[node.op](0.0, 0.0)
             if abs(left.as_float - right.as_float) <= left.error + right.error:
                 return None  # too close to tell how symengine decides it
-            return _COMPARE[node.op](left.as_float, right.as_float)
+            return COMPARISONS[node.op](left.as_float, right.as_float)
         if isinstance(node, Not):
             truth = self.truth(node.operand, reachable)
             return None if truth is None else not truth
@@ -371,7 +372,7 @@ class _Unreachable(Exception):
 
 
 def _approximate_function(name: str) -> Callable[..., Value]:
-    function = _FLOAT_FUNCTIONS[name]
+    function = FLOAT_FUNCTIONS[name]
 
     def evaluate(evaluator: _Evaluator, node: Call, *args: Value) -> Value:
         refusal = _domain_problem(name, args)
@@ -435,30 +436,7 @@ def _propagated_error(name: str, value: float, args: tuple[Value, ...]) -> float
     raise AssertionError(f"no error rule for {name}")  # pragma: no cover - every function has one
 
 
-def _sign(x: float) -> float:
-    return float((x > 0) - (x < 0))
-
-
-_FLOAT_FUNCTIONS: dict[str, Callable[..., float]] = {
-    "sin": math.sin,
-    "cos": math.cos,
-    "tan": math.tan,
-    "asin": math.asin,
-    "acos": math.acos,
-    "atan": math.atan,
-    "atan2": math.atan2,
-    "sinh": math.sinh,
-    "cosh": math.cosh,
-    "tanh": math.tanh,
-    "exp": math.exp,
-    "log": math.log,
-    "sqrt": math.sqrt,
-    "abs": math.fabs,
-    "sign": _sign,
-    "min": min,
-    "max": max,
-}
-_APPROXIMATE_FUNCTIONS = {name: _approximate_function(name) for name in _FLOAT_FUNCTIONS}
+_APPROXIMATE_FUNCTIONS = {name: _approximate_function(name) for name in FLOAT_FUNCTIONS}
 
 
 def _float_power(x: float, y: float) -> float:
@@ -473,14 +451,6 @@ _FLOAT_BINARY: dict[str, Callable[[float, float], float]] = {
     "*": operator.mul,
     "/": operator.truediv,
     "**": _float_power,
-}
-_COMPARE: dict[str, Callable[[float, float], bool]] = {
-    "<": operator.lt,
-    "<=": operator.le,
-    ">": operator.gt,
-    ">=": operator.ge,
-    "==": operator.eq,
-    "!=": operator.ne,
 }
 
 
