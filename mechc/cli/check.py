@@ -1,54 +1,151 @@
-"""``mechc check FILE...``: what CI runs — validate, derive, compile and simulate every model."""
+"""``mechc check PATH...``: what CI runs — every model's checks, in parallel processes."""
 
 from __future__ import annotations
 
+import os
+import sys
+import time
 from pathlib import Path
-from typing import Annotated
+from typing import Annotated, Optional
 
 import typer
 
-from ..errors import MechcError
-from ._report import EXIT_INVALID_MODEL, EXIT_RUN_FAILED, print_warnings
+from ..schema.integrators import help_text as integrator_help
+from ._report import EXIT_INVALID_MODEL, EXIT_RUN_FAILED
 from ._signals import interrupted_exit_code
 
 
 def check(
-    files: Annotated[list[Path], typer.Argument(help="Model files to check.", show_default=False)],
+    paths: Annotated[list[Path], typer.Argument(help="Model files and directories (searched recursively).",
+                                                show_default=False)],  # fmt: skip
+    jobs: Annotated[Optional[int], typer.Option("--jobs", "-j", help="Models run at once in worker processes "
+                                                "(default: the machine's cores).")] = None,  # fmt: skip
+    record: Annotated[bool, typer.Option(help="Write each model's reference run (golden/<model>.parquet).")] = False,
+    exact: Annotated[bool, typer.Option(help="Compare with the references at zero tolerance (bit-identical).")] = False,
+    junit: Annotated[Optional[Path], typer.Option(help="Write a JUnit XML report (one testcase per check).")] = None,
+    json_: Annotated[Optional[Path], typer.Option("--json", help="Write every result as JSON.")] = None,
+    annotations: Annotated[Optional[str], typer.Option(help="`github`: print GitHub Actions annotations "
+                                                       "(the default when GITHUB_ACTIONS is set); `none`.")] = None,  # fmt: skip
+    report: Annotated[Optional[Path], typer.Option(help="Write a recording and a Markdown summary of each "
+                                                   "failing model into this directory.")] = None,  # fmt: skip
+    set_: Annotated[Optional[list[str]], typer.Option("--set", help="Override a parameter, initial coordinate "
+                                                      "or rate in every model: --set m=2.")] = None,  # fmt: skip
+    integrator: Annotated[Optional[str], typer.Option(help=integrator_help())] = None,
+    step: Annotated[Optional[float], typer.Option(help="Step of fixed-step integrators.")] = None,
+    rtol: Annotated[Optional[float], typer.Option(help="Relative tolerance of adaptive integrators.")] = None,
+    atol: Annotated[Optional[float], typer.Option(help="Absolute tolerance of adaptive integrators.")] = None,
+    max_step: Annotated[Optional[float], typer.Option(help="Largest step of dopri5.")] = None,
+    max_steps: Annotated[Optional[int], typer.Option(help="Stop each run after this many steps.")] = None,
 ) -> None:
-    """Validate, derive, compile and simulate each model with its own settings.
+    """Run every model's checks: its outcome, the default checks (finite rows, power balance),
+    its declared `checks.expect` and its golden run.
 
-    Prints one line per model (outcome, energy drift, power-balance residual).
-    Exit 0 when every run ends as asked, 1 when a run ends early, 2 when a model is invalid,
-    130 when interrupted by Ctrl-C (143 by SIGTERM).
+    Prints one line per check with the measured value and the bound. Exit 0 when every
+    check passes, 1 when a check fails, 2 when a model (or its checks or reference) is
+    invalid, 130 when interrupted by Ctrl-C (143 by SIGTERM).
     """
-    import numpy as np
+    from ..regression.discover import discover
+    from ..regression.runner import RunOptions
 
-    from ..pipeline import compile_model
-    from ..simulate import simulate
-
-    invalid = failed = 0
-    for path in files:
-        try:
-            compiled = compile_model(path)
-            print_warnings(compiled.warnings)
-            run = simulate(compiled)
-        except MechcError as error:
-            invalid += 1
-            typer.echo(error.format() if hasattr(error, "format") else str(error), err=True)
-            continue
-        except KeyboardInterrupt:
-            typer.echo(f"{path}: interrupted; the remaining models were not checked", err=True)
-            raise typer.Exit(interrupted_exit_code()) from None
-        if run.outcome.name == "interrupted":
-            typer.echo(f"{path}: {run.message}; the remaining models were not checked", err=True)
-            raise typer.Exit(interrupted_exit_code())
-        H, residual = run.column("H"), run.column("power_residual")
-        drift = float(np.nanmax(np.abs(H - H[0]))) if len(H) else float("nan")
-        worst = float(np.nanmax(np.abs(residual))) if len(residual) else float("nan")
-        status = "ok" if run.outcome.ok else "FAILED"
-        failed += not run.outcome.ok
-        typer.echo(f"{path}: {status}: {run.message}; H drift {drift:.3g}, max |power residual| {worst:.3g}")
-    if invalid:
+    if annotations not in (None, "github", "none"):
+        typer.echo(f"--annotations must be `github` or `none`; got `{annotations}`", err=True)
         raise typer.Exit(EXIT_INVALID_MODEL)
-    if failed:
+    if jobs is not None and jobs < 1:
+        typer.echo(f"--jobs must be at least 1; got {jobs}", err=True)
+        raise typer.Exit(EXIT_INVALID_MODEL)
+    files = discover(paths)
+    if not files:
+        typer.echo(f"no model files (YAML starting with `mechc:`) under {', '.join(map(str, paths))}", err=True)
+        raise typer.Exit(EXIT_INVALID_MODEL)
+    steps = (("step", step), ("rtol", rtol), ("atol", atol), ("max_step", max_step))
+    options = RunOptions(record=record, integrator=integrator, max_steps=max_steps, assignments=tuple(set_ or ()),
+                         step_options=steps, exact=exact, report_dir=str(report) if report else None)  # fmt: skip
+    started = time.perf_counter()
+    reports = _run_all(files, options, jobs)
+    _write_outputs(reports, junit, json_, annotations, report, time.perf_counter() - started)
+    if any(r.interrupted for r in reports):
+        typer.echo("interrupted; the remaining models were not checked", err=True)
+        raise typer.Exit(interrupted_exit_code())
+    if any(r.error is not None for r in reports):
+        raise typer.Exit(EXIT_INVALID_MODEL)
+    if not all(r.passed for r in reports):
         raise typer.Exit(EXIT_RUN_FAILED)
+
+
+def _run_all(files: list[Path], options, jobs: int | None):
+    """Each model's report, in the order of ``files``, printed as soon as it and those before it are done."""
+    from ..regression.runner import check_model
+
+    workers = min(len(files), jobs or _cores())
+    reports = []
+    if workers <= 1:
+        for path in files:
+            reports.append(check_model(path, options))
+            _print(reports[-1])
+            if reports[-1].interrupted:
+                break
+        return reports
+    import multiprocessing
+    from concurrent.futures import ProcessPoolExecutor
+
+    # fork: the workers inherit the imported command line and start at once; nothing heavy
+    # (numba, symengine) is imported before the fork.
+    with ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("fork")) as pool:
+        futures = [pool.submit(check_model, path, options) for path in files]
+        try:
+            for future in futures:
+                reports.append(future.result())
+                _print(reports[-1])
+        except KeyboardInterrupt:
+            for future in futures:
+                future.cancel()
+            from ..regression.runner import ModelReport
+
+            reports.append(ModelReport(str(files[len(reports)]), interrupted=True))
+    return reports
+
+
+def _cores() -> int:
+    try:
+        return len(os.sched_getaffinity(0))
+    except AttributeError:  # not on Linux
+        return os.cpu_count() or 1
+
+
+def _print(report) -> None:
+    for warning in report.warnings:
+        print(warning, file=sys.stderr)
+    if report.error is not None:
+        print(report.error, file=sys.stderr)
+        print(f"{report.path}: INVALID (see above)")
+        return
+    for result in report.results:
+        status = "ok" if result.passed else "FAILED"
+        print(f"{result.file}:{result.line}: {result.name}: {status}: {result.message}")
+    for note in report.notes:
+        print(f"{report.path}: note: {note}")
+    sys.stdout.flush()
+
+
+def _write_outputs(reports, junit, json_path, annotations, report_dir, seconds: float) -> None:
+    from ..errors import MechcError
+    from ..regression import reports as writers
+
+    totals = writers.summary(reports)
+    print(f"{totals['checks']} checks of {totals['models']} models: {totals['passed']} passed, {totals['failed']} "
+          f"failed, {totals['invalid_models']} invalid models ({seconds:.1f} s)")  # fmt: skip
+    if annotations == "github" or (annotations is None and os.environ.get("GITHUB_ACTIONS") == "true"):
+        for line in writers.github_annotations(reports):
+            print(line)
+    try:
+        if junit is not None:
+            writers.write_junit(reports, junit)
+        if json_path is not None:
+            writers.write_json(reports, json_path)
+        if report_dir is not None:
+            from ..regression.review import write_review
+
+            write_review(reports, report_dir)
+    except MechcError as error:
+        typer.echo(error.format() if hasattr(error, "format") else str(error), err=True)
+        raise typer.Exit(EXIT_INVALID_MODEL) from None

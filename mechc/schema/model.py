@@ -350,6 +350,9 @@ class ModelSpec(_Spec):
         default_factory=dict,
         description="Forces and torques on bodies, mapped to generalised forces by virtual work (notes eq. 4.13).",
     )
+    checks: "ChecksSpec | None" = Field(
+        None, description="What a finished run must satisfy (`mechc check`): outcome, bounds, a golden run."
+    )
 
     _empty_sections = field_validator(
         "parameters", "coordinates", "definitions", "forces", "inputs", "outputs", mode="before"
@@ -357,5 +360,6 @@ class ModelSpec(_Spec):
 
 
 from .body_spec import BodySpec, LoadSpec, PointSpec  # noqa: E402  (the body sections, see body_spec.py)
+from .checks_spec import ChecksSpec  # noqa: E402  (the checks section, see checks_spec.py)
 
 ModelSpec.model_rebuild()

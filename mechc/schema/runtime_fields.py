@@ -44,6 +44,8 @@ RUNTIME_FIELDS: tuple[tuple[str, ...], ...] = (
     ("simulate", "constraint_projection"),
     ("simulate", "project_initial"),
     ("simulate", "constraint_tolerance"),
+    # What a finished run must satisfy: read by `mechc check` after the run.
+    ("checks",),
 )
 
 DEFAULT_VALUE_FIELDS: tuple[tuple[str, ...], ...] = (

@@ -22,11 +22,12 @@ over the rows NaN (never silently skipped), so a bound on it fails.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Callable, Literal
+from typing import TYPE_CHECKING, Callable, Literal
 
-import numpy as np
+if TYPE_CHECKING:  # numpy is imported by the functions only: the model schema reads this table
+    import numpy as np
 
-from .run_data import RunData
+    from .run_data import RunData
 
 Argument = Literal["none", "time", "stop"]
 
@@ -43,11 +44,13 @@ class Reduction:
     name: str
     description: str
     argument: Argument
-    apply: Callable[[np.ndarray, RunData, object], float]
+    apply: Callable[["np.ndarray", "RunData", object], float]
 
 
 def _finite_or_nan(function):
     def apply(values: np.ndarray, run: RunData, argument: object) -> float:
+        import numpy as np
+
         if len(values) == 0 or not np.all(np.isfinite(values)):
             return float("nan")
         return float(function(values, run, argument))
@@ -56,6 +59,8 @@ def _finite_or_nan(function):
 
 
 def _time_average(values: np.ndarray, times: np.ndarray) -> float:
+    import numpy as np
+
     span = times[-1] - times[0]
     if len(values) < 2 or span <= 0:
         return float(values[0])
@@ -63,11 +68,43 @@ def _time_average(values: np.ndarray, times: np.ndarray) -> float:
 
 
 def _at(values: np.ndarray, run: RunData, time: object) -> float:
+    import numpy as np
+
     tau = float(time)  # type: ignore[arg-type]
     times = run.times
     if not (times[0] <= tau <= times[-1]):
         return float("nan")
     return float(np.interp(tau, times, values))
+
+
+def _max(x, run, argument):
+    import numpy as np
+
+    return np.max(x)
+
+
+def _min(x, run, argument):
+    import numpy as np
+
+    return np.min(x)
+
+
+def _max_abs(x, run, argument):
+    import numpy as np
+
+    return np.max(np.abs(x))
+
+
+def _drift(x, run, argument):
+    import numpy as np
+
+    return np.max(np.abs(x - x[0]))
+
+
+def _rms(x, run, argument):
+    import numpy as np
+
+    return np.sqrt(_time_average(x * x, run.times))
 
 
 def _time_of(values: np.ndarray, run: RunData, stop: object) -> float:
@@ -82,16 +119,16 @@ REDUCTIONS: dict[str, Reduction] = {
         Reduction("initial", "the value at the first row", "none", _finite_or_nan(lambda x, run, a: x[0])),
         Reduction("at", "the value at a time (linear between rows; an expression of the parameters)", "time",
                   _finite_or_nan(_at)),
-        Reduction("max", "the largest value over the rows", "none", _finite_or_nan(lambda x, run, a: np.max(x))),
-        Reduction("min", "the smallest value over the rows", "none", _finite_or_nan(lambda x, run, a: np.min(x))),
+        Reduction("max", "the largest value over the rows", "none", _finite_or_nan(_max)),
+        Reduction("min", "the smallest value over the rows", "none", _finite_or_nan(_min)),
         Reduction("max_abs", "the largest |value| over the rows", "none",
-                  _finite_or_nan(lambda x, run, a: np.max(np.abs(x)))),
+                  _finite_or_nan(_max_abs)),
         Reduction("mean", "the time average over the rows (trapezoidal rule)", "none",
                   _finite_or_nan(lambda x, run, a: _time_average(x, run.times))),
         Reduction("rms", "the root mean square over time (trapezoidal rule on the square)", "none",
-                  _finite_or_nan(lambda x, run, a: np.sqrt(_time_average(x * x, run.times)))),
+                  _finite_or_nan(_rms)),
         Reduction("drift", "max |x - x(0)| over the rows", "none",
-                  _finite_or_nan(lambda x, run, a: np.max(np.abs(x - x[0])))),
+                  _finite_or_nan(_drift)),
         Reduction("time_of", "the time at which the named stop condition ended the run (NaN if it did not)",
                   "stop", _time_of),
     )
