@@ -29,3 +29,22 @@ simulate:
     - name: end_of_slope
       expression: ell/r - q
       direction: falling
+checks:
+  outcome:                            # the run ends at the end of the slope, q = ell/r, at t = sqrt(4 ell/(g sin(alpha)))
+    stop: end_of_slope
+    between: [2.03, 2.04]
+  expect:
+    - name: rolls_as_eq_4_99          # q_ddot = g sin(alpha)/(2 r), from rest: q = g sin(alpha) t^2/(4 r)
+      quantity: q
+      equals: g*sin(alpha)/(4*r)*t**2
+      rtol: 1.0e-8
+      atol: 1.0e-10
+    - name: reaches_the_end_in_time
+      reduction: {time_of: end_of_slope}
+      equals: sqrt(4*ell/(g*sin(alpha)))
+      rtol: 1.0e-8
+    - name: energy_conserved          # rolling without slipping does no work
+      quantity: E
+      reduction: drift
+      below: 1.0e-8
+  golden: {dt: 0.05, rtol: 1.0e-6, atol: 1.0e-8}

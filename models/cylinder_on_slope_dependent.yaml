@@ -33,3 +33,24 @@ simulate:
     - name: end_of_slope
       expression: ell - q1
       direction: falling
+checks:
+  outcome: {stop: end_of_slope, between: [2.03, 2.04]}
+  expect:
+    - name: lambda_eq_4_107           # the no-slip force: lambda = -m g sin(alpha)/2 at every row
+      quantity: no_slip
+      equals: -m*g*sin(alpha)/2
+      rtol: 1.0e-6
+    - name: rolls_as_eq_4_108         # q2_ddot = g sin(alpha)/(2 r)
+      quantity: q2
+      equals: g*sin(alpha)/(4*r)*t**2
+      rtol: 1.0e-6
+      atol: 1.0e-8
+    - name: no_slip_kept
+      quantity: no_slip_position_residual
+      reduction: max_abs
+      below: 1.0e-8
+    - name: energy_conserved
+      quantity: E
+      reduction: drift
+      below: 1.0e-8
+  golden: {dt: 0.05, rtol: 1.0e-6, atol: 1.0e-8}

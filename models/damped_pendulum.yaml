@@ -30,3 +30,18 @@ simulate:
   integrator: dopri5
   rtol: 1.0e-10
   atol: 1.0e-12
+checks:
+  expect:
+    - name: friction_only_takes_energy   # with tau = 0, dE/dt = theta_dot Q = -c theta_dot^2 <= 0 (eq. 4.162)
+      quantity: power
+      reduction: max
+      below: 0
+    - name: energy_never_above_the_start # E(0) = m g l (1 - cos 1) = 4.50963 J
+      quantity: E
+      reduction: max
+      below: 4.5096344
+    - name: energy_dissipated
+      quantity: E
+      reduction: final
+      below: 1.0
+  golden: {dt: 0.05, rtol: 1.0e-6, atol: 1.0e-8}

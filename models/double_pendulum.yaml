@@ -37,3 +37,13 @@ simulate:
   dt: 0.001
   integrator: rk4
   step: 0.001
+checks:
+  expect:
+    - name: energy_conserved          # RK4 at step 1e-3: the energy error is O(step^4)
+      quantity: E
+      reduction: drift
+      below: 1.0e-6
+    - name: rods_keep_their_length
+      quantity: sqrt((bob2_x - bob1_x)**2 + (bob2_y - bob1_y)**2)
+      equals: l2
+  golden: {dt: 0.05, rtol: 1.0e-5, atol: 1.0e-7, time_tolerance: 0.001}

@@ -36,3 +36,10 @@ simulate:
   dt: 0.001
   integrator: rk4
   step: 0.001
+checks:
+  expect:
+    - name: energy_conserved          # the same system as double_pendulum.yaml, T and V from the bodies
+      quantity: E
+      reduction: drift
+      below: 1.0e-6
+  golden: {dt: 0.05, rtol: 1.0e-5, atol: 1.0e-7, time_tolerance: 0.001}

@@ -43,3 +43,10 @@ simulate:
   dt: 0.01
   integrator: discrete_gradient
   step: 0.001
+checks:
+  expect:
+    - name: energy_conserved          # the discrete gradient keeps H to its quadrature error
+      quantity: H
+      reduction: drift
+      below: 1.0e-10
+  golden: {dt: 0.05, rtol: 1.0e-5, atol: 1.0e-7, time_tolerance: 0.001}

@@ -42,3 +42,20 @@ simulate:
   dt: 0.01
   integrator: implicit_midpoint
   step: 0.005
+checks:
+  expect:
+    - name: reaches_theta1_star       # potential shaping (eq. 4.196) settles at (a1, a2)
+      quantity: theta1
+      reduction: final
+      equals: a1
+      atol: 1.0e-3
+    - name: reaches_theta2_star
+      quantity: theta2
+      reduction: final
+      equals: a2
+      atol: 1.0e-3
+    - name: desired_energy_nonnegative
+      quantity: H_d
+      reduction: min
+      above: 0
+  golden: {dt: 0.05, rtol: 1.0e-6, atol: 1.0e-8}

@@ -37,3 +37,24 @@ simulate:
   dt: 0.01
   integrator: discrete_gradient
   step: 0.01
+checks:
+  expect:
+    - name: reaches_q1_star           # IDA-PBC (eq. 4.203): the closed loop settles at q* = (q1s, q2s)
+      quantity: q1
+      reduction: final
+      equals: q1s
+      atol: 1.0e-3
+    - name: reaches_q2_star
+      quantity: q2
+      reduction: final
+      equals: q2s
+      atol: 1.0e-3
+    - name: desired_energy_decays     # H_d is a Lyapunov function with minimum 0 at q* (eq. 4.185)
+      quantity: H_d
+      reduction: final
+      below: 1.0e-5
+    - name: desired_energy_nonnegative
+      quantity: H_d
+      reduction: min
+      above: 0
+  golden: {dt: 0.05, rtol: 1.0e-6, atol: 1.0e-8}

@@ -32,3 +32,20 @@ simulate:
   dt: 0.01
   integrator: discrete_gradient
   step: 0.01
+checks:
+  expect:
+    - name: reaches_q1_star           # matched (eq. 4.208): F1 = -K1 (q1 - q1s) brings q1 to q1s
+      quantity: q1
+      reduction: final
+      equals: q1s
+      atol: 1.0e-2
+    - name: spring_relaxes            # and the unactuated mass to q1s + l0
+      quantity: q2 - q1
+      reduction: final
+      equals: l0
+      atol: 1.0e-2
+    - name: desired_energy_nonnegative
+      quantity: H_d
+      reduction: min
+      above: 0
+  golden: {dt: 0.05, rtol: 1.0e-6, atol: 1.0e-8}

@@ -36,3 +36,27 @@ points:
 simulate:
   duration: 4.0
   dt: 0.01
+checks:
+  expect:
+    - name: centre_of_mass_falls_freely   # r0 + v0 t + g t^2/2, whatever the box spins
+      quantity: z
+      equals: 1 + 6*t - g*t**2/2
+      rtol: 1.0e-8
+      atol: 1.0e-8
+    - name: drifts_along_x
+      quantity: x
+      equals: t
+      atol: 1.0e-8
+    - name: energy_conserved
+      quantity: E
+      reduction: drift
+      below: 1.0e-7
+    - name: away_from_the_euler_singularity   # pitch below ~65 degrees on this motion
+      quantity: theta
+      reduction: max_abs
+      below: 1.2
+    - name: flips_over                        # the Dzhanibekov flip: the roll angle passes pi/2
+      quantity: phi
+      reduction: max_abs
+      above: 1.5
+  golden: {dt: 0.05, rtol: 1.0e-5, atol: 1.0e-7}

@@ -30,3 +30,23 @@ simulate:
   integrator: dopri5
   rtol: 1.0e-10
   atol: 1.0e-12
+checks:
+  expect:
+    - name: stretch_oscillates        # F = 0: q2 - q1 - l0 = 0.5 cos(omega t), omega^2 = K (m1 + m2)/(m1 m2)
+      quantity: q2 - q1 - l0
+      equals: 0.5*cos(sqrt(K*(m1 + m2)/(m1*m2))*t)
+      atol: 1.0e-7
+    - name: centre_of_mass_at_rest    # no external force: (m1 q1 + m2 q2)/(m1 + m2) stays at 1
+      quantity: (m1*q1 + m2*q2)/(m1 + m2)
+      reduction: drift
+      below: 1.0e-8
+    - name: energy_conserved
+      quantity: E
+      reduction: drift
+      below: 1.0e-7
+    - name: spring_force_amplitude    # K times the initial stretch 0.5
+      quantity: spring_force
+      reduction: max
+      equals: 0.5*K
+      rtol: 1.0e-8
+  golden: {dt: 0.05, rtol: 1.0e-6, atol: 1.0e-8}

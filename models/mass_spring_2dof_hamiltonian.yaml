@@ -25,3 +25,18 @@ simulate:
   dt: 0.01
   integrator: implicit_midpoint
   step: 0.001
+checks:
+  expect:
+    - name: energy_conserved          # implicit midpoint keeps a quadratic H exactly (up to the Newton tolerance)
+      quantity: H
+      reduction: drift
+      below: 1.0e-10
+    - name: momentum_conserved        # no external force (eqs. 4.154-4.157 with F = 0)
+      quantity: p_q1 + p_q2
+      reduction: max_abs
+      below: 1.0e-10
+    - name: stretch_oscillates        # as in mass_spring_2dof.yaml, with the midpoint rule phase error O(step^2)
+      quantity: q2 - q1 - l0
+      equals: 0.5*cos(sqrt(K*(m1 + m2)/(m1*m2))*t)
+      atol: 1.0e-2
+  golden: {dt: 0.05, rtol: 1.0e-6, atol: 1.0e-8}

@@ -28,3 +28,18 @@ simulate:
   dt: 0.01
   integrator: discrete_gradient
   step: 0.01
+checks:
+  expect:
+    - name: energy_only_dissipated    # F = 0: dH/dt = -dH^T R dH <= 0 (eq. 4.174)
+      quantity: dH_dt
+      reduction: max
+      below: 1.0e-12
+    - name: dissipated_power_nonnegative   # R is positive semi-definite
+      quantity: dissipated_power
+      reduction: min
+      above: 0
+    - name: comes_to_rest
+      quantity: H
+      reduction: final
+      below: 0.05
+  golden: {dt: 0.05, rtol: 1.0e-6, atol: 1.0e-8}

@@ -23,3 +23,23 @@ simulate:
   integrator: dopri5
   rtol: 1.0e-10
   atol: 1.0e-12
+checks:                        # what every run must satisfy (mechc check); see README "Checks"
+  expect:
+    - name: energy_conserved          # no forces: E = T + V is constant (eq. 1.19)
+      quantity: E
+      reduction: drift
+      below: 1.0e-8
+    - name: amplitude                 # released at rest at theta = 0.5: the turning points are +-0.5
+      quantity: theta
+      reduction: max
+      equals: 0.5
+      rtol: 1.0e-8
+    - name: swings_to_the_other_side
+      quantity: theta
+      reduction: min
+      equals: -0.5
+      rtol: 1.0e-6
+    - name: bob_on_the_circle         # the outputs are the bob at distance l from the pivot
+      quantity: bob_x**2 + bob_y**2
+      equals: l**2
+  golden: {dt: 0.05, rtol: 1.0e-6, atol: 1.0e-8}

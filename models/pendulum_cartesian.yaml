@@ -31,3 +31,27 @@ simulate:
   integrator: dopri5
   rtol: 1.0e-10
   atol: 1.0e-12
+checks:
+  expect:
+    - name: lambda_closed_form        # eq. 1.18: lambda = -(m/l)(x_dot^2 + y_dot^2 + g y)
+      quantity: rod + (m/l)*(x_dot**2 + y_dot**2 + g*y)
+      equals: 0
+      atol: 1.0e-6
+    - name: rod_pulls                 # lambda < 0 while the rod is in tension (sign convention of eq. 4.87)
+      quantity: rod
+      reduction: max
+      below: 0
+    - name: rod_length_kept           # f = sqrt(x^2 + y^2) - l (eq. 1.12), held by Baumgarte stabilisation
+      quantity: rod_position_residual
+      reduction: max_abs
+      below: 1.0e-8
+    - name: energy_conserved
+      quantity: E
+      reduction: drift
+      below: 1.0e-8
+    - name: amplitude_as_pendulum_yaml
+      quantity: theta
+      reduction: max
+      equals: 0.5
+      rtol: 1.0e-6
+  golden: {dt: 0.05, rtol: 1.0e-6, atol: 1.0e-8}

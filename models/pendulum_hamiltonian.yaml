@@ -19,3 +19,15 @@ simulate:
   dt: 0.01
   integrator: stormer_verlet
   step: 0.001
+checks:
+  expect:
+    - name: energy_bounded            # Stormer-Verlet is symplectic: the energy error stays bounded, O(step^2)
+      quantity: H
+      reduction: drift
+      below: 1.0e-5
+    - name: amplitude                 # eqs. 1.21-1.22, released at rest at theta = 0.5
+      quantity: theta
+      reduction: max
+      equals: 0.5
+      rtol: 1.0e-4
+  golden: {dt: 0.05, rtol: 1.0e-6, atol: 1.0e-8}

@@ -44,3 +44,14 @@ simulate:
   dt: 0.01
   integrator: rk4
   step: 0.001
+checks:
+  expect:
+    - name: energy_conserved          # tau = 0: no work on the arm; RK4 at step 1e-3
+      quantity: E
+      reduction: drift
+      below: 1.0e-5
+    - name: tool_within_reach         # |B| <= l1 + l2 (Figure 2.9)
+      quantity: sqrt(tool_x**2 + tool_y**2)
+      reduction: max
+      below: 1.8000001
+  golden: {dt: 0.05, rtol: 1.0e-5, atol: 1.0e-7, time_tolerance: 0.001}

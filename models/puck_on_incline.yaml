@@ -35,3 +35,18 @@ points:
 simulate:
   duration: 5.0
   dt: 0.01
+checks:
+  expect:
+    - name: spin_rate_constant        # no torque about the normal: theta_dot stays 4
+      quantity: theta_dot
+      equals: 4
+      rtol: 1.0e-8
+    - name: oscillates_across         # omega = sqrt(k/m), x(0) = 0.2 at rest across the slope
+      quantity: x
+      equals: 0.2*cos(sqrt(k/m)*t)
+      atol: 1.0e-6
+    - name: oscillates_about_the_sag  # about y* = -m g sin(alpha)/k, with y(0) = 0, y_dot(0) = 0.3
+      quantity: y
+      equals: -m*g*sin(alpha)/k*(1 - cos(sqrt(k/m)*t)) + 0.3/sqrt(k/m)*sin(sqrt(k/m)*t)
+      atol: 1.0e-6
+  golden: {dt: 0.05, rtol: 1.0e-6, atol: 1.0e-8}

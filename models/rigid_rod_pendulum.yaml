@@ -26,3 +26,18 @@ points:
 simulate:
   duration: 10.0
   dt: 0.01
+checks:
+  expect:
+    - name: energy_conserved
+      quantity: E
+      reduction: drift
+      below: 1.0e-6
+    - name: amplitude                 # released at rest at theta = 0.3
+      quantity: theta
+      reduction: max
+      equals: 0.3
+      rtol: 1.0e-6
+    - name: tip_on_the_circle         # the tip point at distance l from the pivot
+      quantity: tip_x**2 + tip_y**2 + tip_z**2
+      equals: l**2
+  golden: {dt: 0.05, rtol: 1.0e-6, atol: 1.0e-8}

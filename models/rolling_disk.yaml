@@ -40,3 +40,24 @@ simulate:
   integrator: dopri5
   rtol: 1.0e-10
   atol: 1.0e-12
+checks:
+  expect:
+    - name: heading_eq_4_125          # J_z q3_ddot = tau3: psi = 0.5 t + tau3_0 t^2 / (2 J_z)
+      quantity: psi
+      equals: 0.5*t + tau3_0*t**2/(2*J_z)
+      rtol: 1.0e-8
+      atol: 1.0e-9
+    - name: rolling_eq_4_126          # (J_y + m r^2) q4_ddot = tau4_0 cos(omega t)
+      quantity: theta
+      equals: t + tau4_0/((J_y + m*r**2)*omega**2)*(1 - cos(omega*t))
+      rtol: 1.0e-8
+      atol: 1.0e-9
+    - name: rolls_without_slipping_x
+      quantity: roll_x_velocity_residual
+      reduction: max_abs
+      below: 1.0e-8
+    - name: rolls_without_slipping_y
+      quantity: roll_y_velocity_residual
+      reduction: max_abs
+      below: 1.0e-8
+  golden: {dt: 0.05, rtol: 1.0e-6, atol: 1.0e-8}

@@ -45,3 +45,10 @@ points:
 simulate:
   duration: 10.0
   dt: 0.01
+checks:
+  expect:
+    - name: energy_conserved          # no forces, gravity only
+      quantity: E
+      reduction: drift
+      below: 1.0e-6
+  golden: {dt: 0.05, rtol: 1.0e-5, atol: 1.0e-7}

@@ -34,3 +34,19 @@ simulate:
   integrator: dopri5
   rtol: 1.0e-10
   atol: 1.0e-12
+checks:
+  expect:
+    - name: distance_kept             # eq. 4.1: |r1 - r2| = a
+      quantity: distance
+      equals: a
+      rtol: 1.0e-8
+    - name: centre_of_mass_falls_freely   # z_c(0) = 0, z_c_dot(0) = (m1 2 + m2 3)/(m1 + m2) = 2.75
+      quantity: (m1*z1 + m2*z2)/(m1 + m2)
+      equals: 2.75*t - g*t**2/2
+      rtol: 1.0e-8
+      atol: 1.0e-8
+    - name: energy_conserved
+      quantity: E
+      reduction: drift
+      below: 1.0e-7
+  golden: {dt: 0.05, rtol: 1.0e-6, atol: 1.0e-8}

@@ -48,3 +48,30 @@ simulate:
   integrator: dopri5
   rtol: 1.0e-10
   atol: 1.0e-12
+checks:
+  expect:
+    - name: parks_at_x                # after the five phases: x = 0, y = 2 d sin(phi), psi = 0, at rest
+      quantity: x
+      reduction: final
+      equals: 0
+      atol: 1.0e-6
+    - name: parks_at_y
+      quantity: y
+      reduction: final
+      equals: 2*d*sin(phi)
+      atol: 1.0e-6
+    - name: heading_restored
+      quantity: psi
+      reduction: final
+      equals: 0
+      atol: 1.0e-6
+    - name: ends_at_rest
+      quantity: forward_speed
+      reduction: final
+      equals: 0
+      atol: 1.0e-6
+    - name: never_slips_sideways      # the nonholonomic constraint -x_dot sin(psi) + y_dot cos(psi) = 0
+      quantity: no_side_slip_velocity_residual
+      reduction: max_abs
+      below: 1.0e-8
+  golden: {dt: 0.05, rtol: 1.0e-6, atol: 1.0e-8}

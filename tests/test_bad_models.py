@@ -9,7 +9,8 @@ and a header::
 
 ``validate`` files are checked by validation alone; ``derive`` files pass
 validation and are refused by the physical checks of derivation (mass matrix,
-kinetic energy), through ``compile_model``. Every file also exits with code 2,
+kinetic energy), through ``compile_model``; ``check`` files compile and are refused
+by reading their ``checks:`` against the compiled columns (``mechc check``). Every file also exits with code 2,
 without a traceback, from the command line.
 """
 
@@ -73,6 +74,11 @@ def _refuse(path: Path, stage: str) -> None:
 
         validate(load_source(path))  # a derive-stage file must be valid for validation
         compile_model(path)
+    elif stage == "check":
+        from mechc.pipeline import compile_model
+        from mechc.regression.read import read_checks
+
+        read_checks(compile_model(path))
     else:  # pragma: no cover - a typo in a header
         raise AssertionError(f"{path.name}: unknown stage {stage!r}")
 

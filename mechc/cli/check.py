@@ -115,16 +115,15 @@ def _cores() -> int:
 def _print(report) -> None:
     for warning in report.warnings:
         print(warning, file=sys.stderr)
-    if report.error is not None:
-        print(report.error, file=sys.stderr)
-        print(f"{report.path}: INVALID (see above)")
-        return
     for result in report.results:
         status = "ok" if result.passed else "FAILED"
         print(f"{result.file}:{result.line}: {result.name}: {status}: {result.message}")
     for note in report.notes:
         print(f"{report.path}: note: {note}")
     sys.stdout.flush()
+    if report.error is not None:
+        print(report.error, file=sys.stderr)
+        print(f"{report.path}: INVALID (see above)")
 
 
 def _write_outputs(reports, junit, json_path, annotations, report_dir, seconds: float) -> None:

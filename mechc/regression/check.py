@@ -51,12 +51,16 @@ class Check:
             excess = self.bound.excess(values, run.times, parameters)
             worst = int(np.argmax(excess))
             passed = bool(excess[worst] <= 0)
+            if passed and isinstance(self.bound, Equals):  # show the row furthest from the closed form
+                expected = self.bound.expected_values(run.times, parameters)
+                worst = int(np.argmax(np.abs(values - expected)))
             at, measured = float(run.times[worst]), float(values[worst])
             shown = f"{label} = {measured:.6g} at t = {at:.6g}"
             if isinstance(self.bound, Equals):
                 expected = float(self.bound.expected_values(run.times[worst : worst + 1], parameters)[0])
                 shown += f" (expected {expected:.6g}, off by {abs(measured - expected):.3g})"
-            word = "worst row" if passed else "breaks the bound"
+            word = "the row furthest from the bound" if not isinstance(self.bound, Equals) else "the largest error"
+            word = word if passed else "breaks the bound"
             return CheckResult(self.name, passed, f"{shown} ({word}); bound {self.bound.text} at every row",
                                measured, self.bound.text, at, file, self.line)  # fmt: skip
         measured = float(value)

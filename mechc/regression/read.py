@@ -115,10 +115,11 @@ def _check(reader: ExpressionReader, loc: tuple, item: Any, context: SummaryCont
         names = set(parameters) | ({"t"} if every_row else set())
         expression = reader.read(vloc, value, names)
         if expression is None:
-            if summary is not None and not every_row and isinstance(value, str) and "t" in _words(value):
-                diagnostics[-1] = Diagnostic(
-                    "`equals` after a reduction is a number: an expression of the parameters, not of `t`",
-                    diagnostics[-1].span, "drop the reduction to compare the closed form at every row")  # fmt: skip
+            return None
+        if summary is not None and not every_row and "t" in expression.names:
+            reader.refuse_names(vloc, expression, ["t"],
+                                "`equals` after a reduction is a number: an expression of the parameters, not of `{name}`",
+                                "drop the reduction to compare the closed form at every row")  # fmt: skip
             return None
         bound = Equals(expression, float(item.get("rtol", EQUALS_RTOL)), float(item.get("atol", EQUALS_ATOL)))
     elif key == "between":
@@ -181,8 +182,3 @@ def _is_number(value: Any) -> bool:
 
     return isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
 
-
-def _words(text: str) -> set[str]:
-    import re
-
-    return set(re.findall(r"[A-Za-z_][A-Za-z0-9_]*", text))

@@ -84,9 +84,9 @@ def _check(path: Path, options: RunOptions, report: ModelReport, started: float)
     names = tuple(compiled.state_names) + tuple(compiled.observed_names)
     results += default_checks(data, names, checks.power_bound, file, checks.line)
     results += [check.evaluate(data, file) for check in checks.checks]
-    if checks.golden is not None:
-        results += _golden(path, compiled, data, run, checks.golden, options, report, golden)
     report.results = results
+    if checks.golden is not None:  # a missing reference is an error (exit 2), after the other checks ran
+        report.results = results + _golden(path, compiled, data, run, checks.golden, options, report, golden)
 
 
 def _simulate(compiled: Any, options: RunOptions, report: ModelReport):

@@ -55,7 +55,9 @@ def read_summary(reader: ExpressionReader, loc: tuple, item: Any, context: Summa
         name = None
     reduction, argument, ok = _reduction(reader, loc, item, context, what)
     quantity = None
-    if reduction is not None and reduction.argument == "stop":
+    reads_no_quantity = isinstance(item.get("reduction"), dict) and any(
+        getattr(REDUCTIONS.get(str(key)), "argument", None) == "stop" for key in item["reduction"])
+    if reads_no_quantity:
         if "quantity" in item:
             diagnostics.append(Diagnostic(f"`time_of` measures a time and reads no `quantity`",
                                           source.key_span(loc + ("quantity",)), "remove `quantity`"))  # fmt: skip
