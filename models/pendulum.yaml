@@ -34,11 +34,11 @@ checks:                        # what every run must satisfy (mechc check); see 
       reduction: max
       equals: 0.5
       rtol: 1.0e-8
-    - name: swings_to_the_other_side
+    - name: swings_to_the_other_side  # the smallest row, dt = 0.01 apart: within A (omega dt)^2 / 2 = 2.5e-4 of -0.5
       quantity: theta
       reduction: min
       equals: -0.5
-      rtol: 1.0e-6
+      atol: 3.0e-4
     - name: bob_on_the_circle         # the outputs are the bob at distance l from the pivot
       quantity: bob_x**2 + bob_y**2
       equals: l**2

@@ -1,0 +1,200 @@
+"""`mechc check` on models with `checks:`: broken models fail the right check, golden runs,
+reports for CI, reproducibility and the defaults every model gets."""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+from xml.etree import ElementTree as ET
+
+import numpy as np
+import pytest
+from typer.testing import CliRunner
+
+from mechc.cli import app
+
+from .conftest import MODELS, ROOT
+
+
+def _copy(tmp_path: Path, name: str, old: str | None = None, new: str | None = None, golden: bool = True) -> Path:
+    """A copy of a shipped model (optionally edited), with its committed reference beside it."""
+    text = (MODELS / f"{name}.yaml").read_text()
+    if old is not None:
+        assert text.count(old) == 1, old
+        text = text.replace(old, new)
+    target = tmp_path / f"{name}.yaml"
+    target.write_text(text)
+    if golden:
+        (tmp_path / "golden").mkdir(exist_ok=True)
+        shutil.copy(MODELS / "golden" / f"{name}.parquet", tmp_path / "golden" / f"{name}.parquet")
+    return target
+
+
+def _check(*args: str):
+    result = CliRunner().invoke(app, ["check", "-j", "1", *args])
+    assert "Traceback" not in result.output, result.output
+    return result
+
+
+def _lines(output: str, status: str) -> dict[str, str]:
+    """check name -> its line, for the lines with ``status`` (ok / FAILED)."""
+    found = {}
+    for line in output.splitlines():
+        parts = line.split(": ", 3)
+        if len(parts) == 4 and parts[2] == status:
+            found[parts[1]] = line
+    return found
+
+
+def test_every_shipped_model_passes_its_checks_at_one_job():
+    result = _check(str(MODELS / "pendulum.yaml"), str(MODELS / "cylinder_on_slope_dependent.yaml"))
+    assert result.exit_code == 0, result.output
+    ok = _lines(result.output, "ok")
+    assert {"outcome", "finite", "power_balance", "energy_conserved", "lambda_eq_4_107", "golden[theta]"} <= set(ok)
+
+
+def test_a_flipped_friction_sign_fails_the_energy_checks(tmp_path):
+    broken = _copy(tmp_path, "damped_pendulum", "theta: -c*theta_dot + tau", "theta: c*theta_dot + tau")
+    result = _check(str(broken))
+    assert result.exit_code == 1, result.output
+    failed = _lines(result.output, "FAILED")
+    assert {"friction_only_takes_energy", "energy_never_above_the_start", "energy_dissipated"} <= set(failed)
+    assert "golden[theta]" in failed and "largest excursion at t = " in failed["golden[theta]"]
+    assert "sections changed: forces" in result.output
+    # the located line is the check's `name:` line in the model file
+    line = broken.read_text().splitlines().index("    - name: friction_only_takes_energy   # with tau = 0, dE/dt = "
+                                                 "theta_dot Q = -c theta_dot^2 <= 0 (eq. 4.162)") + 1
+    assert failed["friction_only_takes_energy"].startswith(f"{broken}:{line}: ")
+    assert _lines(result.output, "ok").keys() >= {"outcome", "finite", "power_balance"}
+
+
+def test_a_changed_parameter_fails_only_the_golden_run(tmp_path):
+    changed = _copy(tmp_path, "pendulum", "l: {value: 1.0,", "l: {value: 1.05,")
+    result = _check(str(changed))
+    assert result.exit_code == 1, result.output
+    failed = _lines(result.output, "FAILED")
+    assert set(failed) == {"golden[theta]", "golden[theta_dot]"}  # the closed forms use l and still hold
+    assert "outside the band" in failed["golden[theta]"]
+    assert "sections changed: parameters" in result.output
+
+
+def test_a_loose_integrator_fails_the_declared_energy_bound():
+    result = _check(str(MODELS / "pendulum.yaml"), "--rtol", "1e-3", "--atol", "1e-6")
+    assert result.exit_code == 1
+    assert "energy_conserved" in _lines(result.output, "FAILED")
+
+
+def test_the_right_cylinder_lambda_sign_is_checked(tmp_path):
+    # eq. 4.107 has lambda = -m g sin(alpha)/2: a slope tilted the other way gives the wrong sign and the
+    # closed form check fails at every row, as does the expected stop (the cylinder rolls off the top).
+    broken = _copy(tmp_path, "cylinder_on_slope_dependent", "potential: m*g*(ell - q1)*sin(alpha)",
+                   "potential: -m*g*(ell - q1)*sin(alpha)")  # fmt: skip
+    result = _check(str(broken))
+    failed = _lines(result.output, "FAILED")
+    assert result.exit_code == 1 and {"lambda_eq_4_107", "rolls_as_eq_4_108", "outcome"} <= set(failed)
+
+
+def test_a_model_without_checks_gets_the_defaults_and_an_early_stop_fails_them(tmp_path):
+    text = (MODELS / "pendulum.yaml").read_text().split("checks:")[0]
+    plain = tmp_path / "plain.yaml"
+    plain.write_text(text)
+    result = _check(str(plain))
+    assert result.exit_code == 0 and set(_lines(result.output, "ok")) == {"outcome", "finite", "power_balance"}
+    stopped = tmp_path / "stopped.yaml"
+    stopped.write_text(text + "  stop_when:\n    - {name: back, expression: theta, direction: falling}\n")
+    result = _check(str(stopped))
+    assert result.exit_code == 1
+    assert "expected finished" in _lines(result.output, "FAILED")["outcome"]
+
+
+def test_missing_unreadable_and_foreign_references_are_invalid_with_a_hint(tmp_path):
+    model = _copy(tmp_path, "pendulum", golden=False)
+    result = _check(str(model))
+    assert result.exit_code == 2
+    assert "no reference run" in result.output and f"mechc check --record {model}" in result.output
+    assert "energy_conserved: ok" in result.output  # the other checks still ran
+    (tmp_path / "golden").mkdir()
+    (tmp_path / "golden" / "pendulum.parquet").write_bytes(b"not parquet at all")
+    result = _check(str(model))
+    assert result.exit_code == 2 and "cannot read the reference run" in result.output
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    pq.write_table(pa.table({"t": [0.0, 1.0]}), tmp_path / "golden" / "pendulum.parquet")
+    result = _check(str(model))
+    assert result.exit_code == 2 and "has no golden format" in result.output
+
+
+def test_record_then_exact_rerun_in_a_new_process_is_bit_identical(tmp_path):
+    model = _copy(tmp_path, "mass_spring_2dof", golden=False)
+    assert _check(str(model), "--record").exit_code == 0
+    environment = {**os.environ, "PYTHONPATH": str(ROOT)}
+    rerun = subprocess.run([sys.executable, "-m", "mechc", "check", "-j", "1", "--exact", str(model)],
+                           capture_output=True, text=True, env=environment, timeout=600)  # fmt: skip
+    assert rerun.returncode == 0, rerun.stdout + rerun.stderr
+    assert "max |run − reference| = 0)" in rerun.stdout
+
+
+def test_two_runs_of_a_model_are_bit_identical(compiled_models):
+    from mechc.simulate import simulate
+
+    compiled = compiled_models("double_pendulum_bodies")
+    first, second = simulate(compiled), simulate(compiled)
+    assert np.array_equal(first.times, second.times)
+    assert np.array_equal(first.states, second.states) and np.array_equal(first.observed, second.observed)
+
+
+def test_junit_json_and_github_annotations(tmp_path):
+    broken = _copy(tmp_path, "damped_pendulum", "theta: -c*theta_dot + tau", "theta: c*theta_dot + tau")
+    junit, report = tmp_path / "checks.xml", tmp_path / "checks.json"
+    result = _check(str(MODELS / "pendulum.yaml"), str(broken), "--junit", str(junit), "--json", str(report),
+                    "--annotations", "github")  # fmt: skip
+    assert result.exit_code == 1
+    suites = ET.parse(junit).getroot()
+    cases = suites.findall("./testsuite/testcase")
+    failures = suites.findall("./testsuite/testcase/failure")
+    assert len(cases) == int(suites.get("tests")) and len(failures) == int(suites.get("failures")) >= 3
+    text = next(f.text for f in failures if "friction_only_takes_energy" in f.text)
+    assert text.startswith(f"{broken}:") and text.split(":")[1].isdigit()
+    data = json.loads(report.read_text())
+    assert data["format"] == 1 and data["summary"]["failed"] == len(failures)
+    assert [m["passed"] for m in data["models"]] == [True, False]
+    annotations = [line for line in result.output.splitlines() if line.startswith("::error ")]
+    assert len(annotations) == len(failures)
+    assert any(a.startswith(f"::error file={broken},line=") and "friction_only_takes_energy" in a for a in annotations)
+
+
+def test_directories_are_searched_for_model_files_and_parallel_runs_match_one_job(tmp_path):
+    (tmp_path / "sub").mkdir()
+    _copy(tmp_path / "sub", "pendulum")
+    _copy(tmp_path, "mass_spring_2dof")
+    (tmp_path / "notes.yaml").write_text("title: not a model\n")
+    environment = {**os.environ, "PYTHONPATH": str(ROOT)}
+    outputs = []
+    for jobs in ("1", "2"):
+        run = subprocess.run([sys.executable, "-m", "mechc", "check", "-j", jobs, str(tmp_path)], capture_output=True,
+                             text=True, env=environment, timeout=600)  # fmt: skip
+        assert run.returncode == 0, run.stdout + run.stderr
+        outputs.append([line for line in run.stdout.splitlines() if ": ok: " in line])
+    assert outputs[0] == outputs[1] and len(outputs[0]) > 10
+    assert any("sub/pendulum.yaml" in line for line in outputs[0]) and not any("notes" in l for l in outputs[0])
+
+
+def test_the_tube_allows_a_shift_in_time_near_a_steep_edge_only_within_time_tolerance():
+    from mechc.regression.tube import excess, tube
+
+    dt = 0.01
+    times = np.arange(0, 2 + dt / 2, dt)
+    reference = np.where(times < 1.0, 0.0, 1.0)  # a step at t = 1
+    shifted = np.where(times < 1.0 + 2 * dt, 0.0, 1.0)  # the same step two samples later
+    wide = tube(reference, dt, rtol=0.0, atol=1e-9, time_tolerance=2 * dt)
+    narrow = tube(reference, dt, rtol=0.0, atol=1e-9, time_tolerance=dt)
+    assert np.max(excess(shifted, wide)) <= 0
+    over = excess(shifted, narrow)
+    assert np.argmax(over) == 101 and np.max(over) == pytest.approx(1.0 - 1e-9)  # at t = 1.01, by the whole step
+    exact = tube(reference, dt, rtol=0.0, atol=0.0, time_tolerance=0.0)
+    assert np.max(excess(reference, exact)) == 0 and np.max(excess(reference + 1e-15, exact)) > 0
