@@ -14,6 +14,10 @@ MODELS = ROOT / "models"
 # keyed by content, so a stale entry is never reused); CI starts from an empty one.
 os.environ.setdefault("MECHC_CACHE_DIR", str(ROOT / ".mechc_cache"))
 
+# The catalogue of invalid models is walked by test_bad_models.py, not run as checks by the
+# mechc pytest plugin (`pytest tests/` names the directory that holds them).
+collect_ignore_glob = ["bad_models/*.yaml"]
+
 
 @pytest.fixture(scope="session")
 def compiled_models():

@@ -198,3 +198,30 @@ def test_the_tube_allows_a_shift_in_time_near_a_steep_edge_only_within_time_tole
     assert np.argmax(over) == 101 and np.max(over) == pytest.approx(1.0 - 1e-9)  # at t = 1.01, by the whole step
     exact = tube(reference, dt, rtol=0.0, atol=0.0, time_tolerance=0.0)
     assert np.max(excess(reference, exact)) == 0 and np.max(excess(reference + 1e-15, exact)) > 0
+
+
+def _pytest(*args: str, cwd: Path) -> subprocess.CompletedProcess:
+    environment = {**os.environ, "PYTHONPATH": str(ROOT)}
+    command = [sys.executable, "-m", "pytest", "-p", "mechc.regression.pytest_plugin", "-p", "no:cacheprovider",
+               "-q", "-rA", *args]  # fmt: skip
+    return subprocess.run(command, capture_output=True, text=True, env=environment, timeout=600, cwd=cwd)
+
+
+def test_the_pytest_plugin_collects_each_check_as_an_item(tmp_path):
+    models = tmp_path / "models"
+    models.mkdir()
+    _copy(models, "pendulum")
+    _copy(models, "damped_pendulum", "theta: -c*theta_dot + tau", "theta: c*theta_dot + tau")
+    (tmp_path / "pyproject.toml").write_text("[tool.pytest.ini_options]\n")
+    run = _pytest("models", cwd=tmp_path)
+    assert run.returncode == 1, run.stdout + run.stderr
+    assert "PASSED models/pendulum.yaml::energy_conserved" in run.stdout
+    assert "PASSED models/pendulum.yaml::golden" in run.stdout
+    assert "FAILED models/damped_pendulum.yaml::friction_only_takes_energy" in run.stdout
+    assert "check `friction_only_takes_energy` failed: max(power) = " in run.stdout
+    assert "PASSED models/damped_pendulum.yaml::finite" in run.stdout
+    # --mechc-record writes the references again; afterwards the edited model passes its golden item
+    recorded = _pytest("models/damped_pendulum.yaml", "--mechc-record", cwd=tmp_path)
+    assert "PASSED models/damped_pendulum.yaml::golden" in recorded.stdout, recorded.stdout
+    plain = _pytest(cwd=tmp_path)  # nothing named on the command line: no model is collected
+    assert "models/" not in plain.stdout
