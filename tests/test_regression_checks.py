@@ -225,3 +225,23 @@ def test_the_pytest_plugin_collects_each_check_as_an_item(tmp_path):
     assert "PASSED models/damped_pendulum.yaml::golden" in recorded.stdout, recorded.stdout
     plain = _pytest(cwd=tmp_path)  # nothing named on the command line: no model is collected
     assert "models/" not in plain.stdout
+
+
+def test_report_dir_has_an_overlay_recording_and_a_markdown_summary(tmp_path):
+    broken = _copy(tmp_path, "pendulum", "l: {value: 1.0,", "l: {value: 1.05,")
+    review = tmp_path / "review"
+    result = _check(str(broken), str(MODELS / "mass_spring_2dof.yaml"), "--report", str(review))
+    assert result.exit_code == 1
+    summary = (review / "summary.md").read_text()
+    assert "**2 of" in summary and "| `golden[theta]` |" in summary and "pendulum.rrd" in summary
+    assert "sections changed: parameters" in summary
+    assert sorted(p.name for p in review.iterdir()) == ["pendulum.rrd", "summary.md"]  # passing models get none
+    from rerun.chunk import RrdReader
+
+    from .test_log_rrd import read_entity
+
+    reader = RrdReader(review / "pendulum.rrd")
+    golden, run, deviation = (read_entity(reader, f"/{kind}/theta") for kind in ("golden", "run", "deviation"))
+    low, high = read_entity(reader, "/band/theta/low"), read_entity(reader, "/band/theta/high")
+    assert golden.num_rows == run.num_rows == deviation.num_rows == low.num_rows == high.num_rows > 100
+    assert read_entity(reader, "/checks/golden[theta]").num_rows == 1

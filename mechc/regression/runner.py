@@ -85,8 +85,14 @@ def _check(path: Path, options: RunOptions, report: ModelReport, started: float)
     results += default_checks(data, names, checks.power_bound, file, checks.line)
     results += [check.evaluate(data, file) for check in checks.checks]
     report.results = results
-    if checks.golden is not None:  # a missing reference is an error (exit 2), after the other checks ran
-        report.results = results + _golden(path, compiled, data, run, checks.golden, options, report, golden)
+    reference = None
+    try:
+        if checks.golden is not None:  # a missing reference is an error (exit 2), after the other checks ran
+            golden_results, reference = _golden(path, compiled, data, run, checks.golden, options, report, golden)
+            report.results = results + golden_results
+    finally:
+        if options.report_dir is not None and not report.passed:
+            _review(path, compiled, data, checks, reference, report, options)
 
 
 def _simulate(compiled: Any, options: RunOptions, report: ModelReport):
@@ -145,7 +151,7 @@ def _golden(path, compiled, data, run, settings, options, report, golden) -> lis
         }
         golden.record(target, data, settings, metadata)
         report.notes.append(f"recorded the reference run {target} ({target.stat().st_size} bytes)")
-        return []
+        return [], None
     reference = golden.load(target, compiled.model, str(path))
     changed = golden.changed_sections(reference, sections)
     if changed:
@@ -153,5 +159,16 @@ def _golden(path, compiled, data, run, settings, options, report, golden) -> lis
                             f"(sections changed: {', '.join(changed)})")  # fmt: skip
     if options.exact:
         settings = replace(settings, rtol=0.0, atol=0.0, time_tolerance=0.0)
-    return golden.compare(reference, data, settings, file=str(path), path=target, model=compiled.model,
-                          model_path=str(path))  # fmt: skip
+    results = golden.compare(reference, data, settings, file=str(path), path=target, model=compiled.model,
+                             model_path=str(path))  # fmt: skip
+    return results, reference
+
+
+def _review(path, compiled, data, checks, reference, report, options) -> None:
+    from .review import write_review_recording
+
+    target = Path(options.report_dir) / f"{Path(path).stem}.rrd"
+    signals = checks.golden.signals if checks.golden is not None and reference is not None else compiled.state_names
+    failed = [r for r in report.results if not r.passed]
+    write_review_recording(target, compiled.name, data, tuple(signals), reference, checks.golden, failed)
+    report.notes.append(f"review recording {target}")
