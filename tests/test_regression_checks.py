@@ -245,3 +245,23 @@ def test_report_dir_has_an_overlay_recording_and_a_markdown_summary(tmp_path):
     low, high = read_entity(reader, "/band/theta/low"), read_entity(reader, "/band/theta/high")
     assert golden.num_rows == run.num_rows == deviation.num_rows == low.num_rows == high.num_rows > 100
     assert read_entity(reader, "/checks/golden[theta]").num_rows == 1
+
+
+def test_the_readme_checks_example_is_the_shipped_models_and_the_golden_size_is_true():
+    import re
+
+    import yaml
+
+    readme = (ROOT / "README.md").read_text()
+    block = re.search(r"<!-- readme-checks -->\s*```yaml\n(.*?)```", readme, re.S).group(1)
+    shown = yaml.safe_load(block)["checks"]
+    shipped = yaml.safe_load((MODELS / "cylinder_on_slope_dependent.yaml").read_text())["checks"]
+    assert shown["outcome"] == shipped["outcome"] and shown["golden"] == shipped["golden"]
+    by_name = {item["name"]: item for item in shipped["expect"]}
+    assert all(by_name[item["name"]] == item for item in shown["expect"])
+    files = sorted((MODELS / "golden").glob("*.parquet"))
+    assert {p.stem for p in files} <= {p.stem for p in MODELS.glob("*.yaml")}
+    stated = re.search(r"The (\d+)\s+references of the shipped models .*? take ([\d,]+) bytes", readme, re.S)
+    assert int(stated.group(1)) == len(files)
+    assert int(stated.group(2).replace(",", "")) == sum(p.stat().st_size for p in files)
+    assert "mechc check models/ --junit" in re.search(r"<!-- test-command -->\s*```bash\n(.*?)```", readme, re.S)[1]

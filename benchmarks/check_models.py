@@ -1,0 +1,80 @@
+"""``mechc check models/`` on every shipped model: warm and cold cache, -j 1 against -j 2.
+
+    python benchmarks/check_models.py               # warm -j 1, warm -j 2 (best of 3 each), cold -j 2
+    python benchmarks/check_models.py --cold-j1     # also cold -j 1 (a few minutes more)
+    python benchmarks/check_models.py --json out.json
+
+Each figure is the wall time of the whole ``mechc check`` process. **Warm** runs on a cache
+filled by a previous run (the first, not timed); **cold** on a new, empty ``MECHC_CACHE_DIR``
+(every model derived, generated and compiled by numba, each integrator's driver once).
+The per-model split (compile = load to kernels ready, simulate = the run, total = the
+model in its worker) comes from ``--json``. Goal (issue 11): warm <= 15 s for all models,
+and -j 2 at least 1.7x faster than -j 1, on this 2-core machine.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def _run(jobs: int, cache: str, report: Path) -> float:
+    environment = {**os.environ, "MECHC_CACHE_DIR": cache, "PYTHONPATH": str(ROOT)}
+    started = time.perf_counter()
+    done = subprocess.run([sys.executable, "-m", "mechc", "check", "-j", str(jobs), "models/", "--json", str(report)],
+                          cwd=ROOT, env=environment, capture_output=True, text=True)  # fmt: skip
+    seconds = time.perf_counter() - started
+    if done.returncode != 0:
+        raise SystemExit(f"mechc check failed ({done.returncode}):\n{done.stdout[-2000:]}\n{done.stderr[-2000:]}")
+    return seconds
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--repeat", type=int, default=3)
+    parser.add_argument("--cold-j1", action="store_true")
+    parser.add_argument("--json", type=Path)
+    args = parser.parse_args()
+    figures: dict = {}
+    with tempfile.TemporaryDirectory() as scratch:
+        report = Path(scratch) / "report.json"
+        cold = Path(scratch) / "cold"
+        figures["cold_j2"] = _run(2, str(cold), report)
+        figures["per_model_cold"] = _split(report)
+        if args.cold_j1:
+            figures["cold_j1"] = _run(1, str(Path(scratch) / "cold1"), report)
+        for jobs in (1, 2):
+            runs = [_run(jobs, str(cold), report) for _ in range(args.repeat)]
+            figures[f"warm_j{jobs}"] = {"least": min(runs), "median": statistics.median(runs), "runs": runs}
+        figures["per_model_warm"] = _split(report)
+    figures["speedup_warm"] = figures["warm_j1"]["least"] / figures["warm_j2"]["least"]
+    print(f"cold -j 2: {figures['cold_j2']:.1f} s" + (f", cold -j 1: {figures['cold_j1']:.1f} s" if args.cold_j1 else ""))
+    for jobs in (1, 2):
+        w = figures[f"warm_j{jobs}"]
+        print(f"warm -j {jobs}: least {w['least']:.1f} s, median {w['median']:.1f} s")
+    print(f"-j 2 speed-up (warm, least): {figures['speedup_warm']:.2f}x")
+    print("per model (warm, -j 2; compile / simulate / total s)   (cold total s)")
+    for name, warm in figures["per_model_warm"].items():
+        cold_total = figures["per_model_cold"].get(name, {}).get("total", float("nan"))
+        print(f"  {name:40s} {warm.get('compile', 0):5.2f} {warm.get('simulate', 0):6.2f} {warm['total']:6.2f}"
+              f"   ({cold_total:6.1f})")  # fmt: skip
+    if args.json:
+        args.json.write_text(json.dumps(figures, indent=2) + "\n")
+
+
+def _split(report: Path) -> dict:
+    data = json.loads(report.read_text())
+    return {Path(m["path"]).name: m["seconds"] for m in data["models"]}
+
+
+if __name__ == "__main__":
+    main()
