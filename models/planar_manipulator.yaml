@@ -54,4 +54,8 @@ checks:
       quantity: sqrt(tool_x**2 + tool_y**2)
       reduction: max
       below: 1.8000001
+    - name: elbow_within_l1           # the origin of link 2 is the elbow A, at distance l1 from the base
+      quantity: link2.x
+      reduction: max_abs
+      below: 1.0000001
   golden: {dt: 0.05, rtol: 1.0e-5, atol: 1.0e-7, time_tolerance: 0.001}

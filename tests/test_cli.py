@@ -138,15 +138,15 @@ def test_schema_writes_the_committed_schema(tmp_path):
 def test_check_good_models_exit_0():
     result = _invoke("check", MODELS / "pendulum.yaml", MODELS / "cylinder_on_slope.yaml")
     assert result.exit_code == 0, result.output
-    assert result.output.count(": ok:") == 2
+    assert result.output.count(": outcome: ok:") == 2 and ": FAILED" not in result.output
 
 
 def test_check_exit_codes_for_invalid_and_failing(tmp_path):
     failing = tmp_path / "few_steps.yaml"
-    failing.write_text((MODELS / "pendulum.yaml").read_text() + "  max_steps: 3\n")
+    failing.write_text((MODELS / "pendulum.yaml").read_text().split("checks:")[0] + "  max_steps: 3\n")
     result = _invoke("check", failing)
     assert result.exit_code == 1
-    assert "FAILED" in result.output
+    assert ": outcome: FAILED: Reached max_steps" in result.output and "raise --max-steps" in result.output
     assert _invoke("check", BAD_MODEL).exit_code == 2
 
 

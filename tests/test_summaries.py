@@ -127,3 +127,11 @@ def test_the_schema_lists_every_reduction_of_the_registry():
     schema = reduction_schema()
     named = set(schema["oneOf"][0]["enum"]) | {next(iter(f["properties"])) for f in schema["oneOf"][1:]}
     assert named == set(REDUCTIONS)
+
+
+def test_a_body_column_is_read_by_name_and_a_wrong_one_gets_a_hint():
+    columns = ("t", "theta", "rod.x", "rod.y")
+    (summary,), diagnostics = _read("  - {name: a, quantity: rod.x, reduction: max}\n", columns)
+    assert not diagnostics and summary.quantity.expression is None and summary.quantity.text == "rod.x"
+    _, diagnostics = _read("  - {name: a, quantity: rod.xx, reduction: max}\n", columns)
+    assert diagnostics[0].message == "unknown column `rod.xx`" and "did you mean `rod.x`?" in diagnostics[0].hint

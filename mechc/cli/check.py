@@ -86,23 +86,51 @@ def _run_all(files: list[Path], options, jobs: int | None):
                 break
         return reports
     import multiprocessing
+    import signal
     from concurrent.futures import ProcessPoolExecutor
 
-    # fork: the workers inherit the imported command line and start at once; nothing heavy
-    # (numba, symengine) is imported before the fork.
-    with ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("fork")) as pool:
-        futures = [pool.submit(check_model, path, options) for path in files]
-        try:
-            for future in futures:
-                reports.append(future.result())
-                _print(reports[-1])
-        except KeyboardInterrupt:
-            for future in futures:
-                future.cancel()
-            from ..regression.runner import ModelReport
+    from ..regression.runner import ModelReport
 
+    # fork: the workers inherit the imported command line and start at once; nothing heavy
+    # (numba, symengine) is imported before the fork. They ignore Ctrl-C between models.
+    pool = ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("fork"), initializer=_worker_start)
+    try:
+        futures = [pool.submit(_check_in_worker, path, options) for path in files]
+        for future in futures:
+            reports.append(future.result())
+            _print(reports[-1])
+            if reports[-1].interrupted:
+                raise KeyboardInterrupt
+    except KeyboardInterrupt:
+        # Stop the runs under way (each keeps its rows and reports `interrupted`); drop the rest.
+        for process in list(getattr(pool, "_processes", {}).values()):
+            if process.is_alive():
+                os.kill(process.pid, signal.SIGINT)
+        pool.shutdown(wait=True, cancel_futures=True)
+        if not reports or not reports[-1].interrupted:
             reports.append(ModelReport(str(files[len(reports)]), interrupted=True))
+    else:
+        pool.shutdown()
     return reports
+
+
+def _worker_start() -> None:
+    import signal
+
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
+def _check_in_worker(path: Path, options):
+    """``check_model`` with Ctrl-C (SIGINT from the parent or the terminal) stopping its run."""
+    import signal
+
+    from ..regression.runner import check_model
+
+    signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
+        return check_model(path, options)
+    finally:
+        signal.signal(signal.SIGINT, signal.SIG_IGN)
 
 
 def _cores() -> int:
