@@ -265,3 +265,26 @@ def test_the_readme_checks_example_is_the_shipped_models_and_the_golden_size_is_
     assert int(stated.group(1)) == len(files)
     assert int(stated.group(2).replace(",", "")) == sum(p.stat().st_size for p in files)
     assert "mechc check models/ --junit" in re.search(r"<!-- test-command -->\s*```bash\n(.*?)```", readme, re.S)[1]
+
+
+def test_a_model_generates_the_same_module_whatever_was_compiled_before(tmp_path):
+    # symengine orders terms by hash; dummies' hashes came from a process-wide counter, so the
+    # module (and the last bits of every run) depended on the models compiled before it.
+    script = """
+import pathlib, sys
+from mechc.codegen import generate
+from mechc.pipeline import derive_model, load_model
+out = pathlib.Path(sys.argv[1])
+for k, name in enumerate(sys.argv[2:]):
+    model = load_model(f"models/{name}.yaml")
+    generate(derive_model(model), model, cache_dir=out / str(k))
+"""
+    environment = {**os.environ, "PYTHONPATH": str(ROOT)}
+    texts = []
+    for seed, names in (("1", ["spherical_pendulum"]), ("2", ["free_rigid_body", "pendulum_cartesian", "spherical_pendulum"])):
+        out = tmp_path / seed
+        subprocess.run([sys.executable, "-c", script, str(out), *names], check=True, cwd=ROOT, timeout=900,
+                       env={**environment, "PYTHONHASHSEED": seed})  # fmt: skip
+        (module,) = (out / str(len(names) - 1)).glob("mechc_spherical_pendulum_*.py")
+        texts.append(module.read_text())
+    assert texts[0] == texts[1]

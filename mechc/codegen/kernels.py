@@ -20,6 +20,7 @@ from __future__ import annotations
 import symengine as se
 
 from ..derive import EquationsOfMotion
+from ..system.internal_symbols import internal_symbol
 from .pose_kernel import body_poses_source
 from .printer import PythonPrinter, bounded_statements
 from .solve_helpers import (
@@ -278,8 +279,8 @@ def _observe(eom: EquationsOfMotion, writer: _KernelWriter) -> str:
     if eom.uses_unknowns_after_solve:
         known = {symbol: f"rates[{n + i}]" for i, symbol in enumerate(eom.solve.unknowns)}
     if balance.gradient is None:  # ∂H/∂x·ẋ = d/dε H(t, x + ε ẋ) at ε = 0, with ẋ = rates[:n]
-        directions = tuple(se.Dummy(f"xdot{i}") for i in range(n))
-        epsilon = se.Dummy("epsilon")
+        directions = tuple(internal_symbol("observe_xdot", str(i)) for i in range(n))
+        epsilon = internal_symbol("observe_epsilon")
         shifted = _basic(eom.hamiltonian).xreplace({x: x + epsilon * d for x, d in zip(eom.state, directions)})
         along = [shifted.diff(epsilon).xreplace({epsilon: se.Integer(0)})]
         known = {**known, **{d: f"rates[{i}]" for i, d in enumerate(directions)}}

@@ -31,6 +31,7 @@ from fractions import Fraction
 import symengine as se
 
 from ..errors import Diagnostic, ModelError
+from ..system.internal_symbols import internal_symbol
 
 _MATH_FUNCTIONS = {
     "sin": "math.sin",
@@ -381,7 +382,7 @@ def _split(expr, hoisted: list):
         cut = {}
         for node, height in heights.items():
             if _too_high(height, 0.5) and not any(_too_high(heights[a], 0.5) for a in node.args):
-                cut[node] = se.Dummy("h")
+                cut[node] = internal_symbol("hoisted", str(len(hoisted) + len(cut)))
         for node, symbol in cut.items():
             hoisted.append((symbol, node))
         expr = expr.xreplace(cut)

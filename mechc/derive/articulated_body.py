@@ -41,6 +41,7 @@ import symengine as se
 from ..kinematics._linear import IDENTITY, ZERO, ZERO_VECTOR, add, cross, mat_mul, mat_vec, transpose
 from ..kinematics.rotation import skew
 from ..kinematics.tree import Body, ChainRotation, parents_first
+from ..system.internal_symbols import internal_symbol
 
 _X, _Y, _Z = (1, 0, 0), (0, 1, 0), (0, 0, 1)
 
@@ -188,7 +189,7 @@ class _Recorder:
             return value
         if value in self.named:
             return self.named[value]
-        symbol = se.Dummy(f"aba{len(self.steps)}")
+        symbol = internal_symbol("aba", str(len(self.steps)))
         self.steps.append((symbol, value))
         self.named[value] = symbol
         return symbol

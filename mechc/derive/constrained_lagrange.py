@@ -49,6 +49,7 @@ from .equations_of_motion import EquationsOfMotion, LinearSolve
 from .integrability import integrability_warning
 from .state_layout import Invariant
 from .lagrange import derive_lagrange
+from ..system.internal_symbols import internal_symbol
 
 STAGE = "deriving (constrained lagrange)"
 
@@ -78,7 +79,7 @@ def derive_constrained_lagrange(system: MechanicalSystem, *, location=None) -> E
     free = derive_lagrange(system, location=location)
     q, qd, t = system.coordinates, system.rates, system.time
     n = len(q)
-    epsilon = se.Dummy("epsilon")
+    epsilon = internal_symbol("constrained_epsilon")
     along_motion = {**{q[j]: q[j] + epsilon * qd[j] for j in range(n)}, t: t + epsilon}
 
     def rate_of(expression):
@@ -107,7 +108,7 @@ def derive_constrained_lagrange(system: MechanicalSystem, *, location=None) -> E
         stabilised.append(-rate_of(g) - baumgarte)
 
     m = len(jacobian)
-    multipliers = tuple(se.Dummy(f"lambda_{c.name}") for c in system.constraints)
+    multipliers = tuple(internal_symbol("multiplier", c.name) for c in system.constraints)
     mass = free.solve.matrix
     matrix = [list(mass[i]) + [-jacobian[k][i] for k in range(m)] for i in range(n)]
     matrix += [list(jacobian[k]) + [se.Integer(0)] * m for k in range(m)]

@@ -17,6 +17,7 @@ from ..errors import Diagnostic, ModelError
 from ..system import MechanicalSystem
 from .equations_of_motion import EnergyBalance, EquationsOfMotion, LinearSolve
 from .state_layout import StateLayout
+from ..system.internal_symbols import internal_symbol
 
 
 def derive_lagrange(system: MechanicalSystem, *, location=None) -> EquationsOfMotion:
@@ -33,7 +34,7 @@ def derive_lagrange(system: MechanicalSystem, *, location=None) -> EquationsOfMo
                 mass[i][j] = mass[j][i] = momenta[i].diff(qd[j])
     _require_rate_independent_mass(system, mass, location)
 
-    epsilon = se.Dummy("epsilon")
+    epsilon = internal_symbol("lagrange_epsilon")
     shift = {q[j]: q[j] + epsilon * qd[j] for j in range(n)}
     forcing = []
     for i in range(n):
@@ -43,8 +44,8 @@ def derive_lagrange(system: MechanicalSystem, *, location=None) -> EquationsOfMo
         along_rates = momenta[i].xreplace(shift).diff(epsilon).xreplace({epsilon: se.Integer(0)})
         forcing.append(system.forces[i] + L.diff(q[i]) - along_rates - momenta[i].diff(t))
 
-    # Dummies: a user parameter may be called `theta_ddot`; these never collide with it.
-    accelerations = tuple(se.Dummy(f"{name}_ddot") for name in system.coordinate_names)
+    # Internal symbols: a user parameter may be called `theta_ddot`; these never collide with it.
+    accelerations = tuple(internal_symbol("lagrange_ddot", name) for name in system.coordinate_names)
     hamiltonian = system.hamiltonian
     if hamiltonian is None:
         hamiltonian = sum((momenta[i] * qd[i] for i in range(n)), se.Integer(0)) - L

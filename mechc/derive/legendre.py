@@ -22,6 +22,7 @@ from ..system import MechanicalSystem
 from .equations_of_motion import EnergyBalance, EquationsOfMotion, LinearSolve
 from .state_layout import StateLayout
 from .lagrange import _require_rate_independent_mass
+from ..system.internal_symbols import internal_symbol
 
 
 def derive_legendre(system: MechanicalSystem, *, location=None) -> EquationsOfMotion:
@@ -43,7 +44,7 @@ def derive_legendre(system: MechanicalSystem, *, location=None) -> EquationsOfMo
                 location(("formulation",)) if location else None, f"rename `{name}`",
             )).with_stage("deriving (legendre)")  # fmt: skip
     momenta = tuple(se.Symbol(name) for name in momentum_names)
-    velocities = tuple(se.Dummy(f"{name}_dot") for name in system.coordinate_names)
+    velocities = tuple(internal_symbol("legendre_velocity", name) for name in system.coordinate_names)
     to_solved = dict(zip(qd, velocities))
 
     def at_solved(expression):

@@ -25,11 +25,12 @@ import symengine as se
 from ._linear import ZERO, cross, dot, mat_vec
 from .rigid_body_energy import BodyMotion
 from .tree import Body
+from ..system.internal_symbols import internal_symbol
 
 
 def bias_acceleration(vector, coordinates, rates, time):
     """d/dt of ``vector`` (t, q, q̇), linear in q̇, at q̈ = 0: d/dε vector(q + ε q̇) |₀ + ∂/∂t."""
-    epsilon = se.Dummy("epsilon")
+    epsilon = internal_symbol("dalembert_epsilon")
     used = set().union(*(c.free_symbols for c in vector))
     shift = {q: q + epsilon * qd for q, qd in zip(coordinates, rates) if q in used}
     out = []

@@ -23,6 +23,7 @@ from ..kinematics.dalembert import bias_acceleration, bias_forces
 from ..kinematics.rotation import about_axis, zyx
 from ..kinematics.tree import Body, Joint, body_frames
 from .mechanical_system import MechanicalSystem, StopExpression
+from .internal_symbols import internal_symbol
 
 SINGULARITY_SUFFIX = "_euler_singularity"
 # A free joint's run stops where |cos θ| falls to this, from either side (θ within 0.06° of ±π/2). The
@@ -131,7 +132,7 @@ def with_mechanism(system: MechanicalSystem, mechanism, symbols) -> MechanicalSy
         Q = generalised_force(frame, build(load.point), force, torque, q, qd, t)
         forces = [f + g for f, g in zip(forces, Q)]
 
-    accelerations = tuple(se.Dummy(f"{name}_ddot") for name in system.coordinate_names)
+    accelerations = tuple(internal_symbol("bodies_ddot", name) for name in system.coordinate_names)
     outputs = dict(system.outputs)
     observed_extra = {}
     for point in mechanism.points:
