@@ -91,11 +91,18 @@ def _run_all(files: list[Path], options, jobs: int | None):
 
     from ..regression.runner import ModelReport
 
-    # fork: the workers inherit the imported command line and start at once; nothing heavy
-    # (numba, symengine) is imported before the fork. They ignore Ctrl-C between models.
-    pool = ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("fork"), initializer=_worker_start)
+    # The first model runs here, before the fork: the workers inherit what it loaded (numba,
+    # symengine, the integrator drivers from numba's cache: about 3 s of a warm `mechc check`,
+    # which each worker would otherwise pay again). No thread of ours runs at the fork. The
+    # workers ignore Ctrl-C between models.
+    reports.append(check_model(files[0], options))
+    _print(reports[-1])
+    if reports[-1].interrupted or len(files) == 1:
+        return reports
+    pool = ProcessPoolExecutor(min(workers, len(files) - 1), mp_context=multiprocessing.get_context("fork"),
+                               initializer=_worker_start)  # fmt: skip
     try:
-        futures = [pool.submit(_check_in_worker, path, options) for path in files]
+        futures = [pool.submit(_check_in_worker, path, options) for path in files[1:]]
         for future in futures:
             reports.append(future.result())
             _print(reports[-1])

@@ -164,7 +164,9 @@ def _outcome(reader: ExpressionReader, value: Any, context: SummaryContext, line
 def _golden(reader: ExpressionReader, data: dict, context: SummaryContext, compiled: Any) -> GoldenSettings:
     from ..expr.refusals import did_you_mean
 
-    spec = compiled.model.spec.checks.golden
+    from ..schema.checks_spec import GoldenSpec
+
+    spec = compiled.model.spec.checks.golden or GoldenSpec()  # `golden:` with nothing under it: the defaults
     loc = ("checks", "golden")
     signals = tuple(spec.signals) if spec.signals is not None else tuple(compiled.state_names)
     for index, signal in enumerate(signals if spec.signals is not None else ()):
