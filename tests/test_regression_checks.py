@@ -288,3 +288,13 @@ for k, name in enumerate(sys.argv[2:]):
         (module,) = (out / str(len(names) - 1)).glob("mechc_spherical_pendulum_*.py")
         texts.append(module.read_text())
     assert texts[0] == texts[1]
+
+
+def test_an_empty_golden_section_takes_the_defaults(tmp_path):
+    model = tmp_path / "pendulum.yaml"
+    model.write_text((MODELS / "pendulum.yaml").read_text().split("  golden:")[0] + "  golden:\n")
+    result = _check(str(model), "--record")
+    assert result.exit_code == 0, result.output
+    assert (tmp_path / "golden" / "pendulum.parquet").is_file()
+    result = _check(str(model))
+    assert result.exit_code == 0 and {"golden[theta]", "golden[theta_dot]"} <= set(_lines(result.output, "ok"))

@@ -74,39 +74,49 @@ def check(
 
 def _run_all(files: list[Path], options, jobs: int | None):
     """Each model's report, in the order of ``files``, printed as soon as it and those before it are done."""
-    from ..regression.runner import check_model
+    from ..regression.runner import ModelReport, check_model
 
     workers = min(len(files), jobs or _cores())
-    reports = []
+    done: dict[int, ModelReport] = {}
+    printed = [0]
+
+    def finish(index: int, report: ModelReport) -> bool:
+        """Keep the report, print those now complete in file order; whether it was interrupted."""
+        done[index] = report
+        while printed[0] in done:
+            _print(done[printed[0]])
+            printed[0] += 1
+        return report.interrupted
+
+    def in_order() -> list[ModelReport]:
+        return [done[k] for k in sorted(done)]
+
     if workers <= 1:
-        for path in files:
-            reports.append(check_model(path, options))
-            _print(reports[-1])
-            if reports[-1].interrupted:
+        for index, path in enumerate(files):
+            if finish(index, check_model(path, options)):
                 break
-        return reports
+        return in_order()
     import multiprocessing
     import signal
     from concurrent.futures import ProcessPoolExecutor
 
-    from ..regression.runner import ModelReport
-
-    # The first model runs here, before the fork: the workers inherit what it loaded (numba,
-    # symengine, the integrator drivers from numba's cache: about 3 s of a warm `mechc check`,
-    # which each worker would otherwise pay again). No thread of ours runs at the fork. The
-    # workers ignore Ctrl-C between models.
-    reports.append(check_model(files[0], options))
-    _print(reports[-1])
-    if reports[-1].interrupted or len(files) == 1:
-        return reports
-    pool = ProcessPoolExecutor(min(workers, len(files) - 1), mp_context=multiprocessing.get_context("fork"),
+    # The first model of each integrator runs here, before the fork: the workers inherit what
+    # it loaded or compiled (numba, symengine, that integrator's driver: about 3 s of a warm
+    # `mechc check`, 5-20 s per integrator on an empty cache), which each worker would otherwise
+    # pay again. No thread of ours runs at the fork. The workers ignore Ctrl-C between models.
+    first = _first_of_each_integrator(files, options)
+    for index in first:
+        if finish(index, check_model(files[index], options)):
+            return in_order()
+    rest = [k for k in range(len(files)) if k not in first]
+    if not rest:
+        return in_order()
+    pool = ProcessPoolExecutor(min(workers, len(rest)), mp_context=multiprocessing.get_context("fork"),
                                initializer=_worker_start)  # fmt: skip
     try:
-        futures = [pool.submit(_check_in_worker, path, options) for path in files[1:]]
-        for future in futures:
-            reports.append(future.result())
-            _print(reports[-1])
-            if reports[-1].interrupted:
+        futures = {k: pool.submit(_check_in_worker, files[k], options) for k in rest}
+        for index, future in futures.items():
+            if finish(index, future.result()):
                 raise KeyboardInterrupt
     except KeyboardInterrupt:
         # Stop the runs under way (each keeps its rows and reports `interrupted`); drop the rest.
@@ -114,11 +124,27 @@ def _run_all(files: list[Path], options, jobs: int | None):
             if process.is_alive():
                 os.kill(process.pid, signal.SIGINT)
         pool.shutdown(wait=True, cancel_futures=True)
-        if not reports or not reports[-1].interrupted:
-            reports.append(ModelReport(str(files[len(reports)]), interrupted=True))
-    else:
-        pool.shutdown()
-    return reports
+        if not any(r.interrupted for r in done.values()):
+            missing = next(k for k in range(len(files)) if k not in done)
+            done[missing] = ModelReport(str(files[missing]), interrupted=True)
+        return [done[k] for k in sorted(done) if k <= min(k for k in done if done[k].interrupted)]
+    pool.shutdown()
+    return in_order()
+
+
+def _first_of_each_integrator(files: list[Path], options) -> list[int]:
+    """Indices of the first model of ``files`` using each integrator (validation only; invalid ones skipped)."""
+    from ..errors import MechcError
+    from ..pipeline import load_model
+
+    first: dict[str, int] = {}
+    for index, path in enumerate(files):
+        try:
+            name = options.integrator or load_model(path).simulation.integrator
+        except MechcError:
+            continue
+        first.setdefault(str(name), index)
+    return sorted(first.values()) or [0]
 
 
 def _worker_start() -> None:
