@@ -73,6 +73,18 @@ class CompiledModel:
 
         return simulate(self, **overrides)
 
+    def sweep(self, **arguments):
+        """Run many simulations of this model; the rows as a pyarrow table (``mechc.sweep.api.sweep``)."""
+        from ..sweep import sweep
+
+        return sweep(self, **arguments)
+
+    def __reduce__(self):
+        """Pickled as the model text; rebuilt from the cache by content hash (``codegen/rebuild.py``)."""
+        from .rebuild import reduce_compiled
+
+        return reduce_compiled(self)
+
     def mass_matrix_at(self, x: np.ndarray | None = None, p: np.ndarray | None = None, t: float = 0.0) -> np.ndarray:
         """The mass matrix M(t, q, p) = ∂²T/∂q̇² at a state (0 x 0 for a formulation without one).
 

@@ -1,0 +1,126 @@
+"""Sweeps: the rows are the single runs, the grids and draws follow their rules, blow-ups are rows."""
+
+from __future__ import annotations
+
+import math
+import pickle
+
+import numpy as np
+import pytest
+
+from mechc.errors import ModelError
+from mechc.sweep.description import check_sweep
+from mechc.sweep.plan import plan_sweep
+
+PERIOD_RTOL = 1e-4  # small-angle period at theta0 = 0.01: the amplitude correction is theta0²/16 = 6e-6
+
+
+def _final(name):
+    return lambda run: run.column(name)[-1]
+
+
+def _period(run) -> float:
+    """The mean time between falling zero crossings of theta (linear between rows)."""
+    theta, t = run.column("theta"), run.times
+    k = np.flatnonzero((theta[:-1] > 0) & (theta[1:] <= 0))
+    crossings = t[k] + theta[k] / (theta[k] - theta[k + 1]) * (t[k + 1] - t[k])
+    return float(np.mean(np.diff(crossings)))
+
+
+def test_a_sweeps_rows_are_the_single_runs_bit_for_bit(compiled_models):
+    model = compiled_models("double_pendulum")
+    l2 = [0.5, 1.0, 1.5, 2.0, 2.5]
+    theta1 = [0.1, 0.5, 1.0, 1.5, 2.0]
+    table = model.sweep(parameters={"l2": l2}, initial_state={"theta1": theta1}, duration=1.0, threads=2,
+                        summaries={"theta2_final": _final("theta2"), "E_final": _final("E")})  # fmt: skip
+    assert table.column("run").to_pylist() == list(range(5))
+    for k in range(5):
+        alone = model.simulate(parameters={"l2": l2[k]}, initial_state={"theta1": theta1[k]}, duration=1.0)
+        assert table.column("l2")[k].as_py() == l2[k] and table.column("theta1")[k].as_py() == theta1[k]
+        assert table.column("theta2_final")[k].as_py() == alone.column("theta2")[-1]
+        assert table.column("E_final")[k].as_py() == alone.column("E")[-1]
+        assert table.column("steps")[k].as_py() == alone.steps
+        assert table.column("outcome")[k].as_py() == alone.outcome.name == "finished"
+
+
+def test_a_pendulum_sweep_of_l_gives_the_small_angle_periods(compiled_models):
+    model = compiled_models("pendulum")
+    lengths = [0.25, 0.5, 1.0, 2.0, 4.0]
+    table = model.sweep(description={"product": {"l": lengths, "theta": [0.01]}}, duration=12.0,
+                        summaries={"period": _period})  # fmt: skip
+    for l, period in zip(table.column("l").to_pylist(), table.column("period").to_pylist()):
+        assert period == pytest.approx(2 * math.pi * math.sqrt(l / 9.81), rel=PERIOD_RTOL)
+
+
+def test_product_varies_the_first_entry_slowest_and_zip_pairs():
+    plan = plan_sweep({"product": {"a": [1, 2], "zip": {"b": [10, 20, 30], "c": {"linspace": [0, 1, 3]}}}})
+    assert plan.runs == 6
+    assert plan.values["a"].tolist() == [1, 1, 1, 2, 2, 2]
+    assert plan.values["b"].tolist() == [10, 20, 30, 10, 20, 30]
+    assert plan.values["c"].tolist() == [0, 0.5, 1, 0, 0.5, 1]
+    assert plan_sweep({"zip": {"a": {"logspace": [1, 100, 3]}}}).values["a"] == pytest.approx([1, 10, 100])
+
+
+def test_a_seed_reproduces_every_draw_and_another_seed_does_not():
+    def draws(seed):
+        return plan_sweep({"seed": seed, "zip": {"random": {"runs": 50, "a": {"normal": [1.0, 0.1]},
+                                                              "b": {"lognormal": [0.0, 0.5]}}}}).values  # fmt: skip
+
+    first, again, other = draws(7), draws(7), draws(8)
+    for name in ("a", "b"):
+        np.testing.assert_array_equal(first[name], again[name])
+        assert not np.array_equal(first[name], other[name])
+    assert np.all(first["b"] > 0)
+
+
+def test_a_latin_hypercube_hits_every_stratum_of_every_name_once():
+    runs = 200
+    plan = plan_sweep({"seed": 1, "latin_hypercube": {"runs": runs, "a": {"uniform": [2.0, 4.0]},
+                                                      "b": {"normal": [0.0, 1.0]}}})  # fmt: skip
+    from scipy.special import ndtr
+
+    strata_a = np.floor((plan.values["a"] - 2.0) / 2.0 * runs).astype(int)
+    strata_b = np.floor(ndtr(plan.values["b"]) * runs).astype(int)
+    assert sorted(strata_a) == list(range(runs)) and sorted(strata_b) == list(range(runs))
+
+
+def test_truncated_normal_draws_stay_within_their_bounds_with_the_right_mean():
+    values = plan_sweep({"seed": 2, "random": {"runs": 20000, "a": {"truncated_normal": [0.0, 1.0, 0.0, 5.0]}}}).values["a"]
+    assert values.min() >= 0.0 and values.max() <= 5.0
+    assert values.mean() == pytest.approx(math.sqrt(2 / math.pi), abs=0.02)  # half-normal mean, 4 sigma of 20000 draws
+
+
+def test_a_run_that_blows_up_or_is_refused_is_a_row_and_the_others_finish(compiled_models):
+    model = compiled_models("pendulum")
+    table = model.sweep(parameters={"l": [1.0, 1e-160, 2.0], "m": [1.0, 1.0, -1.0]}, duration=0.5, integrator="rk4",
+                        summaries={"theta_final": _final("theta")})  # fmt: skip
+    assert table.column("outcome").to_pylist() == ["finished", "non_finite_state", "singular_mass_matrix"]
+    assert "`theta` became NaN" in table.column("outcome_detail")[1].as_py()
+    assert table.column("theta_final")[0].as_py() == model.simulate(duration=0.5, integrator="rk4").column("theta")[-1]
+    bodies = compiled_models("double_pendulum_bodies")
+    table = bodies.sweep(parameters={"m1": [1.0, -1.0]}, duration=0.1)
+    assert table.column("outcome").to_pylist() == ["finished", "refused"]
+    assert "mass of `rod1` is negative" in table.column("outcome_detail")[1].as_py()
+
+
+def test_unknown_names_and_bad_arguments_are_located_problems():
+    names = ("m1", "l2", "theta1", "theta1_dot")
+    found = check_sweep({"product": {"l3": [1.0], "m1": [], "random": {"runs": 3, "theta1": {"normal": [0, -1]}}}},
+                        names, lambda loc, key: None)  # fmt: skip
+    messages = [d.message for d in found]
+    assert any("`l3` is not a parameter" in m for m in messages)
+    assert any(d.hint == "did you mean `l2`?" for d in found)
+    assert any("grid of `m1` is empty" in m for m in messages)
+    assert any("positive std" in m for m in messages)
+
+
+def test_a_compiled_model_pickles_and_rebuilds_from_the_cache(compiled_models):
+    model = compiled_models("pendulum")
+    rebuilt = pickle.loads(pickle.dumps(model))
+    assert rebuilt.content_hash == model.content_hash
+    np.testing.assert_array_equal(rebuilt.simulate(duration=0.5).states, model.simulate(duration=0.5).states)
+
+
+def test_a_sweep_with_a_description_error_raises_before_running(compiled_models):
+    with pytest.raises(ModelError, match="not a parameter"):
+        compiled_models("pendulum").sweep(description={"product": {"lenght": [1.0]}})
