@@ -120,7 +120,7 @@ class _Checker:
 
     def name(self, key: Any, loc: tuple) -> bool:
         if key not in self.names:
-            close = difflib.get_close_matches(str(key), self.names, n=1)
+            close = difflib.get_close_matches(str(key), self.names, n=1, cutoff=0.5)
             hint = f"did you mean `{close[0]}`?" if close else f"the sweepable names are {_listed(self.names)}"
             self.error(loc, f"`{key}` is not a parameter, coordinate or rate of the model", hint, key=True)
             return False
