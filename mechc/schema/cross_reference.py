@@ -11,6 +11,7 @@ import math
 from dataclasses import dataclass, field
 from typing import Any
 
+from .sweep_section import check_sweep_section
 from ..errors import Diagnostic
 from ..expr import Expression
 from ..source import SourceDocument
@@ -72,6 +73,7 @@ def cross_reference(source: SourceDocument, diagnostics: list[Diagnostic]) -> Re
     simulate = _section(source.data, "simulate")
     references.stop_conditions = read_stop_conditions(reader, simulate.get("stop_when"), signals)
     _check_simulation(source, simulate, diagnostics)
+    check_sweep_section(source, diagnostics)
     sections = read_hamiltonian_sections(reader, names, signals, references.initial_values.values)
     references.constraints = read_constraints(reader, names, signals, rate_use=_rates_used(references, rates))
     carriers = rates | {name for name, used in _rates_used(references, rates).items() if used}

@@ -351,6 +351,13 @@ class ModelSpec(_Spec):
         description="Forces and torques on bodies, mapped to generalised forces by virtual work (notes eq. 4.13).",
     )
 
+    sweep: dict[str, Any] | None = Field(
+        None,
+        description="A parameter sweep or Monte Carlo study (`mechc sweep`): one group `product`, `zip`, `random` "
+        "or `latin_hypercube` over parameters, coordinates and rates, plus `seed`, `summaries` and `trajectories`; "
+        "checked by mechc (see the README, \"Sweeps\").",
+    )
+
     _empty_sections = field_validator(
         "parameters", "coordinates", "definitions", "forces", "inputs", "outputs", mode="before"
     )(_empty_section)

@@ -44,6 +44,8 @@ RUNTIME_FIELDS: tuple[tuple[str, ...], ...] = (
     ("simulate", "constraint_projection"),
     ("simulate", "project_initial"),
     ("simulate", "constraint_tolerance"),
+    # Which runs `mechc sweep` makes and what it reports: read after compilation only.
+    ("sweep",),
 )
 
 DEFAULT_VALUE_FIELDS: tuple[tuple[str, ...], ...] = (

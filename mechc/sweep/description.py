@@ -47,11 +47,43 @@ Locate = Callable[[tuple, bool], SourceSpan | None]
 """``locate(loc, key)``: the span of the value (or, with ``key``, of the mapping key) at ``loc``."""
 
 
-def check_sweep(data: Any, names: Collection[str], locate: Locate, prefix: tuple = ()) -> list[Diagnostic]:
-    """Every problem of the sweep description ``data`` (at ``prefix`` in its file); ``names`` are the sweepable names."""
+def check_sweep(data: Any, names: Collection[str], locate: Locate, prefix: tuple = (), *,
+                row_bytes: int | None = None, trajectories: bool = False) -> list[Diagnostic]:  # fmt: skip
+    """Every problem of the sweep description ``data`` (at ``prefix`` in its file); ``names`` are the sweepable names.
+
+    ``row_bytes``: bytes of one run's stored trajectory (rows × columns × 8, at least); with it,
+    the kept trajectories (the ``trajectories:`` setting, or every run when ``trajectories``
+    is asked for on the command line) are refused beyond their ``max_size``.
+    """
     checker = _Checker(names, locate)
-    checker.sweep(data, prefix)
+    size = checker.sweep(data, prefix)
+    if size is not None and row_bytes is not None and isinstance(data, Mapping):
+        checker.trajectory_size(data.get("trajectories"), (*prefix, "trajectories"), size, row_bytes, trajectories)
     return checker.diagnostics
+
+
+DEFAULT_TRAJECTORY_SIZE = 4 * 1024**3
+"""Bytes of kept trajectories a sweep may write unless its ``trajectories: {max_size: ...}`` says otherwise."""
+
+
+def parse_size(value: Any) -> int | None:
+    """``"4GB"``, ``"512MiB"``, ``1e9`` -> bytes; None if it is not a size."""
+    import re
+
+    units = {"": 1, "b": 1, "kb": 10**3, "mb": 10**6, "gb": 10**9, "tb": 10**12, "kib": 2**10, "mib": 2**20,
+             "gib": 2**30, "tib": 2**40}  # fmt: skip
+    if is_finite_number(value):
+        return int(value) if value > 0 else None
+    match = re.fullmatch(r"\s*([0-9]+(?:\.[0-9]*)?(?:e[+-]?[0-9]+)?)\s*([a-z]*)\s*", str(value), re.IGNORECASE)
+    if not match or match.group(2).lower() not in units or not float(match.group(1)) > 0:
+        return None
+    return int(float(match.group(1)) * units[match.group(2).lower()])
+
+
+def kept_runs(setting: Any, runs: int) -> int:
+    """How many runs keep their trajectory under a checked ``trajectories:`` setting."""
+    chosen = setting.get("runs", "all") if isinstance(setting, Mapping) else "all"
+    return runs if chosen == "all" else len(set(chosen))
 
 
 class _Checker:
@@ -64,10 +96,11 @@ class _Checker:
     def error(self, loc: tuple, message: str, hint: str | None = None, *, key: bool = False) -> None:
         self.diagnostics.append(Diagnostic(message, self.locate(loc, key), hint))
 
-    def sweep(self, data: Any, loc: tuple) -> None:
+    def sweep(self, data: Any, loc: tuple) -> int | None:
+        """Check the whole description; its number of runs, or None when it is invalid."""
         if not isinstance(data, Mapping):
             self.error(loc, "a sweep must be a mapping", "write e.g. `product: {l2: {linspace: [0.5, 2.0, 100]}}`")
-            return
+            return None
         groups = [key for key in data if key in GROUPS]
         for key in data:
             if key not in GROUPS and key not in SETTINGS:
@@ -82,11 +115,45 @@ class _Checker:
             self.error(where, f"a sweep has exactly one top-level group ({_listed(GROUPS)}); got {len(groups)}",
                        "put the groups inside one `product:` (every combination) or `zip:` (side by side)",
                        key=bool(groups))  # fmt: skip
-            return
+            return None
         size = self.group(groups[0], data[groups[0]], (*loc, groups[0]))
         if size is not None and size > MAX_RUNS:
             self.error((*loc, groups[0]), f"the sweep has {size:,} runs, more than {MAX_RUNS:,}",
                        "split it into several sweeps (each a file of its own), or use random draws", key=True)  # fmt: skip
+            return None
+        if "trajectories" in data and not self.trajectory_setting(data["trajectories"], (*loc, "trajectories"), size):
+            return None
+        return size
+
+    def trajectory_setting(self, value: Any, loc: tuple, size: int | None) -> bool:
+        example = "write e.g. `trajectories: {runs: [0, 10, 20], max_size: 2GB}` (runs: `all` or run indices)"
+        if not isinstance(value, Mapping) or set(value) - {"runs", "max_size"}:
+            self.error(loc, "`trajectories` takes `runs` and `max_size`", example, key=True)
+            return False
+        runs = value.get("runs", "all")
+        if runs != "all" and not (isinstance(runs, list) and runs and all(
+                isinstance(k, int) and not isinstance(k, bool) and 0 <= k < (size or MAX_RUNS) for k in runs)):  # fmt: skip
+            self.error((*loc, "runs"), f"`runs` must be `all` or a list of run indices from 0 to {(size or 1) - 1}; "
+                       f"got {runs!r}", example)  # fmt: skip
+            return False
+        if "max_size" in value and parse_size(value["max_size"]) is None:
+            self.error((*loc, "max_size"), f"`max_size` must be a size such as 2GB or 512MiB; got {value['max_size']!r}",
+                       example)  # fmt: skip
+            return False
+        return True
+
+    def trajectory_size(self, value: Any, loc: tuple, runs: int, row_bytes: int, asked: bool) -> None:
+        if value is None and not asked:
+            return
+        kept = kept_runs(value, runs)
+        bound = parse_size(value.get("max_size")) if isinstance(value, Mapping) and "max_size" in value else None
+        bound = bound or DEFAULT_TRAJECTORY_SIZE
+        needed = kept * row_bytes
+        if needed > bound:
+            self.error(loc if value is not None else loc[:-1], f"the kept trajectories of {kept:,} runs need at least "
+                       f"{format_bytes(needed)}, more than max_size = {format_bytes(bound)}",
+                       "keep fewer runs (`trajectories: {runs: [0, 10, 20]}`), log fewer rows (a larger dt), "
+                       "or raise `trajectories: {max_size: ...}`", key=True)  # fmt: skip
 
     def group(self, kind: str, value: Any, loc: tuple) -> int | None:
         """Check group ``kind`` at ``loc``; its number of runs, or None when it is invalid."""
@@ -218,6 +285,15 @@ def sweepable_names(data: Mapping[str, Any]) -> tuple[str, ...]:
         if isinstance(block, Mapping) and isinstance(block.get(field), Mapping):
             names += [str(name) for name in block[field]]
     return tuple(dict.fromkeys(str(name) for name in names))
+
+
+def format_bytes(count: float) -> str:
+    """``1.5 GiB``: a byte count for people."""
+    for unit in ("bytes", "KiB", "MiB", "GiB", "TiB"):
+        if count < 1024 or unit == "TiB":
+            return f"{count:.3g} {unit}" if unit != "bytes" else f"{int(count)} bytes"
+        count /= 1024
+    raise AssertionError("unreachable")
 
 
 def _listed(names) -> str:
