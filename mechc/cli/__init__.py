@@ -15,6 +15,7 @@ from . import equations as _equations
 from . import inspect as _inspect
 from . import schema as _schema
 from . import simulate as _simulate
+from . import sweep as _sweep
 from . import validate as _validate
 
 app = typer.Typer(
@@ -46,6 +47,7 @@ app.command("check")(_check.check)
 app.command("equations")(_equations.equations)
 app.command("schema")(_schema.schema)
 app.command("inspect")(_inspect.inspect)
+app.command("sweep")(_sweep.sweep)
 
 
 def main() -> None:

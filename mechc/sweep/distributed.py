@@ -1,0 +1,77 @@
+"""A sweep on a Dask cluster: chunks of runs to workers, one table back, the same as the local run.
+
+``--dask ADDRESS`` connects to a running scheduler, ``--dask local`` starts a
+``LocalCluster`` of worker processes on this machine. The sweep is cut into chunks of
+consecutive runs; each task gets the ``CompiledModel`` (pickled as its model text and
+content hash, rebuilt on the worker from the worker's cache, ``codegen/rebuild.py``), its
+chunk's values and the summaries, runs the chunk with the local runner (threads on the
+worker's cores) and returns the chunk's table. The tables are put together in run order:
+every column but ``wall_time`` is bit-identical to the local run's, since every row is the
+same ``simulate`` call at the same values.
+
+Dask is an optional extra (``pip install mechc[dask]``); without it ``--dask`` is an error
+that says so.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import Any
+
+from ..errors import SimulationError
+from .plan import SweepPlan
+
+TASKS_PER_WORKER = 4
+"""Chunks per worker thread: enough to balance runs of unequal length, few enough to keep the overhead small."""
+
+
+def client_for(address: str):
+    """A ``distributed.Client`` of ``address`` (``local``: a new LocalCluster of processes)."""
+    try:
+        from distributed import Client, LocalCluster
+    except ImportError:  # pragma: no cover - depends on the installation
+        raise SimulationError("--dask needs Dask: install it with `pip install mechc[dask]`") from None
+    if address == "local":
+        return Client(LocalCluster(processes=True, threads_per_worker=1, dashboard_address=None))
+    try:
+        return Client(address, timeout="10s")
+    except OSError as error:
+        raise SimulationError(f"cannot reach the Dask scheduler at `{address}`: {error}. "
+                              "Start one (`dask scheduler`) or use --dask local") from None  # fmt: skip
+
+
+def run_on_dask(client, compiled: Any, plan: SweepPlan, *, summaries: Any = None, options: dict | None = None,
+                progress: Callable[[int, int], None] | None = None, chunk_runs: int | None = None):  # fmt: skip
+    """The sweep's table, computed in chunks on the workers of ``client`` (a pyarrow table in run order)."""
+    from distributed import as_completed
+
+    from .table import concatenate
+
+    workers = max(1, sum(client.nthreads().values()))
+    size = chunk_runs or max(1, -(-plan.runs // (workers * TASKS_PER_WORKER)))
+    shared = client.scatter(compiled, broadcast=True)
+    futures = [client.submit(run_chunk, shared, plan.chunk(start, start + size), start, summaries, options or {},
+                             pure=False)  # fmt: skip
+               for start in range(0, plan.runs, size)]
+    tables, done = [], 0
+    try:
+        for future in as_completed(futures):
+            table = future.result()
+            tables.append(table)
+            done += table.num_rows
+            if progress is not None:
+                progress(done, plan.runs)
+    except BaseException:
+        client.cancel(futures)
+        raise
+    return concatenate(tables)
+
+
+def run_chunk(compiled: Any, chunk: SweepPlan, first_run: int, summaries: Any, options: dict):
+    """On a worker: the table of one chunk (runs ``first_run`` ...), with the worker's threads."""
+    from .api import summary_function
+    from .runner import SweepRunner
+
+    names, summarize = summary_function(compiled, summaries)
+    runner = SweepRunner(compiled, chunk, summaries=summarize, summary_names=names, first_run=first_run, **options)
+    return runner.run().table()
