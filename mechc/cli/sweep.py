@@ -30,6 +30,9 @@ def sweep(
     seed: Annotated[Optional[int], typer.Option(help="Seed of the random draws (default: the sweep's, else 0).")] = None,
     latin_hypercube: Annotated[bool, typer.Option("--latin-hypercube", help="Draw --draw names as a Latin hypercube.")] = False,
     zip_grids: Annotated[bool, typer.Option("--zip", help="Zip the --grid values instead of crossing them.")] = False,
+    summary: Annotated[Optional[list[str]], typer.Option(
+        "--summary", help="A summary NAME=REDUCTION:QUANTITY (replaces the sweep's): E_drift=drift:E, "
+                          "theta_max=max_abs:theta.")] = None,
     out: Annotated[Optional[Path], typer.Option(help="The Parquet table (default: <model name>_sweep.parquet).")] = None,
     trajectories: Annotated[Optional[Path], typer.Option(
         help="Also keep full runs (all, or the sweep's `trajectories: {runs}`) as a Parquet dataset in this folder.")] = None,
@@ -55,7 +58,7 @@ def sweep(
     timer = StageTimer(out_console, quiet=quiet)
     try:
         session = _prepare(file, sweep_file, timer, grid or [], draw or [], runs, seed, latin_hypercube, zip_grids,
-                           trajectories, {"duration": duration, "dt": dt, "integrator": integrator, "step": step,
+                           summary or [], trajectories, {"duration": duration, "dt": dt, "integrator": integrator, "step": step,
                                           "max_steps": max_steps})  # fmt: skip
         written, result_table, interrupted = _execute(session, timer, out_console, out, trajectories, out_rrd,
                                                       rrd_runs, threads, dask, quiet)  # fmt: skip
@@ -75,13 +78,15 @@ class _Session:
             compiled, description, plan, options, summaries)  # fmt: skip
 
 
-def _prepare(file, sweep_file, timer, grids, draws, runs, seed, latin_hypercube, zipped, trajectories, overrides):
+def _prepare(file, sweep_file, timer, grids, draws, runs, seed, latin_hypercube, zipped, summary_options, trajectories,
+             overrides):  # fmt: skip
     from ..errors import ModelError, SimulationError
     from ..pipeline import compile_model, load_model
     from ..schema.sweep_section import least_row_bytes
     from ..sweep.description import check_sweep, sweepable_names
     from .simulate import _check_step, _with_options
-    from .sweep_options import description_from_options, load_sweep_file
+    from ..sweep.summaries import SummarySource, from_items, summary_function
+    from .sweep_options import description_from_options, load_sweep_file, summaries_from_options
 
     with timer.stage("load", "reading and validating the model and the sweep"):
         model = load_model(file)  # checks the model's own sweep: section too
@@ -92,8 +97,11 @@ def _prepare(file, sweep_file, timer, grids, draws, runs, seed, latin_hypercube,
                                                 zipped=zipped)  # fmt: skip
         if from_options is not None and sweep_file is not None:
             raise SimulationError("give the sweep either as a SWEEP file or with --grid/--draw, not both")
+        summaries = None
         if sweep_file is not None:
             description = load_sweep_file(sweep_file, names, row_bytes, trajectories is not None)
+            if description.get("summaries") is not None:
+                summaries = SummarySource(sweep_file.read_text(encoding="utf-8"), str(sweep_file), ("summaries",))
         elif from_options is not None:
             problems = check_sweep(from_options, names, lambda loc, key: None, row_bytes=row_bytes,
                                    trajectories=trajectories is not None)  # fmt: skip
@@ -107,11 +115,15 @@ def _prepare(file, sweep_file, timer, grids, draws, runs, seed, latin_hypercube,
                                    trajectories=trajectories is not None)  # fmt: skip
             if problems:
                 raise ModelError(problems)
+            if description.get("summaries") is not None:
+                summaries = SummarySource(model.source.text, model.source.file, ("sweep", "summaries"))
         else:
             raise SimulationError(f"`{file}` has no `sweep:` section: give a SWEEP file, or --grid/--draw, "
                                   "e.g. --grid l=linspace:0.5,2.0,20")  # fmt: skip
         if seed is not None:
             description = {**description, "seed": seed}
+        if summary_options:
+            summaries = from_items(summaries_from_options(summary_options))
     with timer.stage("compile", "loading or compiling the model"):
         compiled = compile_model(model)
         print_warnings(compiled.warnings)
@@ -129,7 +141,8 @@ def _prepare(file, sweep_file, timer, grids, draws, runs, seed, latin_hypercube,
                                             if overrides.get(k) is not None}}  # fmt: skip
         if trajectories is not None:
             _check_trajectory_size(compiled, description, plan.runs, options)
-    return _Session(compiled, description, plan, options, description.get("summaries"))
+        summary_function(compiled, summaries)  # every summary read (located errors) before anything runs
+    return _Session(compiled, description, plan, options, summaries)
 
 
 def _check_trajectory_size(compiled, description, runs, options) -> None:
@@ -152,7 +165,7 @@ def _check_trajectory_size(compiled, description, runs, options) -> None:
 
 
 def _execute(session, timer, out_console, out, trajectories, out_rrd, rrd_runs, threads, dask, quiet):
-    from ..sweep.api import summary_function
+    from ..sweep.summaries import summary_function
     from ..sweep.runner import SweepRunner
     from ..sweep.table import write_table
     from ..sweep.trajectories import TrajectoryDataset

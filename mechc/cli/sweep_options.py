@@ -46,6 +46,18 @@ def description_from_options(grids: list[str], draws: list[str], *, runs: int | 
     return description
 
 
+def summaries_from_options(texts: list[str]) -> list[dict[str, Any]]:
+    """``--summary E_drift=drift:E`` -> ``[{"name": "E_drift", "quantity": "E", "reduction": "drift"}]``."""
+    items = []
+    for text in texts:
+        name, equals, rest = text.partition("=")
+        reduction, colon, quantity = rest.partition(":")
+        if not equals or not colon or not name.strip() or not quantity.strip():
+            raise SimulationError(f"--summary expects NAME=REDUCTION:QUANTITY; got `{text}`. Example: --summary E_drift=drift:E")
+        items.append({"name": name.strip(), "quantity": quantity.strip(), "reduction": reduction.strip()})
+    return items
+
+
 def load_sweep_file(path: Path, names: tuple[str, ...], row_bytes: int | None, trajectories: bool) -> dict[str, Any]:
     """A sweep file (the keys of a ``sweep:`` section at its top level), checked with located errors."""
     from ..source import load_source

@@ -2,12 +2,13 @@
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
+from collections.abc import Mapping
 from typing import Any
 
 from ..errors import ModelError, SimulationError
 from .plan import SweepPlan, from_columns, plan_sweep
 from .runner import SweepRunner
+from .summaries import summary_function
 
 
 def sweep(compiled: Any, *, parameters: Mapping[str, Any] | None = None, initial_state: Mapping[str, Any] | None = None,
@@ -18,11 +19,17 @@ def sweep(compiled: Any, *, parameters: Mapping[str, Any] | None = None, initial
     The runs are given either as explicit values, ``parameters={"l": [0.5, 1.0, 2.0]}`` and
     ``initial_state={"theta": [...]}`` (zipped: one value of each per run), or as a sweep
     ``description`` (the ``sweep:`` section's grammar, ``mechc.sweep.description``; the
-    model's own ``sweep:`` section when neither is given). ``summaries`` maps a column
-    name to a callable ``trajectory -> float`` or to a summary of ``mechc.summaries``.
+    model's own ``sweep:`` section when neither is given). ``summaries``: a list of
+    ``{name, quantity, reduction}`` (``mechc.summaries``, e.g. ``{"name": "E_drift",
+    "quantity": "E", "reduction": "drift"}``), or a mapping of names to callables
+    ``trajectory -> float``; by default the description's own ``summaries``.
     ``options`` are those of ``simulate`` (duration, dt, integrator, ...).
     """
     plan = build_plan(compiled, parameters=parameters, initial_state=initial_state, description=description)
+    if summaries is None and description is None and parameters is None and initial_state is None:
+        summaries = _model_summaries(compiled)
+    elif summaries is None and description is not None:
+        summaries = description.get("summaries")
     names, summarize = summary_function(compiled, summaries)
     runner = SweepRunner(compiled, plan, summaries=summarize, summary_names=names, threads=threads, **options)
     return runner.run().table()
@@ -52,19 +59,13 @@ def build_plan(compiled: Any, *, parameters=None, initial_state=None, descriptio
     return plan
 
 
-def summary_function(compiled: Any, summaries: Mapping[str, Any] | None) -> tuple[tuple[str, ...], Callable | None]:
-    """The summary column names and one function trajectory -> {name: value}."""
-    if not summaries:
-        return (), None
-    functions = dict(summaries)
-    for name, function in functions.items():
-        if not callable(function):
-            raise SimulationError(f"summary `{name}` must be a callable trajectory -> float; got {function!r}")
+def _model_summaries(compiled: Any):
+    from .summaries import SummarySource
 
-    def summarize(run) -> dict[str, float]:
-        return {name: float(function(run)) for name, function in functions.items()}
-
-    return tuple(functions), summarize
+    source = compiled.model.source
+    if (source.data.get("sweep") or {}).get("summaries") is None:
+        return None
+    return SummarySource(source.text, source.file, ("sweep", "summaries"))
 
 
 def _model_sweep(compiled: Any) -> Mapping[str, Any]:

@@ -69,7 +69,7 @@ def run_on_dask(client, compiled: Any, plan: SweepPlan, *, summaries: Any = None
 
 def run_chunk(compiled: Any, chunk: SweepPlan, first_run: int, summaries: Any, options: dict):
     """On a worker: the table of one chunk (runs ``first_run`` ...), with the worker's threads."""
-    from .api import summary_function
+    from .summaries import summary_function
     from .runner import SweepRunner
 
     names, summarize = summary_function(compiled, summaries)
