@@ -124,3 +124,43 @@ def test_a_compiled_model_pickles_and_rebuilds_from_the_cache(compiled_models):
 def test_a_sweep_with_a_description_error_raises_before_running(compiled_models):
     with pytest.raises(ModelError, match="not a parameter"):
         compiled_models("pendulum").sweep(description={"product": {"lenght": [1.0]}})
+
+
+def test_summaries_of_mechc_summaries_are_the_reductions_of_the_single_runs(compiled_models):
+    model = compiled_models("pendulum")
+    table = model.sweep(parameters={"l": [0.5, 2.0]}, duration=2.0, summaries=[
+        {"name": "E_drift", "quantity": "E", "reduction": "drift"},
+        {"name": "bob_low", "quantity": "bob_y", "reduction": "min"},
+        {"name": "swing", "quantity": "l*theta", "reduction": "max_abs"}])  # fmt: skip
+    for k, l in enumerate((0.5, 2.0)):
+        run = model.simulate(parameters={"l": l}, duration=2.0)
+        E = run.column("E")
+        assert table.column("E_drift")[k].as_py() == float(np.max(np.abs(E - E[0])))
+        assert table.column("bob_low")[k].as_py() == float(np.min(run.column("bob_y")))
+        assert table.column("swing")[k].as_py() == float(np.max(np.abs(l * run.column("theta"))))
+
+
+def test_a_summary_naming_an_unknown_column_is_a_located_error_before_any_run(compiled_models):
+    with pytest.raises(ModelError, match="unknown name `thta`") as raised:
+        compiled_models("pendulum").sweep(parameters={"l": [1.0]}, summaries=[
+            {"name": "s", "quantity": "thta", "reduction": "max"}])  # fmt: skip
+    assert "did you mean `theta`?" in raised.value.format()
+
+
+def test_the_monte_carlo_disk_spreads_its_heading_as_the_uncertainties_propagate(compiled_models):
+    """psi(T) = psi_dot(0) T + tau3 T² / (2 J_z), J_z = m r²/4 (notes eq. 4.123): each row, and the spread
+    σ_psi / (psi - psi_dot(0) T) = sqrt((σ_tau/tau)² + (σ_m/m)² + (2 σ_r/r)²) to first order."""
+    model = compiled_models("rolling_disk_monte_carlo")
+    description = dict(model.model.source.data["sweep"])
+    description["random"] = {**description["random"], "runs": 1000}
+    table = model.sweep(description=description)
+    assert set(table.column("outcome").to_pylist()) == {"finished"}
+    T = 10.0
+    m, r, tau = (table.column(name).to_numpy() for name in ("m", "r", "tau3_0"))
+    heading = table.column("heading").to_numpy()
+    np.testing.assert_allclose(heading, 0.5 * T + tau * T**2 / (2 * m * r**2 / 4), rtol=1e-8)
+    turned = 0.02 * T**2 / (2 * 1.5 * 0.3**2 / 4)
+    spread = turned * math.sqrt((0.001 / 0.02) ** 2 + (0.03 / 1.5) ** 2 + (2 * 0.003 / 0.3) ** 2)
+    assert np.std(heading) == pytest.approx(spread, rel=0.08)  # 1000 draws: the std's sampling error is 2.2 %
+    assert np.mean(heading) == pytest.approx(0.5 * T + turned, abs=4 * spread / math.sqrt(1000) + 0.03)
+    assert np.max(table.column("constraint_drift").to_numpy()) < 1e-8  # rolling without slip in every run

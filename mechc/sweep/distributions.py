@@ -11,13 +11,17 @@ With u uniform on (0, 1) and Φ⁻¹ the standard normal quantile:
 Every draw goes through the inverse CDF of one uniform number, so a random draw and a
 Latin-hypercube stratum use the same transform. The argument rules (σ > 0, a < b,
 low < high with mass between them) are checked in pure Python at validation
-(:func:`argument_problem`); :func:`quantile` needs numpy and scipy and runs only when a
-sweep is planned.
+(:func:`argument_problem`); :func:`quantile` runs when a sweep is planned. Φ⁻¹ is the
+standard library's ``statistics.NormalDist.inv_cdf`` (Wichura's AS241, full double
+precision; about 0.5 µs a value, so a million draws take half a second) and Φ is
+½ erfc(−x/√2): no scipy at run time.
 """
 
 from __future__ import annotations
 
+import functools
 import math
+import statistics
 from collections.abc import Sequence
 
 DISTRIBUTIONS: dict[str, tuple[str, ...]] = {
@@ -54,7 +58,6 @@ def argument_problem(name: str, arguments: Sequence[float]) -> str | None:
 def quantile(name: str, arguments: Sequence[float], u):
     """The inverse CDF of distribution ``name`` at the uniform numbers ``u`` (a numpy array in (0, 1))."""
     import numpy as np
-    from scipy.special import ndtr, ndtri
 
     u = np.asarray(u, dtype=np.float64)
     if name == "uniform":
@@ -71,6 +74,25 @@ def quantile(name: str, arguments: Sequence[float], u):
         below, above = ndtr((low - mean) / std), ndtr((high - mean) / std)
         return np.clip(mean + std * ndtri(below + (above - below) * u), low, high)
     raise KeyError(f"unknown distribution `{name}`")  # pragma: no cover - names are checked at validation
+
+
+def ndtri(u):
+    """Φ⁻¹(u) elementwise, u in (0, 1)."""
+    import numpy as np
+
+    return _inverse_normal()(np.asarray(u, dtype=np.float64)).astype(np.float64)
+
+
+def ndtr(x: float) -> float:
+    """Φ(x) = ½ erfc(−x/√2) (accurate in both tails)."""
+    return 0.5 * math.erfc(-x / math.sqrt(2.0))
+
+
+@functools.cache
+def _inverse_normal():
+    import numpy as np
+
+    return np.frompyfunc(statistics.NormalDist().inv_cdf, 1, 1)
 
 
 def is_finite_number(value) -> bool:
