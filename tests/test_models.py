@@ -53,6 +53,7 @@ TESTED_MODELS = {
     "rigid_rod_pendulum": "test_bodies",
     "free_rigid_body": "test_free_joint",
     "puck_on_incline": "test_planar_joint",
+    "rolling_disk_monte_carlo": "test_sweep",
 }
 
 
