@@ -164,3 +164,25 @@ def test_the_monte_carlo_disk_spreads_its_heading_as_the_uncertainties_propagate
     assert np.std(heading) == pytest.approx(spread, rel=0.08)  # 1000 draws: the std's sampling error is 2.2 %
     assert np.mean(heading) == pytest.approx(0.5 * T + turned, abs=4 * spread / math.sqrt(1000) + 0.03)
     assert np.max(table.column("constraint_drift").to_numpy()) < 1e-8  # rolling without slip in every run
+
+
+def test_state_only_summaries_skip_the_observed_quantities_and_give_the_same_values(compiled_models):
+    from mechc.sweep.plan import from_columns
+    from mechc.sweep.runner import SweepRunner
+    from mechc.sweep.summaries import summary_function
+
+    model = compiled_models("double_pendulum")
+    names, summarize, observed = summary_function(model, [{"name": "theta2_max", "quantity": "theta2", "reduction": "max_abs"},
+                                                          {"name": "reach", "quantity": "l2*sin(theta1)", "reduction": "max"}])  # fmt: skip
+    assert names == ("theta2_max", "reach") and observed is False
+    assert summary_function(model, [{"name": "E_drift", "quantity": "E", "reduction": "drift"}])[2] is True
+    kept = {}
+    runner = SweepRunner(model, from_columns({"l2": [0.7, 1.3]}), summaries=summarize, summary_names=names,
+                         keep=lambda k, run: kept.__setitem__(k, run), observe=observed, duration=2.0)  # fmt: skip
+    result = runner.run()
+    assert kept[0].observed_names == () and kept[0].observed.shape[1] == 0
+    for k, l2 in enumerate((0.7, 1.3)):
+        alone = model.simulate(parameters={"l2": l2}, duration=2.0)
+        np.testing.assert_array_equal(kept[k].states, alone.states)
+        assert result.summaries[k, 0] == float(np.max(np.abs(alone.column("theta2"))))
+        assert result.summaries[k, 1] == float(np.max(l2 * np.sin(alone.column("theta1"))))

@@ -171,7 +171,7 @@ def _execute(session, timer, out_console, out, trajectories, out_rrd, rrd_runs, 
     from ..sweep.trajectories import TrajectoryDataset
 
     compiled, plan = session.compiled, session.plan
-    names, summarize = summary_function(compiled, session.summaries)
+    names, summarize, observed = summary_function(compiled, session.summaries)
     chosen_rrd = _rrd_choice(rrd_runs, plan.runs) if out_rrd is not None else set()
     kept_rrd: dict[int, object] = {}
     dataset = TrajectoryDataset(trajectories, model=compiled) if trajectories is not None else None
@@ -203,8 +203,9 @@ def _execute(session, timer, out_console, out, trajectories, out_rrd, rrd_runs, 
             finally:
                 client.close()
         else:
+            keeping = dataset is not None or bool(chosen_rrd)
             runner = SweepRunner(compiled, plan, summaries=summarize, summary_names=names, threads=threads,
-                                 keep=keep if (dataset is not None or chosen_rrd) else None, keep_runs=wants,
+                                 keep=keep if keeping else None, keep_runs=wants, observe=observed or keeping,
                                  **session.options)  # fmt: skip
             try:
                 with progress:

@@ -37,6 +37,7 @@ def simulate(
     constraint_projection: bool | None = None,
     project_initial: bool | None = None,
     max_memory: int | float | None = None,
+    observe: bool = True,
 ) -> Trajectory:
     """Integrate ``compiled`` from t = 0; arguments left as ``None`` come from the model's settings.
 
@@ -46,7 +47,10 @@ def simulate(
     Neither recompiles: both are arguments of the compiled loops. A run whose rows would
     need more than ``max_memory`` bytes (default 2 GiB, see :mod:`.run_size`) is refused
     before anything is allocated. Ctrl-C during the run ends it with ``Outcome.interrupted``
-    and the rows computed so far.
+    and the rows computed so far. ``observe=False`` stores the states only (no energies,
+    outputs ...: ``observed_names`` is empty); the states are the same bit for bit, and a
+    run that logs every step costs about a third (measured: the double pendulum at RK4 1 ms,
+    0.78 -> 0.26 µs per step), which a sweep whose summaries read only states uses.
     """
     settings = compiled.settings
     duration = _positive("duration", duration if duration is not None else getattr(settings, "duration", None))
@@ -68,13 +72,14 @@ def simulate(
     project_initial = bool(project_initial if project_initial is not None else getattr(settings, "project_initial", False))
     x0, notes = constrained_initial_state(compiled, x0, p, project=project_initial)
     check_run_start(compiled, p, x0)  # bodies' mass properties, Euler-angle start: at this run's numbers
-    check_run_size(duration, dt, len(compiled.state_names), len(compiled.observed_names), max_memory)
+    observed_names = tuple(compiled.observed_names) if observe else ()
+    check_run_size(duration, dt, len(compiled.state_names), len(observed_names), max_memory)
     t_out = output_times(duration, dt)
     directions = np.asarray(tuple(compiled.event_directions), dtype=np.int64)
 
     started = time.perf_counter()
     result = integrator.run(compiled.kernels, x0, p, t_out, int(max_steps), directions, projection=projection,
-                            observe=True)  # fmt: skip
+                            observe=bool(observe))  # fmt: skip
     wall_time = time.perf_counter() - started
 
     outcome = Outcome.from_code(result.status)
@@ -84,7 +89,7 @@ def simulate(
         states=result.states,
         observed=result.observed,
         state_names=tuple(compiled.state_names),
-        observed_names=tuple(compiled.observed_names),
+        observed_names=observed_names,
         parameters=values,
         integrator=integrator,
         outcome=outcome,

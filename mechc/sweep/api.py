@@ -30,7 +30,8 @@ def sweep(compiled: Any, *, parameters: Mapping[str, Any] | None = None, initial
         summaries = _model_summaries(compiled)
     elif summaries is None and description is not None:
         summaries = description.get("summaries")
-    names, summarize = summary_function(compiled, summaries)
+    names, summarize, observed = summary_function(compiled, summaries)
+    options.setdefault("observe", observed)
     runner = SweepRunner(compiled, plan, summaries=summarize, summary_names=names, threads=threads, **options)
     return runner.run().table()
 

@@ -72,6 +72,7 @@ def run_chunk(compiled: Any, chunk: SweepPlan, first_run: int, summaries: Any, o
     from .summaries import summary_function
     from .runner import SweepRunner
 
-    names, summarize = summary_function(compiled, summaries)
+    names, summarize, observed = summary_function(compiled, summaries)
+    options = {"observe": observed, **options}
     runner = SweepRunner(compiled, chunk, summaries=summarize, summary_names=names, first_run=first_run, **options)
     return runner.run().table()

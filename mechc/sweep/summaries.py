@@ -75,21 +75,23 @@ def read_sweep_summaries(compiled: Any, source: Any, loc: tuple) -> tuple:
     return tuple(summaries)
 
 
-def summary_function(compiled: Any, summaries: Any) -> tuple[tuple[str, ...], Callable | None]:
-    """The summary names and one function trajectory -> {name: value}.
+def summary_function(compiled: Any, summaries: Any) -> tuple[tuple[str, ...], Callable | None, bool]:
+    """The summary names, one function trajectory -> {name: value}, and whether it reads observed quantities.
 
     ``summaries``: None, a :class:`SummarySource`, a list of summary items, or a mapping of
-    column names to callables ``trajectory -> float``.
+    column names to callables ``trajectory -> float`` (which may read anything: observed).
+    Summaries that read only ``t`` and the state let the runs skip the observed quantities
+    (``simulate(observe=False)``: the same states, a third of the cost at every-step rows).
     """
     if not summaries:
-        return (), None
+        return (), None, False
     if isinstance(summaries, Mapping):
         for name, function in summaries.items():
             if not callable(function):
                 raise SimulationError(f"summary `{name}` must be a callable trajectory -> float; got {function!r}. "
                                       "Pass a list of {name, quantity, reduction} for mechc's summaries")  # fmt: skip
         functions = dict(summaries)
-        return tuple(functions), lambda run: {name: float(f(run)) for name, f in functions.items()}
+        return tuple(functions), lambda run: {name: float(f(run)) for name, f in functions.items()}, True
     source = summaries if isinstance(summaries, SummarySource) else from_items(list(summaries))
     read = source.read(compiled)
     stop_names = tuple(compiled.event_names)
@@ -104,7 +106,12 @@ def summary_function(compiled: Any, summaries: Any) -> tuple[tuple[str, ...], Ca
             values[summary.name] = float(value) if value is not None else math.nan
         return values
 
-    return tuple(summary.name for summary in read), summarize
+    observed = set(compiled.observed_names)
+    reads = set()
+    for summary in read:
+        if summary.quantity is not None:
+            reads |= {summary.quantity.text} if summary.quantity.expression is None else set(summary.quantity.expression.names)
+    return tuple(summary.name for summary in read), summarize, bool(reads & observed)
 
 
 def _reserved(compiled: Any) -> set[str]:
