@@ -3,9 +3,12 @@
     python benchmarks/sweep.py                       # everything (about 10 min on 2 idle cores)
     python benchmarks/sweep.py --runs 2000 --skip-memory --skip-dask
 
-The double pendulum (models/double_pendulum.yaml), 10 s at RK4 1 ms (10,000 steps a run),
-``--runs`` runs (default 10,000) with theta1(0) drawn uniformly in [0.5, 2.0] and one
-summary per run (drift of E), through ``model.sweep`` with 1 and 2 threads. MuJoCo: the
+The double pendulum (models/double_pendulum.yaml), 10 s at RK4 1 ms (10,000 steps a run,
+every step a row, as ``rollout`` returns every step's state), ``--runs`` runs (default
+10,000) with theta1(0) drawn uniformly in [0.5, 2.0], through ``model.sweep`` with 1 and
+2 threads, with one summary per run: ``max_abs(theta2)`` (the state only, as rollout
+gives: the runs skip the observed quantities) and, as a second figure, ``drift(E)`` (the
+energy, computed at every row). MuJoCo: the
 same chain as two hinges with unit point-like masses (spheres of radius 1 cm) at 1 m,
 RK4 at 1 ms, through ``mujoco.rollout.Rollout(nthread=1|2)`` in batches of
 ``--mujoco-batch`` runs (a rollout returns every step's state: 10,000 runs at once would
@@ -58,9 +61,12 @@ def _best(function, repeat: int):
     return min(runs, key=lambda r: r[1])
 
 
-def mechc_sweep(model, runs: int, threads: int, repeat: int) -> dict:
+STATE_SUMMARY = [{"name": "theta2_max", "quantity": "theta2", "reduction": "max_abs"}]
+ENERGY_SUMMARY = [{"name": "E_drift", "quantity": "E", "reduction": "drift"}]
+
+
+def mechc_sweep(model, runs: int, threads: int, repeat: int, summaries=STATE_SUMMARY) -> dict:
     theta1 = np.random.default_rng(1).uniform(0.5, 2.0, runs)
-    summaries = [{"name": "E_drift", "quantity": "E", "reduction": "drift"}]
     table, wall, cpu = _best(lambda: model.sweep(initial_state={"theta1": theta1}, summaries=summaries,
                                                  threads=threads, duration=DURATION, dt=STEP, integrator="rk4"), repeat)  # fmt: skip
     assert table.num_rows == runs and set(table.column("outcome").to_pylist()) == {"finished"}
@@ -106,12 +112,12 @@ def dask_sweep(model, runs: int, local_table) -> dict:
     started = time.perf_counter()
     with LocalCluster(n_workers=2, processes=True, threads_per_worker=1, dashboard_address=None) as cluster, \
             Client(cluster) as client:  # fmt: skip
-        summaries = from_items([{"name": "E_drift", "quantity": "E", "reduction": "drift"}])
+        summaries = from_items(STATE_SUMMARY)
         options = {"duration": DURATION, "dt": STEP, "integrator": "rk4", "threads": 1}
         warm = from_columns({"theta1": theta1[:2]})
         run_on_dask(client, model, warm, summaries=summaries, options=options, chunk_runs=1)  # load on both workers
         ready = time.perf_counter() - started
-        table, wall, _ = _timed(lambda: run_on_dask(client, model, from_columns({"theta1": theta1}),
+        (table, _), wall, _ = _timed(lambda: run_on_dask(client, model, from_columns({"theta1": theta1}),
                                                     summaries=summaries, options=options))  # fmt: skip
     same = table.drop_columns(["wall_time"]).equals(local_table.drop_columns(["wall_time"]))
     return {"runs": runs, "wall_s": wall, "startup_s": ready, "identical_to_local": bool(same)}
@@ -157,11 +163,16 @@ def main(argv: list[str] | None = None) -> None:
     for threads in (1, 2):
         print(f"mechc, {threads} thread(s)...", file=sys.stderr)
         figures[f"mechc_{threads}"] = mechc_sweep(model, args.runs, threads, args.repeat)
+        energy = mechc_sweep(model, args.runs, threads, args.repeat, ENERGY_SUMMARY)
+        energy.pop("table")
+        figures[f"mechc_energy_summary_{threads}"] = energy
         print(f"mujoco rollout, {threads} thread(s)...", file=sys.stderr)
         figures[f"mujoco_{threads}"] = mujoco_rollout(args.mujoco_runs, args.mujoco_batch, threads, args.repeat)
     for threads in (1, 2):
         figures[f"ratio_{threads}_core"] = (figures[f"mechc_{threads}"]["pendulum_seconds_per_second"]
                                             / figures[f"mujoco_{threads}"]["pendulum_seconds_per_second"])  # fmt: skip
+    figures["mechc_energy_summary_scaling_1_to_2"] = (figures["mechc_energy_summary_2"]["pendulum_seconds_per_second"]
+                                                      / figures["mechc_energy_summary_1"]["pendulum_seconds_per_second"])  # fmt: skip
     figures["mechc_scaling_1_to_2"] = figures["mechc_2"]["pendulum_seconds_per_second"] / figures["mechc_1"]["pendulum_seconds_per_second"]
     figures["mujoco_scaling_1_to_2"] = figures["mujoco_2"]["pendulum_seconds_per_second"] / figures["mujoco_1"]["pendulum_seconds_per_second"]
     if not args.skip_dask:

@@ -156,7 +156,8 @@ def test_a_dask_cluster_of_two_processes_gives_the_local_table(compiled_models):
                                    {"name": "theta2_end", "quantity": "theta2", "reduction": "final"}], **options)  # fmt: skip
     with LocalCluster(n_workers=2, processes=True, threads_per_worker=1, dashboard_address=None) as cluster, \
             Client(cluster) as client:  # fmt: skip
-        remote = run_on_dask(client, model, plan, summaries=summaries, options=options, chunk_runs=7)
+        remote, interrupted = run_on_dask(client, model, plan, summaries=summaries, options=options, chunk_runs=7)
+        assert not interrupted
         workers = client.run(os.getpid)
     assert len(set(workers.values())) == 2 and os.getpid() not in workers.values()
     assert remote.drop_columns(["wall_time"]).equals(local.drop_columns(["wall_time"]))

@@ -198,8 +198,11 @@ def _execute(session, timer, out_console, out, trajectories, out_rrd, rrd_runs, 
             client = client_for(dask)
             try:
                 with progress:
-                    table = run_on_dask(client, compiled, plan, summaries=session.summaries,
-                                        options={**session.options, "threads": threads}, progress=progress.update)  # fmt: skip
+                    table, interrupted = run_on_dask(client, compiled, plan, summaries=session.summaries,
+                                                     options={**session.options, "threads": threads},
+                                                     progress=progress.update)  # fmt: skip
+                if interrupted:
+                    print("Interrupted: writing the rows of every finished chunk.", file=sys.stderr)
             finally:
                 client.close()
         else:

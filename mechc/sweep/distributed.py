@@ -42,7 +42,10 @@ def client_for(address: str):
 
 def run_on_dask(client, compiled: Any, plan: SweepPlan, *, summaries: Any = None, options: dict | None = None,
                 progress: Callable[[int, int], None] | None = None, chunk_runs: int | None = None):  # fmt: skip
-    """The sweep's table, computed in chunks on the workers of ``client`` (a pyarrow table in run order)."""
+    """(table, interrupted): the sweep's rows computed in chunks on the workers of ``client``, in run order.
+
+    Ctrl-C cancels the chunks not finished; the table then holds the rows of those that are.
+    """
     from distributed import as_completed
 
     from .table import concatenate
@@ -53,7 +56,7 @@ def run_on_dask(client, compiled: Any, plan: SweepPlan, *, summaries: Any = None
     futures = [client.submit(run_chunk, shared, plan.chunk(start, start + size), start, summaries, options or {},
                              pure=False)  # fmt: skip
                for start in range(0, plan.runs, size)]
-    tables, done = [], 0
+    tables, done, interrupted = [], 0, False
     try:
         for future in as_completed(futures):
             table = future.result()
@@ -61,10 +64,18 @@ def run_on_dask(client, compiled: Any, plan: SweepPlan, *, summaries: Any = None
             done += table.num_rows
             if progress is not None:
                 progress(done, plan.runs)
+    except KeyboardInterrupt:
+        client.cancel(futures)
+        interrupted = True
     except BaseException:
         client.cancel(futures)
         raise
-    return concatenate(tables)
+    if not tables:
+        from .runner import empty_result
+        from .summaries import summary_function
+
+        tables = [empty_result(plan.chunk(0, 0), summary_function(compiled, summaries)[0]).table()]
+    return concatenate(tables), interrupted
 
 
 def run_chunk(compiled: Any, chunk: SweepPlan, first_run: int, summaries: Any, options: dict):

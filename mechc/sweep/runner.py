@@ -184,7 +184,18 @@ class SweepRunner:
 
 def split_names(compiled: Any, names: tuple[str, ...]) -> tuple[tuple[str, ...], tuple[str, ...]]:
     """The swept names that are parameters, and those that are initial states (coordinates, rates)."""
-    from ..cli.overrides import split_overrides
+    import difflib
 
-    parameters, state = split_overrides(compiled, dict.fromkeys(names, 0.0))
-    return tuple(parameters), tuple(state)
+    from ..errors import SimulationError
+    from ..simulate.legendre_initial_state import legendre_rate_names
+
+    states = tuple(compiled.state_names) + tuple(legendre_rate_names(compiled))  # (q, p) models: q̇0 sets p0
+    known = tuple(compiled.parameter_names) + states
+    for name in names:
+        if name not in known:
+            close = difflib.get_close_matches(name, list(known), n=1, cutoff=0.5)
+            hint = f" Did you mean `{close[0]}`?" if close else ""
+            raise SimulationError(f"cannot sweep `{name}`: it is no parameter, coordinate or rate of the model.{hint} "
+                                  f"Known names: {', '.join(known)}.")  # fmt: skip
+    return (tuple(n for n in names if n in compiled.parameter_names),
+            tuple(n for n in names if n not in compiled.parameter_names))  # fmt: skip
