@@ -3,8 +3,9 @@
 - ``runs/<column>/run_<k>``: the column of run k against ``sim_time``, one line per chosen
   run in one panel per column (the state variables);
 - ``summaries/<summary>/vs_<name>``: the summary of every finished run as points against
-  the swept value of ``name``, on a timeline ``<name>`` (the value in nanoseconds-free
-  "sequence" units would lose it, so the timeline is a duration in seconds = the value);
+  the swept value of ``name``, on a timeline called ``<name>`` whose position is the value
+  (rerun's timelines are integers or times: it is a duration of ``value`` seconds, exact
+  to a nanosecond);
 - ``histograms/<summary>``: a bar chart of the summary over the finished runs (Monte
   Carlo), :data:`BINS` bins between its smallest and largest finite value.
 """
