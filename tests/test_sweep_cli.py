@@ -161,3 +161,17 @@ def test_a_dask_cluster_of_two_processes_gives_the_local_table(compiled_models):
         workers = client.run(os.getpid)
     assert len(set(workers.values())) == 2 and os.getpid() not in workers.values()
     assert remote.drop_columns(["wall_time"]).equals(local.drop_columns(["wall_time"]))
+
+
+def test_bad_options_are_refused_with_exit_2_before_anything_runs(tmp_path):
+    out = tmp_path / "rows.parquet"
+    for options, message in ((["--grid", "l=linspace:0.5,2"], "`linspace` takes [start, stop, n]"),
+                             (["--grid", "lenght=values:1,2"], "`lenght` is not a parameter"),
+                             (["--draw", "g=normal:9.81,0.1"], "--draw needs --runs"),
+                             (["--draw", "g=normal:9.81,-0.1", "--runs", "3"], "needs a positive std"),
+                             (["--grid", "l=values:1", "--seed", "-1"], "--seed must be a whole number >= 0"),
+                             (["--grid", "l=values:1", "--summary", "s=maxx:theta"], "unknown reduction `maxx`")):  # fmt: skip
+        result = CliRunner().invoke(app, ["sweep", str(MODELS / "pendulum.yaml"), *options, "--out", str(out)])
+        assert result.exit_code == 2, (options, result.output)
+        assert message in result.output and "Traceback" not in result.output, (options, result.output)
+        assert not out.exists()

@@ -95,6 +95,8 @@ def _prepare(file, sweep_file, timer, grids, draws, runs, seed, latin_hypercube,
         _check_step(overrides.get("step"), overrides.get("dt") or model.simulation.dt)
         from_options = description_from_options(grids, draws, runs=runs, seed=seed, latin_hypercube=latin_hypercube,
                                                 zipped=zipped)  # fmt: skip
+        if seed is not None and seed < 0:
+            raise SimulationError(f"--seed must be a whole number >= 0; got {seed}. Example: --seed 42")
         if from_options is not None and sweep_file is not None:
             raise SimulationError("give the sweep either as a SWEEP file or with --grid/--draw, not both")
         summaries = None
