@@ -11,7 +11,6 @@ import math
 from dataclasses import dataclass, field
 from typing import Any
 
-from .sweep_section import check_sweep_section
 from ..errors import Diagnostic
 from ..expr import Expression
 from ..source import SourceDocument
@@ -27,6 +26,7 @@ from .mechanism import Mechanism, read_mechanism
 from .names import KIND, NAMED_SECTIONS, RATE_SUFFIX, article, did_you_mean, name_problem, rate_name
 from .constraints import read_constraints
 from .stop_conditions import read_stop_conditions
+from .sweep_section import check_sweep_section
 from .valid_model import StopCondition
 
 
