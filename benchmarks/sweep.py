@@ -175,10 +175,15 @@ def main(argv: list[str] | None = None) -> None:
                                                       / figures["mechc_energy_summary_1"]["pendulum_seconds_per_second"])  # fmt: skip
     figures["mechc_scaling_1_to_2"] = figures["mechc_2"]["pendulum_seconds_per_second"] / figures["mechc_1"]["pendulum_seconds_per_second"]
     figures["mujoco_scaling_1_to_2"] = figures["mujoco_2"]["pendulum_seconds_per_second"] / figures["mujoco_1"]["pendulum_seconds_per_second"]
+    print(json.dumps({k: {n: v for n, v in f.items() if n != "table"} if isinstance(f, dict) else f
+                      for k, f in figures.items()}), file=sys.stderr)  # fmt: skip  (kept if a later part fails)
     if not args.skip_dask:
         print("dask LocalCluster, 2 workers...", file=sys.stderr)
-        figures["dask"] = dask_sweep(model, args.runs, figures["mechc_2"]["table"])
-        figures["dask"]["overhead"] = figures["dask"]["wall_s"] / figures["mechc_2"]["wall_s"] - 1.0
+        try:
+            figures["dask"] = dask_sweep(model, args.runs, figures["mechc_2"]["table"])
+            figures["dask"]["overhead"] = figures["dask"]["wall_s"] / figures["mechc_2"]["wall_s"] - 1.0
+        except Exception as error:  # e.g. mechc edited meanwhile: the workers' content hash differs (refused)
+            figures["dask"] = {"error": str(error)}
     for threads in (1, 2):
         figures[f"mechc_{threads}"].pop("table")
     if not args.skip_memory:
