@@ -12,6 +12,7 @@ given in :class:`SummaryContext`, with *did you mean* hints.
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 from typing import Any, Collection
 
@@ -23,6 +24,7 @@ from .reductions import REDUCTIONS, reduction_forms
 from .summary import Quantity, Summary
 
 SUMMARY_KEYS = ("name", "quantity", "reduction")
+_DOTTED = re.compile(r"[A-Za-z][A-Za-z0-9_]*\.[A-Za-z][A-Za-z0-9_]*")
 
 
 @dataclass(frozen=True)
@@ -55,7 +57,9 @@ def read_summary(reader: ExpressionReader, loc: tuple, item: Any, context: Summa
         name = None
     reduction, argument, ok = _reduction(reader, loc, item, context, what)
     quantity = None
-    if reduction is not None and reduction.argument == "stop":
+    reads_no_quantity = isinstance(item.get("reduction"), dict) and any(
+        getattr(REDUCTIONS.get(str(key)), "argument", None) == "stop" for key in item["reduction"])
+    if reads_no_quantity:
         if "quantity" in item:
             diagnostics.append(Diagnostic(f"`time_of` measures a time and reads no `quantity`",
                                           source.key_span(loc + ("quantity",)), "remove `quantity`"))  # fmt: skip
@@ -73,14 +77,15 @@ def read_summary(reader: ExpressionReader, loc: tuple, item: Any, context: Summa
 
 
 def read_quantity(reader: ExpressionReader, loc: tuple, value: Any, context: SummaryContext) -> Quantity | None:
-    """A column name as it is (also ``link1.x``), otherwise an expression of columns, ``t`` and parameters."""
-    if isinstance(value, str) and value.strip() in context.columns:
-        return Quantity(value.strip())
-    if isinstance(value, str) and "." in value and not value.strip()[:1].isdigit():
-        close = did_you_mean(value.strip(), context.columns)
-        if close and all(ch.isalnum() or ch in "._" for ch in value.strip()):
-            reader.diagnostics.append(Diagnostic(f"unknown column `{value.strip()}`", reader.source.span(loc), close))
-            return None
+    """A column name as it is (also a body column ``link1.x``), otherwise an expression of columns, ``t`` and parameters."""
+    text = value.strip() if isinstance(value, str) else value
+    if isinstance(text, str) and text in context.columns:
+        return Quantity(text)
+    if isinstance(text, str) and _DOTTED.fullmatch(text):  # meant as a body column: the parser would say "attribute"
+        hint = did_you_mean(text, context.columns) or "body columns are `<body>.x`, `.y`, `.z`, `.qw`, ..., `.phi`, " \
+            "`.theta`, `.psi`, `.wx`, `.wy`, `.wz` of the model's bodies"
+        reader.diagnostics.append(Diagnostic(f"unknown column `{text}`", reader.source.span(loc), hint))
+        return None
     expression = reader.read(loc, value, context.expression_names)
     if expression is None:
         if not isinstance(value, (str, int, float)) or isinstance(value, bool):
