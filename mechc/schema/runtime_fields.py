@@ -46,6 +46,8 @@ RUNTIME_FIELDS: tuple[tuple[str, ...], ...] = (
     ("simulate", "constraint_tolerance"),
     # What a finished run must satisfy: read by `mechc check` after the run.
     ("checks",),
+    # Which runs `mechc sweep` makes and what it reports: read after compilation only.
+    ("sweep",),
 )
 
 DEFAULT_VALUE_FIELDS: tuple[tuple[str, ...], ...] = (
