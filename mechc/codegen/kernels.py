@@ -20,6 +20,8 @@ from __future__ import annotations
 import symengine as se
 
 from ..derive import EquationsOfMotion
+from .directional_derivative import forward_derivative
+from .partial_sums import running_sums
 from .pose_kernel import body_poses_source
 from .printer import PythonPrinter, bounded_statements
 from .solve_helpers import (
@@ -77,13 +79,13 @@ class _KernelWriter:
             lines.append(f"    {prefix}{k} = {printer(expression)}")
         return lines, [printer(e) for e in reduced]
 
-    def sequence(self, steps, results, *, prefix: str, loaded: set) -> tuple[list[str], list[str]]:
+    def sequence(self, steps, results, *, prefix: str, loaded: set, known=None) -> tuple[list[str], list[str]]:
         """Lines assigning each (symbol, expression) of ``steps`` in order to ``<prefix>k``; and the
-        source of each of ``results`` (expressions of the steps' symbols).
+        source of each of ``results`` (expressions of the steps' symbols); ``known`` as for ``body``.
 
         No CSE: each step is a few operations on earlier ones, and LLVM merges repeats."""
         steps, results = bounded_statements(list(steps), list(results))  # source that compiles
-        names = dict(self.names)
+        names = {**self.names, **(known or {})}
         printer = PythonPrinter(names, arrays=self.arrays)
         lines = []
 
@@ -277,26 +279,35 @@ def _observe(eom: EquationsOfMotion, writer: _KernelWriter) -> str:
     known = {}
     if eom.uses_unknowns_after_solve:
         known = {symbol: f"rates[{n + i}]" for i, symbol in enumerate(eom.solve.unknowns)}
+    kinetic, energy, hamiltonian, lines, loaded = eom.kinetic, eom.energy, eom.hamiltonian, [], set()
     if balance.gradient is None:  # ∂H/∂x·ẋ = d/dε H(t, x + ε ẋ) at ε = 0, with ẋ = rates[:n]
         directions = tuple(se.Dummy(f"xdot{i}") for i in range(n))
-        epsilon = se.Dummy("epsilon")
-        shifted = _basic(eom.hamiltonian).xreplace({x: x + epsilon * d for x, d in zip(eom.state, directions)})
-        along = [shifted.diff(epsilon).xreplace({epsilon: se.Integer(0)})]
         known = {**known, **{d: f"rates[{i}]" for i, d in enumerate(directions)}}
+        rest = eom.hamiltonian
+        tree = eom.tree_energy
+        if tree is not None:  # a tree of bodies: T_bodies and its rate by the recursion's named steps
+            lines, kinetic, energy, hamiltonian, rate = _tree_energy_lines(eom, writer, tree, directions, known, loaded)
+            rest = tree.hamiltonian_rest
+        epsilon = se.Dummy("epsilon")
+        shifted = _basic(rest).xreplace({x: x + epsilon * d for x, d in zip(eom.state, directions)})
+        along = [shifted.diff(epsilon).xreplace({epsilon: se.Integer(0)})]
+        if tree is not None:
+            along = [along[0] + rate]
     else:
         along = list(balance.gradient)
     expressions = [
-        eom.kinetic,
+        kinetic,
         eom.potential,
-        eom.energy,
-        eom.hamiltonian,
+        energy,
+        hamiltonian,
         balance.supplied,
         balance.explicit_time,
         balance.time_derivative,
         *along,
         *named,
     ]
-    lines, results = writer.body(expressions, known=known)
+    body, results = writer.body(expressions, known=known, loaded=loaded)
+    lines += body
     T, V, E, H, supplied, explicit_time, dH_dt = results[:7]
     gradient = results[7 : 7 + len(along)]
     values = results[7 + len(along) :]
@@ -316,6 +327,22 @@ def _observe(eom: EquationsOfMotion, writer: _KernelWriter) -> str:
     ]
     body += [f"    out[{6 + k}] = {value}" for k, value in enumerate(values)]
     return "\n".join(["def observe(t, x, p, rates, out):", *body, "    return 0"])
+
+
+def _tree_energy_lines(eom: EquationsOfMotion, writer: _KernelWriter, tree, directions, known: dict, loaded: set):
+    """Lines computing T_bodies (``_kT``) and its rate along ẋ (``_kdT``) from the recursion's
+    steps, the rate in forward mode (``directional_derivative``); and T, E, H and dT_bodies/dt
+    as expressions of them (``known`` gets their names)."""
+    direction = dict(zip(eom.state, directions))
+    steps = running_sums(tree.steps)
+    rate_steps, rate = forward_derivative(steps, tree.kinetic, direction)
+    lines, (value, value_rate) = writer.sequence(steps + rate_steps, [tree.kinetic, rate], prefix="_k",
+                                                 loaded=loaded, known=known)  # fmt: skip
+    lines += [f"    _kT = {value}", f"    _kdT = {value_rate}"]
+    bodies, bodies_rate = se.Dummy("T_bodies"), se.Dummy("T_bodies_dot")
+    known.update({bodies: "_kT", bodies_rate: "_kdT"})
+    kinetic = bodies + _basic(tree.kinetic_rest)
+    return lines, kinetic, kinetic + _basic(eom.potential), bodies + _basic(tree.hamiltonian_rest), bodies_rate
 
 
 def _events(eom: EquationsOfMotion, writer: _KernelWriter) -> str:

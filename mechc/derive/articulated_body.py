@@ -62,6 +62,10 @@ class RecursiveSolve:
     # the initial state): its own steps, and M[i][j] for i ≥ j in the order (0,0), (1,0), (1,1), ...
     mass_steps: tuple[tuple[Any, Any], ...] = ()
     mass_entries: tuple[Any, ...] = ()
+    # T of the bodies, ½ Σ v_iᵀ I_i v_i over the recursion's spatial velocities (frame-invariant,
+    # so the same T as eq. 4.48 of the expanded form): its own steps and the symbol they end in.
+    kinetic_steps: tuple[tuple[Any, Any], ...] = ()
+    kinetic: Any = None
 
 
 @dataclass(frozen=True)
@@ -77,6 +81,10 @@ class _Node:
     axis: tuple | None
     coordinate: int | None  # index into q
     inertia: tuple | None
+    # the body's mass, centre of mass (from the node origin) and I_C, in world axes: for T
+    mass: Any = None
+    centre: tuple | None = None
+    inertia_c: tuple | None = None
 
 
 def tree_nodes(record: "_Recorder", bodies: Sequence[Body], coordinates: Sequence, time) -> list[_Node] | None:
@@ -141,11 +149,12 @@ def _add_body(record, nodes: list[_Node], frames: list, parent: int | None, body
         else:
             motion = None
         frames.append(rotation)
-        inertia = None
+        inertia = mass = centre = inertia_c = None
         if k == len(chain) - 1:
             R = record.matrix(rotation.matrix())
-            inertia = _spatial_inertia(record, body.mass, mat_vec(R, body.centre_of_mass), mat_mul(R, mat_mul(body.inertia, transpose(R))))
-        nodes.append(_Node(parent, record.vector(shift), motion, coordinate, inertia))
+            mass, centre, inertia_c = body.mass, mat_vec(R, body.centre_of_mass), mat_mul(R, mat_mul(body.inertia, transpose(R)))
+            inertia = _spatial_inertia(record, mass, centre, inertia_c)
+        nodes.append(_Node(parent, record.vector(shift), motion, coordinate, inertia, mass, centre, inertia_c))
         parent = len(nodes) - 1
     return parent
 
@@ -349,7 +358,30 @@ def articulated_body_solve(bodies: Sequence[Body], coordinates, rates, time, gra
     ordered = tuple(values[i] for i in range(len(coordinates)))
     pivots = tuple(D[k] for k in range(n) if D[k] is not None)
     mass = _composite_rigid_body(record, nodes, inertia, len(coordinates))
-    return RecursiveSolve(_needed(record.steps, ordered + pivots), pivots, ordered, _needed(record.steps, mass), mass)
+    kinetic = _kinetic_energy(record, nodes, velocity)  # recorded last: the steps above stay as they were
+    return RecursiveSolve(_needed(record.steps, ordered + pivots), pivots, ordered, _needed(record.steps, mass), mass,
+                          _needed(record.steps, (kinetic,)), kinetic)  # fmt: skip
+
+
+def _kinetic_energy(record: _Recorder, nodes: list[_Node], velocity: list) -> Any:
+    """T = Σ ½ m |v_C|² + ½ ωᵀ I_C ω (eq. 4.48) over the bodies, with v_C = v + ω × c from each
+    node's spatial velocity (ω; v) at its origin and the centre of mass c from there, all in world
+    axes: O(n) named steps instead of the O(n²)-term expansion of T."""
+    parts = []
+    for node, v in zip(nodes, velocity):
+        if node.inertia is None:
+            continue
+        w, u = v[:3], v[3:]
+        centre = record.vector(add(u, cross(w, record.vector(node.centre))))
+        part = node.mass * _dot3(centre, centre)
+        inertia_c = tuple(tuple(record(e) for e in row) for row in node.inertia_c)
+        part += _dot3(w, tuple(_dot3(row, w) for row in inertia_c))
+        parts.append(record(part))
+    return record(se.Add(*parts) / 2) if parts else se.Integer(0)
+
+
+def _dot3(u, v):
+    return sum((a * b for a, b in zip(u, v) if a != ZERO and b != ZERO), ZERO)
 
 
 def _composite_rigid_body(record: _Recorder, nodes: list[_Node], inertia: list, n: int) -> tuple:

@@ -90,6 +90,22 @@ class HamiltonianStructure:
 
 
 @dataclass(frozen=True)
+class TreeEnergy:
+    """T and H of a tree of bodies as the observe kernel evaluates them, in O(n) named steps.
+
+    ``steps`` (symbol, expression) in order end in ``kinetic``, T of the bodies
+    (½ Σ vᵀ I v of the articulated-body recursion's velocities); then T = kinetic +
+    ``kinetic_rest`` and H = kinetic + ``hamiltonian_rest`` (V of gravity − L₀), equal to the
+    ``EquationsOfMotion``'s expanded ``kinetic`` and ``hamiltonian``, which stay the statement.
+    """
+
+    steps: tuple[tuple[Any, Any], ...]
+    kinetic: Any
+    kinetic_rest: Any
+    hamiltonian_rest: Any
+
+
+@dataclass(frozen=True)
 class EquationsOfMotion:
     """``A v = b`` (optional), then ``ẋ = rates(t, x, p, v)``; plus energies and observed quantities.
 
@@ -125,6 +141,8 @@ class EquationsOfMotion:
     # The solve's unknowns by the articulated-body algorithm (a RecursiveSolve): how the rhs kernel
     # evaluates M q̈ = f of a tree of bodies in O(n) (derive/articulated_body.py).
     recursive_solve: Any = None
+    # T and H of that tree as the observe kernel evaluates them (a TreeEnergy), None otherwise.
+    tree_energy: TreeEnergy | None = None
     # M = ∂²T/∂q̇² (eq. 4.79), the mass matrix of the velocities, or None for a formulation without one
     # (an explicit H(q, p), a port-Hamiltonian state). With constraints the solve's matrix is the KKT
     # matrix [[M, −Gᵀ], [G, 0]] (eq. 4.87); M is what must be positive definite.

@@ -15,7 +15,7 @@ import symengine as se
 
 from ..errors import Diagnostic, ModelError
 from ..system import MechanicalSystem
-from .equations_of_motion import EnergyBalance, EquationsOfMotion, LinearSolve
+from .equations_of_motion import EnergyBalance, EquationsOfMotion, LinearSolve, TreeEnergy
 from .state_layout import StateLayout
 
 
@@ -49,6 +49,7 @@ def derive_lagrange(system: MechanicalSystem, *, location=None) -> EquationsOfMo
     if hamiltonian is None:
         hamiltonian = sum((momenta[i] * qd[i] for i in range(n)), se.Integer(0)) - L
     state = tuple(q) + tuple(qd)
+    recursive = _recursive_solve(system)
     balance = EnergyBalance(
         supplied=sum((qd[i] * system.forces[i] for i in range(n)), se.Integer(0)),
         explicit_time=-L.diff(t),
@@ -82,7 +83,8 @@ def derive_lagrange(system: MechanicalSystem, *, location=None) -> EquationsOfMo
         observed_extra={k: e.xreplace(dict(zip(system.accelerations, accelerations)))
                         for k, e in system.observed_extra.items()},  # fmt: skip
         body_poses=system.body_poses,
-        recursive_solve=_recursive_solve(system),
+        recursive_solve=recursive,
+        tree_energy=_tree_energy(system, recursive),
         mass_matrix=tuple(tuple(row) for row in mass),
         layout=StateLayout(positions=tuple(q), velocities=tuple(qd)),
     )
@@ -101,6 +103,17 @@ def _recursive_solve(system: MechanicalSystem):
     used = L0.free_symbols
     tau = tuple(f + (L0.diff(c) if c in used else se.Integer(0)) for f, c in zip(system.forces, system.coordinates))
     return articulated_body_solve(tree.bodies, system.coordinates, system.rates, system.time, tree.gravity, tau)
+
+
+def _tree_energy(system: MechanicalSystem, recursive) -> TreeEnergy | None:
+    """T and H by the recursion's velocities, when the system's T and H are still those the tree
+    was built with (nothing replaced them since; see ``RigidBodyTree``)."""
+    tree = system.tree
+    if recursive is None or recursive.kinetic is None or tree.hamiltonian_rest is None:
+        return None
+    if system.kinetic is not tree.kinetic or system.hamiltonian is not tree.hamiltonian:
+        return None
+    return TreeEnergy(recursive.kinetic_steps, recursive.kinetic, tree.kinetic_rest, tree.hamiltonian_rest)
 
 
 def _require_rate_independent_mass(system: MechanicalSystem, mass, location) -> None:

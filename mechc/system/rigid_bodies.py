@@ -147,7 +147,13 @@ def with_mechanism(system: MechanicalSystem, mechanism, symbols) -> MechanicalSy
         if a is not None:
             observed_extra.update(zip(names[6:], a))
 
-    tree = RigidBodyTree(tuple(bodies), gravity, extra) if not set(qd) & extra.free_symbols else None
+    tree = None
+    if not set(qd) & extra.free_symbols:
+        # H = Σ (pᵀq̇ − T)_body + V_g + pᵀ₀q̇ − L₀; each body's part is its T when nothing moves with t
+        # (what the articulated-body algorithm requires), so H = T_bodies + (V_g − L₀) there.
+        tree = RigidBodyTree(tuple(bodies), gravity, extra, kinetic_rest=system.kinetic,
+                             hamiltonian_rest=derived.potential + extra_hamiltonian, kinetic=kinetic,
+                             hamiltonian=hamiltonian)  # fmt: skip
     stops = list(system.stop_conditions)
     for body in bodies:
         if body.joint.kind == "free":
@@ -183,6 +189,13 @@ class RigidBodyTree:
     bodies: tuple[Body, ...]
     gravity: tuple
     hand_written: object
+    # T = T_bodies + kinetic_rest and H = T_bodies + hamiltonian_rest, for the system's ``kinetic``
+    # and ``hamiltonian`` (these objects), when the algorithm applies: the observe kernel then takes
+    # T_bodies as ½ Σ vᵀ I v of the recursion's velocities instead of the expanded T.
+    kinetic_rest: object = 0
+    hamiltonian_rest: object = None
+    kinetic: object = None
+    hamiltonian: object = None
 
 
 def _bias_forces(bodies, derived, extra, extra_momenta, q, qd, t, gravity) -> tuple:
