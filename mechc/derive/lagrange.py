@@ -117,7 +117,13 @@ def _tree_energy(system: MechanicalSystem, recursive) -> TreeEnergy | None:
 
 
 def _require_rate_independent_mass(system: MechanicalSystem, mass, location) -> None:
-    """The mass-matrix form needs T quadratic in the rates: M = ∂²L/∂q̇² free of q̇."""
+    """The mass-matrix form needs T quadratic in the rates: M = ∂²L/∂q̇² free of q̇.
+
+    Nothing to check for a tree of bodies whose hand-written L₀ has no rates (``system.tree``):
+    every body's velocity is J(q, t) q̇ + b(q, t), so M = Σ Jᵀ M_body J has no q̇ in it (the
+    check walked every entry of M: 0.7 s of the derivation of a 40-link chain)."""
+    if system.tree is not None:
+        return
     rates = set(system.rates)
     problems = []
     for i, row in enumerate(mass):
