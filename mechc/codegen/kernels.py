@@ -141,7 +141,9 @@ def _rhs_body(eom: EquationsOfMotion, writer: _KernelWriter) -> tuple[list[str],
     if recursive is not None and (solve is None or not solve.positive_definite or len(recursive.values) != len(solve.unknowns)):
         raise AssertionError("a recursive solve stands only for M q̈ = f")  # pragma: no cover - derive never builds one
     if recursive is not None:
-        body, results = writer.sequence(recursive.steps, recursive.pivots + recursive.values, prefix="_a", loaded=loaded)
+        # angle sums of a chain as running sums: O(n) additions instead of O(n²) (``partial_sums``)
+        steps = running_sums(recursive.steps)
+        body, results = writer.sequence(steps, recursive.pivots + recursive.values, prefix="_a", loaded=loaded)
         lines += body
         for pivot in results[: len(recursive.pivots)]:  # D_i ≥ 0; 0 where a subtree has no inertia about its axis
             lines += [f"    if not {pivot} > 0.0:", f"        return {SINGULAR_MASS_MATRIX}"]

@@ -4,8 +4,11 @@ A chain of rotations about one axis leaves cos(θ₁ + … + θ_k) and sin(θ₁
 steps of link k (``kinematics.tree.ChainRotation`` folds the angles): k − 1 additions each,
 O(n²) over a chain of n links, and as much again in their derivatives. :func:`running_sums`
 names every sum of symbols that is a function's argument as the largest sum named before it
-that it contains plus the rest, so that a chain pays O(n). The sums are the same numbers up to
-the order of their additions (the last bits).
+that it contains plus the rest, so that a chain pays O(n). The rhs and observe kernels of a
+tree of bodies take the recursion's steps through it (the 50-link chain's rhs: 9,828 -> 7,429
+operations). The sums are the same numbers up to the order of their additions (the last bits):
+a chain of three or more links about one axis rounds differently from before; no shipped model
+has one (their trajectories are bit for bit the same).
 """
 
 from __future__ import annotations
