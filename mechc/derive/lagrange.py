@@ -15,7 +15,7 @@ import symengine as se
 
 from ..errors import Diagnostic, ModelError
 from ..system import MechanicalSystem
-from .equations_of_motion import EnergyBalance, EquationsOfMotion, LinearSolve
+from .equations_of_motion import EnergyBalance, EquationsOfMotion, LinearSolve, TreeEnergy
 from .state_layout import StateLayout
 from ..system.internal_symbols import internal_symbol
 
@@ -50,6 +50,7 @@ def derive_lagrange(system: MechanicalSystem, *, location=None) -> EquationsOfMo
     if hamiltonian is None:
         hamiltonian = sum((momenta[i] * qd[i] for i in range(n)), se.Integer(0)) - L
     state = tuple(q) + tuple(qd)
+    recursive = _recursive_solve(system)
     balance = EnergyBalance(
         supplied=sum((qd[i] * system.forces[i] for i in range(n)), se.Integer(0)),
         explicit_time=-L.diff(t),
@@ -83,7 +84,8 @@ def derive_lagrange(system: MechanicalSystem, *, location=None) -> EquationsOfMo
         observed_extra={k: e.xreplace(dict(zip(system.accelerations, accelerations)))
                         for k, e in system.observed_extra.items()},  # fmt: skip
         body_poses=system.body_poses,
-        recursive_solve=_recursive_solve(system),
+        recursive_solve=recursive,
+        tree_energy=_tree_energy(system, recursive),
         mass_matrix=tuple(tuple(row) for row in mass),
         layout=StateLayout(positions=tuple(q), velocities=tuple(qd)),
     )
@@ -104,8 +106,25 @@ def _recursive_solve(system: MechanicalSystem):
     return articulated_body_solve(tree.bodies, system.coordinates, system.rates, system.time, tree.gravity, tau)
 
 
+def _tree_energy(system: MechanicalSystem, recursive) -> TreeEnergy | None:
+    """T and H by the recursion's velocities, when the system's T and H are still those the tree
+    was built with (nothing replaced them since; see ``RigidBodyTree``)."""
+    tree = system.tree
+    if recursive is None or recursive.kinetic is None or tree.hamiltonian_rest is None:
+        return None
+    if system.kinetic is not tree.kinetic or system.hamiltonian is not tree.hamiltonian:
+        return None
+    return TreeEnergy(recursive.kinetic_steps, recursive.kinetic, tree.kinetic_rest, tree.hamiltonian_rest)
+
+
 def _require_rate_independent_mass(system: MechanicalSystem, mass, location) -> None:
-    """The mass-matrix form needs T quadratic in the rates: M = ∂²L/∂q̇² free of q̇."""
+    """The mass-matrix form needs T quadratic in the rates: M = ∂²L/∂q̇² free of q̇.
+
+    Nothing to check for a tree of bodies whose hand-written L₀ has no rates (``system.tree``):
+    every body's velocity is J(q, t) q̇ + b(q, t), so M = Σ Jᵀ M_body J has no q̇ in it (the
+    check walked every entry of M: 0.7 s of the derivation of a 40-link chain)."""
+    if system.tree is not None:
+        return
     rates = set(system.rates)
     problems = []
     for i, row in enumerate(mass):
