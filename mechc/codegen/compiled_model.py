@@ -58,7 +58,11 @@ class CompiledModel:
     def initial_state_at(self, p: np.ndarray) -> np.ndarray:
         """x(0) at the parameter vector ``p``: ``initial_state`` unless an initial value is an
         expression of parameters that ``p`` changes (``initial: pi/2 - alpha`` with ``alpha`` set)."""
-        if self.model is None or not getattr(self.model, "initial_expressions", None):
+        if self.model is None:
+            return self.initial_state
+        from .initial_state import has_attitude_expressions
+
+        if not getattr(self.model, "initial_expressions", None) and not has_attitude_expressions(self.model):
             return self.initial_state
         p = np.asarray(p, dtype=np.float64)
         if np.array_equal(p, self.parameter_defaults):

@@ -29,6 +29,39 @@ def initial_values(model, p: np.ndarray) -> dict[str, float]:
     return values
 
 
+def has_attitude_expressions(model) -> bool:
+    """Whether a quaternion joint's initial value is an expression of the parameters (evaluated per run)."""
+    from ..schema.dynamics import mechanism_of
+
+    mechanism = mechanism_of(model.dynamics)
+    return mechanism is not None and any(not isinstance(c, float) for body in mechanism.bodies
+                                         for _, values in body.joint.initial for c in values)  # fmt: skip
+
+
+def attitude_initial_values(model, p: np.ndarray) -> tuple[list[float], list[float]]:
+    """The initial quaternions (normalised; from `zyx` by eq. 2.64; default the joint frame's attitude) and
+    body angular velocities of the quaternion joints, body by body, at the parameter vector ``p``."""
+    from ..expr import evaluate
+    from ..kinematics.quaternion import from_zyx, normalised
+    from ..schema.dynamics import mechanism_of
+
+    mechanism = mechanism_of(model.dynamics)
+    if mechanism is None:
+        return [], []
+    at = dict(zip(model.parameters, (float(v) for v in p)))
+    number = lambda c: c if isinstance(c, float) else float(evaluate(c, at))  # noqa: E731
+    quaternions: list[float] = []
+    omegas: list[float] = []
+    for body in mechanism.bodies:
+        if body.joint.attitude != "quaternion":
+            continue
+        given = {key: [number(c) for c in values] for key, values in body.joint.initial}
+        q = given.get("quaternion") or (from_zyx(*given["zyx"]) if "zyx" in given else (1.0, 0.0, 0.0, 0.0))
+        quaternions += list(normalised(q))
+        omegas += given.get("angular_velocity", [0.0, 0.0, 0.0])
+    return quaternions, omegas
+
+
 def initial_state(model, module, p: np.ndarray) -> np.ndarray:
     """x(0) at the parameter vector ``p``, in the layout of the generated module."""
     values = initial_values(model, p)
@@ -39,6 +72,9 @@ def initial_state(model, module, p: np.ndarray) -> np.ndarray:
     if isinstance(plant, Hamiltonian):
         return np.array(q0 + [values["p_" + q] for q in model.coordinates], dtype=np.float64)
     rates = [values[rate_name(q)] for q in model.coordinates]
+    quaternions, omegas = attitude_initial_values(model, p)
+    if quaternions:
+        return np.array(q0 + quaternions + rates + omegas, dtype=np.float64)
     if isinstance(plant, LegendreTransform):
         momenta = np.zeros(len(q0))
         module.initial_momenta(0.0, np.array(q0 + rates, dtype=np.float64), np.asarray(p, dtype=np.float64), momenta)

@@ -21,6 +21,8 @@ from .state_layout import StateLayout
 
 def derive_lagrange(system: MechanicalSystem, *, location=None) -> EquationsOfMotion:
     """Derive M q̈ = f with p = ∂L/∂q̇ (4.142), H = pᵀq̇ − L (4.141) and the power balance (4.161)."""
+    if system.attitudes:
+        return _derive_with_attitudes(system, location=location)
     q, qd, t, L = system.coordinates, system.rates, system.time, system.lagrangian
     n = len(q)
     if system.momenta is not None:  # from bodies: p = Σ Jᵀ M_body v and M = Σ Jᵀ M_body J
@@ -85,6 +87,72 @@ def derive_lagrange(system: MechanicalSystem, *, location=None) -> EquationsOfMo
         recursive_solve=_recursive_solve(system),
         mass_matrix=tuple(tuple(row) for row in mass),
         layout=StateLayout(positions=tuple(q), velocities=tuple(qd)),
+    )
+
+
+def _derive_with_attitudes(system: MechanicalSystem, *, location=None) -> EquationsOfMotion:
+    """Kane's equations M(q) u̇ + h(q, u) = Q in the velocities u = (q̇, ω) of a tree with quaternion attitudes.
+
+    The positions are (q, quaternions) with q̇ = N(q) u, N = diag(I, ½ Ξ(q_b), …) (``state_layout``); M, h and
+    Q come from the bodies with the partial velocities ∂v/∂u (``system/rigid_bodies.py``), the power of the
+    forces is uᵀQ, and each quaternion keeps |q_b|² − 1 = 0, an invariant of the layout (projection).
+    """
+    from ..kinematics.quaternion import xi
+    from .state_layout import unit_norm
+
+    positions, velocities, t = system.positions, system.velocities, system.time
+    mass = [list(row) for row in system.mass_matrix]
+    _require_rate_independent_mass(system, mass, location)
+    n, nq = len(velocities), len(positions)
+    zero, half = se.Integer(0), se.Rational(1, 2)
+    kinematics = [[zero] * n for _ in range(nq)]
+    for i in range(len(system.coordinates)):
+        kinematics[i][i] = se.Integer(1)
+    row, column = len(system.coordinates), len(system.coordinates)
+    invariants = []
+    for attitude in system.attitudes:
+        for k, entries in enumerate(xi(attitude.quaternion)):
+            for j, e in enumerate(entries):
+                kinematics[row + k][column + j] = half * e
+        invariants.append(unit_norm(attitude.body + "_attitude", attitude.quaternion, positions))
+        row, column = row + 4, column + 3
+    layout = StateLayout(positions=positions, velocities=velocities,
+                         kinematics=tuple(map(tuple, kinematics)), invariants=tuple(invariants))  # fmt: skip
+    forcing = tuple(system.forces[i] - system.bias_forces[i] for i in range(n))
+    accelerations = system.accelerations
+    unknown_names = tuple(f"{name}_ddot" for name in system.coordinate_names) + tuple(
+        f"{name}_dot" for a in system.attitudes for name in a.angular_velocity_names)
+    L = system.lagrangian
+    balance = EnergyBalance(
+        supplied=sum((u * f for u, f in zip(velocities, system.forces)), zero),
+        explicit_time=-L.diff(t),
+        gradient=None,
+        time_derivative=system.hamiltonian.diff(t),
+    )
+    return EquationsOfMotion(
+        formulation="lagrange",
+        name=system.name,
+        time=t,
+        state=layout.state,
+        state_names=system.position_names + system.velocity_names,
+        coordinate_names=system.coordinate_names,
+        parameters=system.parameters,
+        parameter_names=system.parameter_names,
+        solve=LinearSolve(unknowns=accelerations, unknown_names=unknown_names, matrix=tuple(map(tuple, mass)),
+                          rhs=forcing, positive_definite=True),  # fmt: skip
+        rates=layout.position_rates() + accelerations,
+        kinetic=system.kinetic,
+        potential=system.potential,
+        hamiltonian=system.hamiltonian,
+        energy_balance=balance,
+        inputs=system.inputs,
+        outputs=system.outputs,
+        stop_conditions=system.stop_conditions,
+        observed_extra=dict(system.observed_extra),
+        body_poses=system.body_poses,
+        recursive_solve=None,
+        mass_matrix=tuple(map(tuple, mass)),
+        layout=layout,
     )
 
 

@@ -14,6 +14,10 @@ with u = q̇), but needs only 3-vectors per body and dot products with the Jacob
 that M = Σ m J_vᵀ J_v + J_ωᵀ I_C J_ω is made of: the generated code computes J and the
 bias accelerations once and CSE shares them, instead of differentiating T, a sum over
 all bodies, by every coordinate.
+
+With velocities u that are not the rates (a quaternion attitude, q̇ = N(q) u) this is Kane's
+method: ``rates`` passed to ``bias_acceleration`` are then the position rates q̇ = N(q) u, the
+Jacobians the partial velocities ∂v/∂u, and h has one entry per velocity.
 """
 
 from __future__ import annotations
@@ -43,7 +47,7 @@ def bias_acceleration(vector, coordinates, rates, time):
 
 def bias_forces(bodies: Sequence[Body], motions: dict[str, BodyMotion], coordinates, rates, time, gravity) -> tuple:
     """h_i of M q̈ + h = Q (see the module docstring), one entry per coordinate."""
-    n = len(coordinates)
+    n = len(next(iter(motions.values())).angular) if motions else len(coordinates)  # one entry per velocity
     h = [ZERO] * n
     for body in bodies:
         motion = motions[body.name]

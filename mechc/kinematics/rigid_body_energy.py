@@ -9,6 +9,11 @@ cheap, the expressions are linear in q̇). Then
     M = Σ m J_vᵀ J_v + J_ωᵀ I_C J_ω,   p = ∂T/∂q̇ = Σ m J_vᵀ v_C + J_ωᵀ I_C ω^b
 
 so the Lagrange derivation gets M and p without differentiating one large T twice.
+
+With velocities u that are not the rates of the positions (a quaternion attitude with its
+body angular velocity ω, q̇ = N(q) u, ``derive/state_layout.py``) the same formulas hold with
+the partial velocities J_v = ∂v_C/∂u, J_ω = ∂ω^b/∂u (Kane's method) and p = ∂T/∂u: the
+functions take ``position_rates`` q̇ = N(q) u, and ``rates`` are then the velocities u.
 """
 
 from __future__ import annotations
@@ -43,17 +48,22 @@ class RigidBodyEnergy:
     hamiltonian: Any  # pᵀq̇ − L in compact form, see rigid_body_energy
 
 
-def body_motion(body: Body, frame: Frame, coordinates, rates, time) -> BodyMotion:
-    """r_C = r + R c, its velocity and the Jacobians J_v, J_ω of one body."""
+def body_motion(body: Body, frame: Frame, coordinates, rates, time, position_rates=None) -> BodyMotion:
+    """r_C = r + R c, its velocity and the Jacobians J_v, J_ω of one body (per velocity in ``rates``)."""
     centre = add(frame.origin, mat_vec(frame.rotation, body.centre_of_mass))
     used = set().union(*(c.free_symbols for c in centre))
-    linear = tuple(
-        tuple(c.diff(q) for c in centre) if q in used else None for q in coordinates
-    )
-    velocity = tuple(
-        sum((j[k] * qd for j, qd in zip(linear, rates) if j is not None), centre[k].diff(time) if time in used else ZERO)
-        for k in range(3)
-    )
+    if position_rates is None:
+        linear = tuple(
+            tuple(c.diff(q) for c in centre) if q in used else None for q in coordinates
+        )
+        velocity = tuple(
+            sum((j[k] * qd for j, qd in zip(linear, rates) if j is not None), centre[k].diff(time) if time in used else ZERO)
+            for k in range(3)
+        )
+    else:
+        velocity = tuple(time_derivative(c, coordinates, position_rates, time) for c in centre)
+        velocity_used = set().union(*(c.free_symbols for c in velocity))
+        linear = tuple(tuple(c.diff(u) for c in velocity) if u in velocity_used else None for u in rates)
     omega = frame.angular_velocity
     omega_used = set().union(*(w.free_symbols for w in omega))
     angular = tuple(tuple(w.diff(qd) for w in omega) if qd in omega_used else None for qd in rates)
@@ -76,15 +86,16 @@ def _rotational(inertia, u, v):
     return total
 
 
-def rigid_body_energy(bodies: Sequence[Body], frames: dict[str, Frame], coordinates, rates, time, gravity) -> RigidBodyEnergy:
-    """T (4.48), V (4.55), M = Σ Jᵀ M_body J and p = ∂T/∂q̇ of the whole tree."""
-    n = len(coordinates)
+def rigid_body_energy(bodies: Sequence[Body], frames: dict[str, Frame], coordinates, rates, time, gravity,
+                      position_rates=None) -> RigidBodyEnergy:  # fmt: skip
+    """T (4.48), V (4.55), M = Σ Jᵀ M_body J and p = ∂T/∂q̇ (∂T/∂u) of the whole tree."""
+    n = len(rates)
     kinetic, potential, hamiltonian = ZERO, ZERO, ZERO
     mass = [[ZERO] * n for _ in range(n)]
     momenta = [ZERO] * n
     motions = {}
     for body in bodies:
-        motion = body_motion(body, frames[body.name], coordinates, rates, time)
+        motion = body_motion(body, frames[body.name], coordinates, rates, time, position_rates)
         motions[body.name] = motion
         m, inertia = body.mass, body.inertia
         kinetic += m * dot(motion.velocity, motion.velocity) / 2 + _rotational(inertia, motion.angular_velocity,
@@ -131,20 +142,33 @@ def point_kinematics(frame: Frame, position: Sequence, coordinates, rates, time,
     return motion_of(r, coordinates, rates, time, accelerations)
 
 
-def motion_of(r, coordinates, rates, time, accelerations=None):
-    """(r, ṙ, r̈) for expressions r(t, q): ṙ by the chain rule, r̈ also along q̇ → q̈."""
-    v = tuple(time_derivative(c, coordinates, rates, time) for c in r)
+def motion_of(r, coordinates, rates, time, accelerations=None, position_rates=None):
+    """(r, ṙ, r̈) for expressions r(t, q): ṙ by the chain rule, r̈ also along q̇ → q̈ (u → u̇).
+
+    ``position_rates`` q̇ = N(q) u when the velocities ``rates`` u are not the rates of the positions."""
+    qdot = rates if position_rates is None else position_rates
+    v = tuple(time_derivative(c, coordinates, qdot, time) for c in r)
     if accelerations is None:
         return tuple(r), v, None
-    a = tuple(time_derivative(c, coordinates, rates, time)
+    a = tuple(time_derivative(c, coordinates, qdot, time)
               + sum((c.diff(qd) * qdd for qd, qdd in zip(rates, accelerations) if qd in c.free_symbols), ZERO)
               for c in v)  # fmt: skip
     return tuple(r), v, a
 
 
-def generalised_force(frame: Frame, position, force_world, torque_body, coordinates, rates, time) -> tuple:
-    """Q_i = F · ∂r_P/∂q_i + τ^b · ∂ω^b/∂q̇_i: the virtual work of a force at P and a torque (4.13)."""
+def generalised_force(frame: Frame, position, force_world, torque_body, coordinates, rates, time,
+                      position_rates=None) -> tuple:  # fmt: skip
+    """Q_i = F · ∂r_P/∂q_i + τ^b · ∂ω^b/∂q̇_i: the virtual work of a force at P and a torque (4.13).
+
+    With velocities u (``position_rates`` q̇ = N(q) u): Q_i = F · ∂v_P/∂u_i + τ^b · ∂ω^b/∂u_i (Kane)."""
     r = add(frame.origin, mat_vec(frame.rotation, position))
+    if position_rates is not None:
+        v = tuple(time_derivative(c, coordinates, position_rates, time) for c in r)
+        used = set().union(*(c.free_symbols for c in v + tuple(frame.angular_velocity)))
+        return tuple((dot(force_world, tuple(c.diff(u) for c in v)) if any(f != ZERO for f in force_world) else ZERO)
+                     + (dot(torque_body, tuple(w.diff(u) for w in frame.angular_velocity))
+                        if any(tq != ZERO for tq in torque_body) else ZERO)
+                     if u in used else ZERO for u in rates)  # fmt: skip
     used = set().union(*(c.free_symbols for c in r))
     omega_used = set().union(*(w.free_symbols for w in frame.angular_velocity))
     forces = []

@@ -7,7 +7,8 @@ the joint's motion (R_j(q), d_j(q)):
     R = R_p R_o R_j,      r = r_p + R_p (offset + R_o d_j)                 (2.63, 2.101)
     ω^b = (R_o R_j)ᵀ ω_p^p + ω_j                                             (2.51, 2.81)
 
-where ω_j is n q̇ for a revolute joint about n and E_d(Θ) Θ̇ for ZYX angles (2.85);
+where ω_j is n q̇ for a revolute joint about n, E_d(Θ) Θ̇ for ZYX angles (2.85) and the
+joint's own velocity states ω (body axes) for a quaternion attitude, R_j = R(q) (``quaternion.py``);
 ω is kept in body coordinates so that T_rot = ½ ωᵀ I_C ω needs no R I Rᵀ (4.49).
 
 Consecutive rotations about the same axis are merged before multiplying out,
@@ -24,21 +25,28 @@ import symengine as se
 
 from ._linear import IDENTITY, basic, ZERO, ZERO_VECTOR, Matrix, Vector, add, is_identity, mat_mul, mat_vec, scale, transpose
 from .euler_rates import body_rate_matrix
+from .quaternion import rotation as quaternion_rotation
 from .rotation import about_axis
 
-JOINT_TYPES = ("revolute", "prismatic", "fixed", "free", "planar")
-JOINT_COORDINATES = {"revolute": 1, "prismatic": 1, "fixed": 0, "free": 6, "planar": 3}
+JOINT_TYPES = ("revolute", "prismatic", "fixed", "free", "planar", "spherical")
+JOINT_COORDINATES = {"revolute": 1, "prismatic": 1, "fixed": 0, "free": 6, "planar": 3, "spherical": 0}
 
 
 @dataclass(frozen=True)
 class Joint:
     """How a body moves in its parent: ``kind`` in JOINT_TYPES; ``axis`` a numeric unit vector
     (revolute, prismatic); ``coordinates`` expressions of q and t: one for revolute and
-    prismatic, (x, y, z, φ, θ, ψ) for free, (x, y, θ) for planar (in the joint's xy plane)."""
+    prismatic, (x, y, z, φ, θ, ψ) for free, (x, y, θ) for planar (in the joint's xy plane).
+
+    A quaternion attitude (``spherical``, and ``free`` with coordinates (x, y, z)) has the state
+    symbols ``quaternion`` (w, x, y, z) and ``angular_velocity`` ω of the body relative to its
+    parent in body axes."""
 
     kind: str
     axis: tuple[float, float, float] | None = None
     coordinates: tuple[Any, ...] = ()
+    quaternion: tuple[Any, ...] = ()
+    angular_velocity: tuple[Any, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -149,6 +157,12 @@ def _child_frame(parent: Frame, body: Body, coordinates, rates, time) -> Frame:
         rotation = rotation.then_axis((0, 0, 1), angle)
         joint_rotation = about_axis((0, 0, 1), angle)
         omega_joint = (ZERO, ZERO, rate(angle))
+    elif joint.quaternion:
+        if joint.kind == "free":
+            origin = add(origin, mat_vec(placed, tuple(joint.coordinates)))
+        joint_rotation = quaternion_rotation(joint.quaternion)
+        rotation = rotation.then_matrix(joint_rotation)
+        omega_joint = tuple(joint.angular_velocity)
     elif joint.kind == "free":
         x, y, z, phi, theta, psi = joint.coordinates
         origin = add(origin, mat_vec(placed, (x, y, z)))

@@ -6,7 +6,9 @@
                            θ = −asin R₂₀, ψ = atan2(R₁₀, R₀₀)
     b.wx b.wy b.wz         angular velocity in world coordinates, by the recursion down the tree (notes §2.14):
                            ω_b = ω_parent + R_b ω_joint, with ω_joint = n θ̇ (revolute, axis n), e_z θ̇ (planar),
-                           E_d(Θ) Θ̇ (free, eq. 2.85), 0 (prismatic, fixed)
+                           E_d(Θ) Θ̇ (free, eq. 2.85), the states ω of a quaternion attitude (spherical,
+                           quaternion free), 0 (prismatic, fixed)
+    b.body_wx b.body_wy b.body_wz   the same angular velocity in the body's own axes, R_bᵀ ω_b (what a gyro reads)
 
 The joint rates θ̇ are the rates ``q_dot`` of the run (a prescribed joint coordinate e(t, q) gets
 ė = ∂e/∂t + Σ ∂e/∂q_i q̇_i, differentiated with symengine). A run without the rates among its columns
@@ -29,7 +31,7 @@ from ..schema.dynamics import mechanism_of
 from .rerun_bodies import body_poses
 
 POSE_SUFFIXES = ("x", "y", "z", "qw", "qx", "qy", "qz", "phi", "theta", "psi")
-RATE_SUFFIXES = ("wx", "wy", "wz")
+RATE_SUFFIXES = ("wx", "wy", "wz", "body_wx", "body_wy", "body_wz")
 DEFAULT_BODY_LIMIT = 6  # up to this many bodies the tables get their columns unless asked not to
 
 
@@ -54,7 +56,8 @@ def body_columns(compiled: Any, run: Any) -> dict[str, np.ndarray]:
         euler = zyx_angles(R)
         values = [poses[:, b, 0], poses[:, b, 1], poses[:, b, 2], q[:, 3], q[:, 0], q[:, 1], q[:, 2], *euler]
         if omegas is not None:
-            values += [omegas[:, b, 0], omegas[:, b, 1], omegas[:, b, 2]]
+            body_axes = np.einsum("kji,kj->ki", R, omegas[:, b])  # Rᵀ ω
+            values += [omegas[:, b, 0], omegas[:, b, 1], omegas[:, b, 2], *body_axes.T]
         columns.update(zip(body_column_names(name, rates=omegas is not None), values))
     return columns
 
@@ -91,7 +94,9 @@ def angular_velocities(compiled: Any, run: Any, rotations: np.ndarray) -> np.nda
         if body.parent is not None:
             omega[:, b] = omega[:, index[body.parent]]
         joint = body.joint
-        if joint.kind == "revolute":
+        if joint.attitude == "quaternion":
+            local = np.column_stack([run.column(n) for n in joint.state_names(body.name)[4:]])
+        elif joint.kind == "revolute":
             (rate,) = (signals.rate(e) for e in joint.coordinates)
             local = np.outer(rate, np.asarray(joint.axis, dtype=np.float64) / np.linalg.norm(joint.axis))
         elif joint.kind == "planar":

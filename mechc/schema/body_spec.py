@@ -16,12 +16,33 @@ from .model import Description, Expression, _Spec
 _KINEMATIC = "Expressions of parameters, coordinates and `t` (no rates)."
 
 
+class JointInitialSpec(_Spec):
+    """The initial attitude and body angular velocity of a joint with a quaternion attitude."""
+
+    quaternion: list[Expression] | None = Field(
+        None, description="Initial unit quaternion [w, x, y, z] of the body in the joint frame (normalised)."
+    )
+    zyx: list[Expression] | None = Field(None, description="Initial attitude as ZYX Euler angles [phi, theta, psi].")
+    angular_velocity: list[Expression] | None = Field(
+        None, description="Initial angular velocity relative to the parent, in body axes [wx, wy, wz] (default 0)."
+    )
+
+
 class JointSpec(_Spec):
     """How a body moves relative to its parent, at the joint frame (offset + orientation)."""
 
-    type: Literal["revolute", "prismatic", "fixed", "free", "planar"] = Field(
+    type: Literal["revolute", "prismatic", "fixed", "free", "planar", "spherical"] = Field(
         description="`revolute` (axis, coordinate), `prismatic` (axis, coordinate), `fixed`, `free` "
-        "(coordinates [x, y, z, phi, theta, psi], ZYX Euler angles) or `planar` (coordinates [x, y, theta])."
+        "(coordinates [x, y, z] with a quaternion attitude, or [x, y, z, phi, theta, psi], ZYX Euler angles), "
+        "`planar` (coordinates [x, y, theta]) or `spherical` (a quaternion attitude about the joint point)."
+    )
+    attitude: Literal["quaternion", "euler_zyx"] | None = Field(
+        None,
+        description="How a `free` joint turns: `quaternion` (the default with coordinates [x, y, z]; states "
+        "`<body>_qw..qz` and `<body>_wx..wz`) or `euler_zyx` (coordinates [x, y, z, phi, theta, psi]).",
+    )
+    initial: JointInitialSpec | None = Field(
+        None, description="Initial attitude and body angular velocity of a quaternion attitude (default: at rest)."
     )
     axis: list[Expression] | None = Field(
         None,

@@ -22,7 +22,7 @@ from .dynamics import Constraint, Dynamics, assemble_dynamics, refuse_combinatio
 from .hamiltonian_sections import read_hamiltonian_sections, visible_names
 from .initial_values import InitialValues, read_initial_values
 from .mass_properties import refuse_impossible_mass_properties
-from .mechanism import Mechanism, read_mechanism
+from .mechanism import Mechanism, has_spherical_joint, read_mechanism
 from .names import KIND, NAMED_SECTIONS, RATE_SUFFIX, article, did_you_mean, name_problem, rate_name
 from .constraints import read_constraints
 from .stop_conditions import read_stop_conditions
@@ -167,7 +167,7 @@ def _declared_names(source: SourceDocument, diagnostics: list[Diagnostic]) -> di
                 first[name] = (section, str(source.key_span((section, name)).line))
                 names[section].add(name)
     coordinates = source.data.get("coordinates", ...)
-    if coordinates is None or coordinates == {}:
+    if (coordinates is None or coordinates == {}) and not has_spherical_joint(source.data):
         diagnostics.append(
             Diagnostic(
                 "a model needs at least one coordinate",

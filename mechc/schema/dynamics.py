@@ -33,6 +33,7 @@ from typing import Any, Literal, Union
 from ..errors import Diagnostic
 from ..expr import Expression
 from .expressions import ExpressionReader
+from .mechanism import has_spherical_joint
 from .hamiltonian_sections import HamiltonianSection, HamiltonianSections, IdaPbcSection, PortHamiltonianSection
 
 KINDS = ("lagrangian", "bodies", "hamiltonian", "legendre", "port_hamiltonian", "ida_pbc")
@@ -252,7 +253,7 @@ def _refuse_energy_sources(reader: ExpressionReader, given: list[str]) -> None:
                 "a port-Hamiltonian model has `states`, not `coordinates`", source.key_span(("coordinates",)),
                 "move the coordinates into `port_hamiltonian: states:` with their initial values",
             ))  # fmt: skip
-    elif "coordinates" not in data:
+    elif "coordinates" not in data and not has_spherical_joint(data):
         reader.diagnostics.append(Diagnostic(
             "missing required field `coordinates`", source.span(()),
             "add e.g. `coordinates: {x: {initial: 0.0, rate: 0.0}}`",

@@ -22,7 +22,9 @@ from .initial_values import default_parameter_values, evaluated
 from .names import did_you_mean, name_problem
 
 WORLD = "world"
-JOINT_COORDINATES = {"revolute": 1, "prismatic": 1, "fixed": 0, "free": 6, "planar": 3}
+JOINT_COORDINATES = {"revolute": 1, "prismatic": 1, "fixed": 0, "free": 6, "planar": 3, "spherical": 0}
+QUATERNION_SUFFIXES = ("qw", "qx", "qy", "qz")
+ANGULAR_VELOCITY_SUFFIXES = ("wx", "wy", "wz")
 POINT_SUFFIXES = ("x", "y", "z", "vx", "vy", "vz")
 ACCELERATION_SUFFIXES = ("ax", "ay", "az")
 _SHAPE_FIELDS = {"box": ("size",), "cylinder": ("radius", "length"), "sphere": ("radius",), "rod": ("length",),
@@ -33,11 +35,31 @@ Axis = tuple[Any, Any, Any]
 """Three components, each a float or an ``Expression`` of the parameters."""
 
 
+def has_spherical_joint(data) -> bool:
+    """Whether the file has a body on a spherical joint: its states are its own, so no coordinate is needed."""
+    bodies = data.get("bodies") if isinstance(data, dict) else None
+    return isinstance(bodies, dict) and any(
+        isinstance(b, dict) and isinstance(b.get("joint"), dict) and b["joint"].get("type") == "spherical"
+        for b in bodies.values())  # fmt: skip
+
+
 @dataclass(frozen=True)
 class JointDecl:
+    """``attitude`` is "quaternion" for a spherical joint and a quaternion free joint (states of their own,
+    initial values in ``initial``: "quaternion" or "zyx" -> 4 or 3, "angular_velocity" -> 3 floats or
+    Expressions of the parameters), "euler_zyx" for a free joint on six coordinates, None otherwise."""
+
     kind: str
     axis: Axis | None
     coordinates: tuple[Expression, ...]
+    attitude: str | None = None
+    initial: tuple = ()  # ((key, values), ...)
+
+    def state_names(self, body: str) -> tuple[str, ...]:
+        """The states of a quaternion attitude: ``<body>_qw..qz`` then ``<body>_wx..wz`` (empty otherwise)."""
+        if self.attitude != "quaternion":
+            return ()
+        return tuple(f"{body}_{s}" for s in QUATERNION_SUFFIXES + ANGULAR_VELOCITY_SUFFIXES)
 
 
 @dataclass(frozen=True)
@@ -223,6 +245,17 @@ def _body(r: _Reader, name: str, spec: dict, bodies: dict, declared: set[str]) -
     parent = spec.get("parent", WORLD)
     ok = _known_body(r, loc + ("parent",), parent, bodies, allow_world=True) and problem is None
     joint = _joint(r, loc + ("joint",), spec.get("joint"))
+    if joint is not None and joint.attitude == "quaternion":
+        clashes = sorted((set(joint.state_names(name)) | {name + "_quaternion_norm"}) & declared)
+        if clashes:
+            r.problem(loc + ("joint",), f"the attitude of `{name}` has the state `{clashes[0]}`, which is already "
+                      "declared", f"rename the body or the declared `{clashes[0]}`")  # fmt: skip
+            ok = False
+        for section in ("constraints", "formulation", "controller"):
+            if r.source.data.get(section) is not None:
+                r.problem(loc + ("joint",), f"a quaternion attitude does not combine with `{section}` yet",
+                          "use a free joint with `attitude: euler_zyx` and six coordinates, or revolute joints")
+                ok = False
     offset = r.vector(loc + ("offset",), spec.get("offset"))
     orientation = spec.get("orientation") if isinstance(spec.get("orientation"), dict) else {}
     o_axis = r.axis(loc + ("orientation", "axis"), orientation.get("axis")) if "axis" in orientation else None
@@ -248,6 +281,19 @@ def _joint(r: _Reader, loc: tuple, spec) -> JointDecl | None:
     kind = spec["type"]
     needed = JOINT_COORDINATES[kind]
     axis = None
+    attitude = spec.get("attitude")
+    if attitude is not None and kind != "free":
+        r.problem(loc + ("attitude",), f"`attitude` belongs to a free joint, not to a {kind} joint",
+                  "a spherical joint always turns by a quaternion; remove `attitude`")  # fmt: skip
+        return None
+    quaternion = kind == "spherical" or (kind == "free" and attitude != "euler_zyx" and not (
+        attitude is None and isinstance(spec.get("coordinates"), list) and len(spec["coordinates"]) == 6))
+    if spec.get("initial") is not None and not quaternion:
+        r.problem(loc + ("initial",), "`initial` gives the start of a quaternion attitude; this joint's attitude is "
+                  "given by its coordinates", "give the initial values of the coordinates under `coordinates:`")
+        return None
+    if quaternion:
+        return _quaternion_joint(r, loc, spec, kind)
     if kind in ("revolute", "prismatic"):
         if spec.get("axis") is None or spec.get("coordinate") is None:
             missing = "axis" if spec.get("axis") is None else "coordinate"
@@ -269,6 +315,54 @@ def _joint(r: _Reader, loc: tuple, spec) -> JointDecl | None:
         return None
     parts = tuple(r.expression(loc + ("coordinates", k), v) for k, v in enumerate(given))
     return None if any(p is None for p in parts) else JointDecl(kind, axis, parts)
+
+
+def _quaternion_joint(r: _Reader, loc: tuple, spec: dict, kind: str) -> JointDecl | None:
+    """A spherical joint, or a free joint on coordinates [x, y, z] with a quaternion attitude."""
+    parts: tuple = ()
+    if kind == "free":
+        given = spec.get("coordinates")
+        if not isinstance(given, list) or len(given) != 3:
+            got = f"got {len(given)}" if isinstance(given, list) else "got none"
+            r.problem(loc + ("coordinates",) if isinstance(given, list) else loc,
+                      f"a free joint with a quaternion attitude needs 3 coordinates [x, y, z], {got}",
+                      "write `coordinates: [x, y, z]`, or `attitude: euler_zyx` with `coordinates: [x, y, z, phi, "
+                      "theta, psi]`")  # fmt: skip
+            return None
+        parts = tuple(r.expression(loc + ("coordinates", k), v) for k, v in enumerate(given))
+        if any(p is None for p in parts):
+            return None
+    elif spec.get("coordinates") is not None or spec.get("coordinate") is not None or spec.get("axis") is not None:
+        key = next(k for k in ("coordinates", "coordinate", "axis") if spec.get(k) is not None)
+        r.problem(loc + (key,), f"a spherical joint has no `{key}`: it turns about its point by a quaternion",
+                  "give its start under `initial: {zyx: [phi, theta, psi], angular_velocity: [wx, wy, wz]}`")
+        return None
+    initial = spec.get("initial") if isinstance(spec.get("initial"), dict) else {}
+    iloc = loc + ("initial",)
+    if initial.get("quaternion") is not None and initial.get("zyx") is not None:
+        r.problem(iloc, "give the initial attitude as `quaternion` or as `zyx`, not both",
+                  "e.g. `initial: {zyx: [0, 0.3, 0]}`")  # fmt: skip
+        return None
+    values = []
+    for key, size in (("quaternion", 4), ("zyx", 3), ("angular_velocity", 3)):
+        value = initial.get(key)
+        if value is None:
+            continue
+        if not isinstance(value, list) or len(value) != size:
+            r.problem(iloc + (key,), f"`{key}` needs {size} components, got "
+                      f"{len(value) if isinstance(value, list) else 'none'}", f"write a list of {size} numbers")
+            return None
+        read = tuple(float(c) if isinstance(c, (int, float)) else r.expression(iloc + (key, k), c, constant=True)
+                     for k, c in enumerate(value))  # fmt: skip
+        if any(c is None for c in read):
+            return None
+        values.append((key, read))
+    quaternion = dict(values).get("quaternion")
+    if quaternion is not None and all(isinstance(c, float) for c in quaternion) and math.hypot(*quaternion) == 0:
+        r.problem(iloc + ("quaternion",), "the initial quaternion is zero and gives no attitude",
+                  "e.g. `quaternion: [1, 0, 0, 0]` for the joint frame's own attitude")  # fmt: skip
+        return None
+    return JointDecl(kind, None, parts, "quaternion", tuple(values))
 
 
 def _shape(r: _Reader, loc: tuple, spec):

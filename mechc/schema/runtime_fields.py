@@ -49,6 +49,7 @@ RUNTIME_FIELDS: tuple[tuple[str, ...], ...] = (
 DEFAULT_VALUE_FIELDS: tuple[tuple[str, ...], ...] = (
     ("parameters", "*"),  # the parameter vector p (``--set name=value``); the names are keys, so they stay
     ("coordinates", "*"),  # q(0) and q_dot(0)
+    ("bodies", "*", "joint", "initial"),  # a quaternion attitude's q(0) and ω(0)
 )
 """Default values and the initial state: runtime, unless a section below checks them while deriving.
 

@@ -64,7 +64,7 @@ def simulate(
     x0 = legendre_initial_state(compiled, initial_state, p, _initial_state)  # p0 = M(q0) q̇0 at these p
     x0 = _initial_state(compiled, initial_state, p) if x0 is None else x0
     projection = bool(constraint_projection if constraint_projection is not None
-                      else getattr(settings, "constraint_projection", False))  # fmt: skip
+                      else getattr(settings, "constraint_projection", False) or _has_attitudes(compiled))  # fmt: skip
     project_initial = bool(project_initial if project_initial is not None else getattr(settings, "project_initial", False))
     x0, notes = constrained_initial_state(compiled, x0, p, project=project_initial)
     check_run_start(compiled, p, x0)  # bodies' mass properties, Euler-angle start: at this run's numbers
@@ -188,3 +188,9 @@ def _detail(outcome: Outcome, result: LoopResult, compiled: Any, max_steps: int,
     if outcome is Outcome.step_size_underflow:
         return f"at step size {result.last_step:.3g}"
     return ""
+
+
+def _has_attitudes(compiled) -> bool:
+    """Quaternion attitudes are projected onto |q| = 1 after every step unless the run says otherwise
+    (``constraint_projection=False``, ``--no-project``); models with them have no other invariants."""
+    return any(name.endswith("_attitude") for name in getattr(compiled.module, "POSITION_ROW_NAMES", ()))

@@ -82,7 +82,55 @@ class MechanicalSystem:
     # From `bodies`, when the hand-written L₀ has no rates: the tree for the articulated-body
     # algorithm (derive/articulated_body.py decides whether it applies).
     tree: Any = None
+    # From `bodies` with quaternion attitudes (spherical or quaternion free joints): the positions and
+    # velocities beyond q and q̇ (``attitudes``), so that x = (q, quaternions, q̇, ω) with q̇ = N(q) u.
+    attitudes: tuple["AttitudeStates", ...] = ()
 
     @property
     def rate_names(self) -> tuple[str, ...]:
         return tuple(f"{name}_dot" for name in self.coordinate_names)
+
+    @property
+    def positions(self) -> tuple[Any, ...]:
+        """q and every attitude quaternion (w, x, y, z), in this order."""
+        return self.coordinates + tuple(s for a in self.attitudes for s in a.quaternion)
+
+    @property
+    def velocities(self) -> tuple[Any, ...]:
+        """q̇ and every attitude's body angular velocity ω."""
+        return self.rates + tuple(s for a in self.attitudes for s in a.angular_velocity)
+
+    @property
+    def position_rates(self) -> tuple[Any, ...]:
+        """q̇ of the positions: q̇, then ½ Ξ(q) ω of every quaternion."""
+        from ..kinematics.quaternion import xi
+
+        out = list(self.rates)
+        for a in self.attitudes:
+            out += [sum((e * w for e, w in zip(row, a.angular_velocity)), 0) / 2 for row in xi(a.quaternion)]
+        return tuple(out)
+
+    @property
+    def position_names(self) -> tuple[str, ...]:
+        return self.coordinate_names + tuple(n for a in self.attitudes for n in a.quaternion_names)
+
+    @property
+    def velocity_names(self) -> tuple[str, ...]:
+        return self.rate_names + tuple(n for a in self.attitudes for n in a.angular_velocity_names)
+
+
+@dataclass(frozen=True)
+class AttitudeStates:
+    """The state symbols of one body's quaternion attitude: q = (w, x, y, z) and ω^b relative to the parent."""
+
+    body: str
+    quaternion: tuple[Any, ...]
+    angular_velocity: tuple[Any, ...]
+
+    @property
+    def quaternion_names(self) -> tuple[str, ...]:
+        return tuple(str(s) for s in self.quaternion)
+
+    @property
+    def angular_velocity_names(self) -> tuple[str, ...]:
+        return tuple(str(s) for s in self.angular_velocity)

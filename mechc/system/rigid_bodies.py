@@ -22,9 +22,10 @@ from ..kinematics.rigid_body_energy import generalised_force, motion_of
 from ..kinematics.dalembert import bias_acceleration, bias_forces
 from ..kinematics.rotation import about_axis, zyx
 from ..kinematics.tree import Body, Joint, body_frames
-from .mechanical_system import MechanicalSystem, StopExpression
+from .mechanical_system import AttitudeStates, MechanicalSystem, StopExpression
 
 SINGULARITY_SUFFIX = "_euler_singularity"
+QUATERNION_NORM_SUFFIX = "_quaternion_norm"  # the output |q| of a body's quaternion attitude
 # A free joint's run stops where |cos θ| falls to this, from either side (θ within 0.06° of ±π/2). The
 # motion touches the pole tangentially (θ turns back while φ and ψ jump by π), so cos θ
 # itself rarely changes sign; near the pole E_d (2.85) has det cos θ, the Euler rates
@@ -79,10 +80,20 @@ def mechanism_bodies(mechanism, symbols) -> tuple[list[Body], dict]:
             shape = (decl.shape.kind, dims)
             shapes[decl.name] = shape
         inertia = _inertia(decl.inertia, mass, centre, shape, build)
+        attitude = attitude_states(decl)
         joint = Joint(decl.joint.kind, exact_axis(decl.joint.axis, build) if decl.joint.axis else None,
-                      tuple(build(c) for c in decl.joint.coordinates))  # fmt: skip
+                      tuple(build(c) for c in decl.joint.coordinates),
+                      attitude.quaternion if attitude else (), attitude.angular_velocity if attitude else ())  # fmt: skip
         bodies.append(Body(decl.name, decl.parent, joint, vec(decl.offset), orientation, mass, centre, inertia))
     return bodies, shapes
+
+
+def attitude_states(decl) -> AttitudeStates | None:
+    """The quaternion and angular-velocity symbols of a body with a quaternion attitude (named by the schema)."""
+    if decl.joint.attitude != "quaternion":
+        return None
+    names = decl.joint.state_names(decl.name)
+    return AttitudeStates(decl.name, tuple(se.Symbol(n) for n in names[:4]), tuple(se.Symbol(n) for n in names[4:]))
 
 
 def _inertia(spec, mass, centre, shape, build):
@@ -100,16 +111,23 @@ def _inertia(spec, mass, centre, shape, build):
 
 def with_mechanism(system: MechanicalSystem, mechanism, symbols) -> MechanicalSystem:
     """``system`` with the mechanism's energies, M, p, loads, point outputs and body poses added."""
-    q, qd, t = system.coordinates, system.rates, system.time
+    attitudes = tuple(a for a in (attitude_states(decl) for decl in mechanism.bodies) if a is not None)
+    system = replace(system, attitudes=attitudes)
+    t = system.time
+    # With quaternion attitudes the velocities u = (q̇, ω) are not the rates of the positions (q, quaternions):
+    # everything below takes q̇ = N(q) u (``position_rates``) for the chain rule and u for the Jacobians.
+    q, qd = system.positions, system.velocities
+    qdot = system.position_rates if attitudes else None
+    chain = qdot if attitudes else qd
     bodies, shapes = mechanism_bodies(mechanism, symbols)
-    frames = body_frames(bodies, q, qd, t)
+    frames = body_frames(bodies, q, chain, t)
     gravity = tuple(to_symengine(g, symbols) for g in mechanism.gravity) if mechanism.gravity else ZERO_VECTOR
-    derived = rigid_body_energy(bodies, frames, q, qd, t, gravity)
+    derived = rigid_body_energy(bodies, frames, q, qd, t, gravity, qdot)
 
     # Hand-written terms L₀ (springs, rotors): p₀ = ∂L₀/∂q̇, M₀ = ∂p₀/∂q̇.
     extra = system.lagrangian
     extra_momenta = [extra.diff(r) if r in extra.free_symbols else ZERO for r in qd]
-    n = len(q)
+    n = len(qd)
     momenta = tuple(derived.momenta[i] + extra_momenta[i] for i in range(n))
     mass = tuple(tuple(derived.mass_matrix[i][j] + (extra_momenta[i].diff(qd[j]) if extra_momenta[i] != ZERO else ZERO)
                        for j in range(n)) for i in range(n))  # fmt: skip
@@ -118,8 +136,8 @@ def with_mechanism(system: MechanicalSystem, mechanism, symbols) -> MechanicalSy
     hamiltonian = derived.hamiltonian + extra_hamiltonian
     potential = derived.potential + system.potential
 
-    bias = _bias_forces(bodies, derived, extra, extra_momenta, q, qd, t, gravity)
-    forces = list(system.forces)
+    bias = _bias_forces(bodies, derived, extra, extra_momenta, q, chain, t, gravity)
+    forces = list(system.forces) + [ZERO] * (n - len(system.forces))
     for load in mechanism.loads:
         frame = frames[load.body]
         build = lambda v: tuple(to_symengine(c, symbols) for c in v) if v is not None else ZERO_VECTOR  # noqa: E731
@@ -128,10 +146,11 @@ def with_mechanism(system: MechanicalSystem, mechanism, symbols) -> MechanicalSy
             force = mat_vec(frame.rotation, force)
         else:
             torque = mat_vec(transpose(frame.rotation), torque)
-        Q = generalised_force(frame, build(load.point), force, torque, q, qd, t)
+        Q = generalised_force(frame, build(load.point), force, torque, q, qd, t, qdot)
         forces = [f + g for f, g in zip(forces, Q)]
 
-    accelerations = tuple(se.Dummy(f"{name}_ddot") for name in system.coordinate_names)
+    accelerations = tuple(se.Dummy(f"{name}_ddot") for name in system.coordinate_names) + tuple(
+        se.Dummy(f"{name}_dot") for a in attitudes for name in a.angular_velocity_names)
     outputs = dict(system.outputs)
     observed_extra = {}
     for point in mechanism.points:
@@ -141,16 +160,18 @@ def with_mechanism(system: MechanicalSystem, mechanism, symbols) -> MechanicalSy
         if point.frame is not None:
             seen = frames[point.frame]
             r = mat_vec(transpose(seen.rotation), tuple(a - b for a, b in zip(r, seen.origin)))
-        r, v, a = motion_of(r, q, qd, t, accelerations if point.acceleration else None)
+        r, v, a = motion_of(r, q, qd, t, accelerations if point.acceleration else None, qdot)
         names = point.output_names
         outputs.update(zip(names[:6], r + v))
         if a is not None:
             observed_extra.update(zip(names[6:], a))
 
-    tree = RigidBodyTree(tuple(bodies), gravity, extra) if not set(qd) & extra.free_symbols else None
+    for attitude in attitudes:  # |q| is logged: 1 to round-off under the projection
+        outputs[attitude.body + QUATERNION_NORM_SUFFIX] = se.sqrt(sum((c * c for c in attitude.quaternion), ZERO))
+    tree = RigidBodyTree(tuple(bodies), gravity, extra) if not set(qd) & extra.free_symbols and not attitudes else None
     stops = list(system.stop_conditions)
     for body in bodies:
-        if body.joint.kind == "free":
+        if body.joint.kind == "free" and not body.joint.quaternion:
             pitch = body.joint.coordinates[4]
             stops.extend(euler_singularity_stops(body.name, pitch))
     poses = {body.name: (frames[body.name].rotation, frames[body.name].origin) for body in bodies}
@@ -189,7 +210,7 @@ def _bias_forces(bodies, derived, extra, extra_momenta, q, qd, t, gravity) -> tu
     """h of M q̈ + h = Q: the bodies' part by d'Alembert (kinematics/dalembert.py), plus the
     hand-written L₀'s d/dt ∂L₀/∂q̇ − ∂L₀/∂q − M₀ q̈ (as in derive/lagrange.py)."""
     h = list(bias_forces(bodies, derived.motions, q, qd, t, gravity))
-    for i in range(len(q)):
+    for i in range(len(extra_momenta)):  # q̇ first among the velocities; L₀ cannot use a quaternion
         if extra_momenta[i] != ZERO:
             h[i] += bias_acceleration((extra_momenta[i],), q, qd, t)[0]
         if q[i] in extra.free_symbols:
