@@ -42,8 +42,14 @@ def format_bodies(model) -> str:
     symbols = {"t": system.time, **dict(zip(system.coordinate_names, system.coordinates)),
                **dict(zip(system.parameter_names, system.parameters))}  # fmt: skip
     bodies, _ = mechanism_bodies(mechanism_of(model.dynamics), symbols)
-    frames = body_frames(bodies, system.coordinates, system.rates, system.time)
+    frames = body_frames(bodies, system.positions, system.position_rates, system.time)
     at = {s: model.parameters[n].value for s, n in zip(system.parameters, system.parameter_names)}
+    if system.attitudes:  # quaternion attitudes: their initial q and ω
+        from ..codegen.initial_state import attitude_initial_values
+
+        quaternions, omegas = attitude_initial_values(model, np.array([p.value for p in model.parameters.values()]))
+        at.update(zip(system.positions[len(system.coordinates):], quaternions))
+        at.update(zip(system.velocities[len(system.rates):], omegas))
     at.update({q: model.coordinates[n].initial for q, n in zip(system.coordinates, system.coordinate_names)})
     at.update({r: model.coordinates[n].rate for r, n in zip(system.rates, system.coordinate_names)})
     at[system.time] = 0.0

@@ -317,6 +317,18 @@ def _joint(r: _Reader, loc: tuple, spec) -> JointDecl | None:
     return None if any(p is None for p in parts) else JointDecl(kind, axis, parts)
 
 
+def _initial_expression(r: _Reader, loc: tuple, value):
+    """An initial value of a quaternion attitude: an expression of the parameters and `pi`, `e` only."""
+    expression = r.reader.read(loc, value, r.signals | r.parameters)
+    if expression is None or r.reader.refuse_names(
+        loc, expression, set(expression.names) - r.parameters,
+        "an initial attitude or angular velocity may use only parameters and the constants `pi` and `e`, not `{name}`",
+        "initial values are numbers or expressions of the parameters (evaluated again for each run's `--set`)",
+    ):  # fmt: skip
+        return None
+    return expression
+
+
 def _quaternion_joint(r: _Reader, loc: tuple, spec: dict, kind: str) -> JointDecl | None:
     """A spherical joint, or a free joint on coordinates [x, y, z] with a quaternion attitude."""
     parts: tuple = ()
@@ -352,7 +364,7 @@ def _quaternion_joint(r: _Reader, loc: tuple, spec: dict, kind: str) -> JointDec
             r.problem(iloc + (key,), f"`{key}` needs {size} components, got "
                       f"{len(value) if isinstance(value, list) else 'none'}", f"write a list of {size} numbers")
             return None
-        read = tuple(float(c) if isinstance(c, (int, float)) else r.expression(iloc + (key, k), c, constant=True)
+        read = tuple(float(c) if isinstance(c, (int, float)) else _initial_expression(r, iloc + (key, k), c)
                      for k, c in enumerate(value))  # fmt: skip
         if any(c is None for c in read):
             return None
