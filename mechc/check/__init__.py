@@ -27,6 +27,10 @@ def check_equations(compiled, model, *, project_initial: bool = False) -> None:
         from .constraints import check_constraints
 
         check_constraints(compiled, model, project_initial=project_initial)
+    if getattr(model, "tables", None):
+        from .table_range import check_table_ranges
+
+        check_table_ranges(compiled, compiled.parameter_defaults, compiled.initial_state)
     if mechanism_of(model.dynamics) is not None:
         from .euler_singularity import check_euler_angles
 

@@ -17,10 +17,16 @@ from ..schema.dynamics import mechanism_of
 def check_run_start(compiled, parameters: np.ndarray, x0: np.ndarray) -> None:
     """Before a run: the checks that depend on its parameters and initial state (``--set``, ``simulate(...)``).
 
-    Each body's mass properties at these numbers, and no free joint starting at the Euler-angle singularity.
+    No input of an `outside: error` table outside its grid; each body's mass properties at these numbers, and no
+    free joint starting at the Euler-angle singularity.
     """
     model = getattr(compiled, "model", None)  # simulate() takes any object with the CompiledModel layout
-    if model is None or mechanism_of(model.dynamics) is None:
+    if model is None:
+        return
+    from .table_range import check_table_ranges
+
+    check_table_ranges(compiled, parameters, x0)
+    if mechanism_of(model.dynamics) is None:
         return
     from .euler_singularity import check_euler_angles
 

@@ -74,6 +74,9 @@ def content_hash(model) -> str:
         "toolchain": _toolchain(),
         "model": code_shaping_content(canonical_data(model.spec)),
     }
+    tables = getattr(model, "tables", None)
+    if tables:  # their data, read at validation (a CSV file's content is not in the spec)
+        canonical["tables"] = {name: table.canonical() for name, table in tables.items()}
     # No sort_keys: the order of the names is the layout of the state and parameter vectors.
     blob = json.dumps(canonical, separators=(",", ":"), ensure_ascii=True, allow_nan=False).encode()
     return hashlib.sha256(blob).hexdigest()

@@ -26,6 +26,7 @@ from .mechanism import Mechanism, has_spherical_joint, read_mechanism
 from .names import KIND, NAMED_SECTIONS, RATE_SUFFIX, article, did_you_mean, name_problem, rate_name
 from .constraints import read_constraints
 from .stop_conditions import read_stop_conditions
+from .tables import read_tables
 from .valid_model import StopCondition
 
 
@@ -41,6 +42,7 @@ class References:
     stop_conditions: list[StopCondition] = field(default_factory=list)
     constraints: list[Constraint] = field(default_factory=list)
     mechanism: Mechanism | None = None
+    tables: dict = field(default_factory=dict)
     initial_values: InitialValues = field(default_factory=InitialValues)
     dynamics: Dynamics | None = None
 
@@ -54,6 +56,7 @@ def cross_reference(source: SourceDocument, diagnostics: list[Diagnostic]) -> Re
         return References()  # the names are unknown: every expression would report them
     rates = {rate_name(q) for q in names["coordinates"]}
     signals = names["parameters"] | names["coordinates"] | rates | names["definitions"] | names["inputs"]
+    signals |= names["tables"]
     signals = visible_names(source.data, signals, rates)
 
     references = References()
@@ -64,6 +67,7 @@ def cross_reference(source: SourceDocument, diagnostics: list[Diagnostic]) -> Re
     checks.named("definitions", references.definitions)
     checks.named("inputs", references.inputs)
     reader.after_read = checks.check
+    references.tables = read_tables(reader, names, signals, _tables_used(references, names["tables"]))
     references.energies = _read_energies(reader, signals)
     if "potential" in references.energies:
         _refuse_rates_in_potential(reader, references, rates)
@@ -213,6 +217,17 @@ def _rates_used(references: References, rates: set[str]) -> dict[str, set[str]]:
     for named in (references.definitions, references.inputs):
         for name, expression in named.items():  # dependency order: what it uses is done
             depends[name] = set(expression.names & rates)
+            for used in expression.names - {name}:
+                depends[name] |= depends.get(used, set())
+    return depends
+
+
+def _tables_used(references: References, tables: set[str]) -> dict[str, set[str]]:
+    """For each definition and input, the tables it uses, directly or through others."""
+    depends: dict[str, set[str]] = {}
+    for named in (references.definitions, references.inputs):
+        for name, expression in named.items():  # dependency order: what it uses is done
+            depends[name] = set(expression.names & tables)
             for used in expression.names - {name}:
                 depends[name] |= depends.get(used, set())
     return depends

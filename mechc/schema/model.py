@@ -350,6 +350,11 @@ class ModelSpec(_Spec):
         default_factory=dict,
         description="Forces and torques on bodies, mapped to generalised forces by virtual work (notes eq. 4.13).",
     )
+    tables: dict[str, "TableSpec"] = Field(
+        default_factory=dict,
+        description="Tabulated data: name -> {input, x, (y,) values or file, outside}; the name is the value of "
+        "the linear (1-D) or bilinear (2-D) interpolation at `input`, usable in expressions like a definition.",
+    )
 
     _empty_sections = field_validator(
         "parameters", "coordinates", "definitions", "forces", "inputs", "outputs", mode="before"
@@ -357,5 +362,6 @@ class ModelSpec(_Spec):
 
 
 from .body_spec import BodySpec, LoadSpec, PointSpec  # noqa: E402  (the body sections, see body_spec.py)
+from .table_spec import TableSpec  # noqa: E402  (the tables section, see table_spec.py)
 
 ModelSpec.model_rebuild()

@@ -18,7 +18,7 @@ RATE_SUFFIX = "_dot"
 MAX_NAME_LENGTH = 64
 NAME_PATTERN = re.compile(r"[A-Za-z][A-Za-z0-9_]*")
 
-NAMED_SECTIONS = ("parameters", "coordinates", "definitions", "inputs", "outputs")
+NAMED_SECTIONS = ("parameters", "coordinates", "definitions", "inputs", "outputs", "tables")
 """Sections whose keys declare names; a name is declared in at most one of them."""
 
 KIND = {
@@ -27,6 +27,7 @@ KIND = {
     "definitions": "definition",
     "inputs": "input",
     "outputs": "output",
+    "tables": "table",
 }
 
 

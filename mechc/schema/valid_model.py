@@ -99,6 +99,8 @@ class ValidModel:
     """
     output_units: dict[str, str] = field(default_factory=dict)
     """Output -> its declared unit (long form only)."""
+    tables: dict = field(default_factory=dict)
+    """Table name -> ``schema.tables.Table`` (grids and values read at validation, inline or from CSV)."""
 
     def location(self, loc: tuple) -> SourceSpan:
         """Where ``loc`` is in the model file.

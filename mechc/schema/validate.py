@@ -64,6 +64,7 @@ def _valid_model(spec: ModelSpec, source: SourceDocument, references: References
                      for name, value in spec.coordinates.items()},  # fmt: skip
         definitions=references.definitions,
         inputs=references.inputs,
+        tables=dict(references.tables),
         outputs=references.outputs,
         stop_conditions=tuple(references.stop_conditions),
         simulation=SimulationSettings(

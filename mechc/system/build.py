@@ -41,7 +41,7 @@ def build_lagrangian_system(model, dynamics) -> MechanicalSystem:
     symbols.update(zip(coordinate_names, coordinates))
     symbols.update((f"{n}_dot", r) for n, r in zip(coordinate_names, rates))
     symbols.update(zip(parameter_names, parameters))
-    inputs = _resolve_named({**model.definitions, **model.inputs}, symbols)
+    inputs = _resolve_named({**getattr(model, "tables", {}), **model.definitions, **model.inputs}, symbols)
     named_inputs = {name: inputs[name] for name in model.inputs}
 
     def build(expression):
@@ -64,7 +64,7 @@ def build_lagrangian_system(model, dynamics) -> MechanicalSystem:
     outputs = {name: build(expression) for name, expression in model.outputs.items()}
     stops = tuple(
         StopExpression(stop.name, build(stop.expression), stop.direction) for stop in model.stop_conditions
-    )
+    ) + table_stops(model, symbols)
     return MechanicalSystem(
         name=model.name,
         time=time,
@@ -128,6 +128,24 @@ def build_ida_pbc_system(model, dynamics):
     return replace(plant, dynamics=dynamics, controller=build_ida_pbc_target(dynamics.controller, build, symbols, model))
 
 
+def _build_named(item, symbols):
+    """A definition or input (an Expression), or a table (its interpolation at its inputs)."""
+    from ..schema.tables import Table
+
+    if isinstance(item, Table):
+        from .table_lookup import table_expression
+
+        return table_expression(item, symbols)
+    return to_symengine(item, symbols)
+
+
+def table_stops(model, symbols) -> tuple:
+    """The stop conditions `<table>_outside` of the tables with `outside: error`."""
+    from .table_lookup import outside_stops
+
+    return tuple(s for table in getattr(model, "tables", {}).values() for s in outside_stops(table, symbols))
+
+
 def _resolve_named(expressions: dict, symbols: dict) -> dict:
     """Build definitions and inputs in dependency order, each inlined into ``symbols``.
 
@@ -141,7 +159,7 @@ def _resolve_named(expressions: dict, symbols: dict) -> dict:
         progressed = False
         for name, expression in list(pending.items()):
             if all(n in symbols for n in expression.names):
-                resolved[name] = symbols[name] = to_symengine(pending.pop(name), symbols)
+                resolved[name] = symbols[name] = _build_named(pending.pop(name), symbols)
                 progressed = True
         if not progressed:  # pragma: no cover - validation refuses cycles
             raise AssertionError(f"unresolvable definitions: {sorted(pending)}")

@@ -113,6 +113,12 @@ def build_general_port_hamiltonian_system(model, dynamics, resolve_named) -> Por
     )  # fmt: skip
 
 
+def table_stops(model, symbols) -> tuple:
+    from .build import table_stops as stops
+
+    return stops(model, symbols)
+
+
 def _common(model, dynamics, state_names, resolve_named):
     """Symbols for t, the state and the parameters (definitions and inputs inlined), and the fields they give."""
     time = se.Symbol("t")
@@ -120,7 +126,7 @@ def _common(model, dynamics, state_names, resolve_named):
     parameters = tuple(se.Symbol(name) for name in parameter_names)
     state = tuple(se.Symbol(name) for name in state_names)
     symbols: dict[str, Any] = {"t": time, **dict(zip(state_names, state)), **dict(zip(parameter_names, parameters))}
-    inputs = resolve_named({**model.definitions, **model.inputs}, symbols)
+    inputs = resolve_named({**getattr(model, "tables", {}), **model.definitions, **model.inputs}, symbols)
     named_inputs = {name: inputs[name] for name in model.inputs}
 
     def build(expression):
@@ -138,7 +144,8 @@ def _common(model, dynamics, state_names, resolve_named):
         parameter_names=parameter_names,
         inputs=named_inputs,
         outputs={name: build(e) for name, e in model.outputs.items()},
-        stop_conditions=tuple(StopExpression(s.name, build(s.expression), s.direction) for s in model.stop_conditions),
+        stop_conditions=tuple(StopExpression(s.name, build(s.expression), s.direction) for s in model.stop_conditions)
+        + table_stops(model, symbols),
         parameter_values=tuple(model.parameters[name].value for name in parameter_names),
         dynamics=dynamics,
         symbols=symbols,
