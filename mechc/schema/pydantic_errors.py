@@ -41,6 +41,8 @@ _MISSING_HINTS = {
     "dt": "add e.g. `dt: 0.01` (the interval between logged samples)",
     "value": "write `{value: 1.0}`, or only the number",
     "expression": "add the expression whose zero crossing stops the run",
+    "outside": "declare what the table gives beyond its grid: `outside: clamp`, `extrapolate` or `error`",
+    "input": "add where the table is read, e.g. `input: alpha` (or `[mach, alpha]` for a 2-D table)",
 }
 _OUTPUT_EXPRESSION = "add the logged expression, e.g. `{expression: 2*x, unit: m}`, or write only the expression"
 _SECTION_OF_FIELD = {field: "lagrangian" for field in LagrangianSpec.model_fields} | {
