@@ -34,6 +34,12 @@ def derive_model(model: ValidModel):
     system = build_system(model)
     eom = derive(system, location=model.location)
     check_derived_size(eom, model)
+    if getattr(model, "tables", None):
+        from dataclasses import replace
+
+        from .system.table_lookup import helper_tables
+
+        eom = replace(eom, tables=helper_tables(model.tables))
     return eom
 
 

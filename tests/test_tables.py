@@ -174,7 +174,7 @@ name: tabulated_spring
 parameters: {{m: 1.0}}
 coordinates: {{x: {{initial: 1.0, rate: 0.0}}}}
 tables:
-  spring_energy:                  # V = k x²/2 with k = 4 N/m, sampled every 0.01 m
+  spring_energy:                  # V = k x²/2 with k = 4 N/m, sampled
     input: x
     x: {grid}
     values: {values}
@@ -192,21 +192,75 @@ simulate:
 
 
 def test_a_tabulated_potential_is_differentiated_into_its_force(tmp_path):
-    """V from a table of 2x² is piecewise linear: the force −dV/dx is its slope, so E is conserved and the half
-    period approaches π√(m/k) = π/2 s (k = 4) as the grid is refined (0.01 m: the chords' slopes shift it by
-    1.2e-4 relative, measured)."""
-    grid = [round(-1.5 + 0.01 * k, 10) for k in range(301)]
+    """V from 31 samples of 2x² (every 0.1 m) is piecewise linear, V = V_k + b_k (x − x_k): the force −dV/dx is the
+    slope −b_k, and the half period from rest at x = 0.95 to x = −0.95 has the closed form
+    Σ_k √m (√w_k − √w_(k+1))/b_k, w = 2(E − V) at the segment ends; E is conserved."""
+    grid = [round(-1.5 + 0.1 * k, 10) for k in range(31)]
     values = [2.0 * g * g for g in grid]
-    run = compile_model(_model(tmp_path, POTENTIAL.format(grid=grid, values=values))).simulate()
+    text = POTENTIAL.format(grid=grid, values=values).replace("initial: 1.0", "initial: 0.95")
+    run = compile_model(_model(tmp_path, text)).simulate()
     assert run.outcome is Outcome.stop_condition
-    assert run.outcome_time == pytest.approx(math.pi / 2, rel=3e-4)  # x_dot turns from − to + at x = −1
+    start = 0.95  # between grid points: the turning points ±0.95 are not where the force jumps
+    energy_level = float(np.interp(start, grid, values))
+    points = [-start] + [g for g in grid if -start < g < start] + [start]
+    half_period = 0.0
+    for a, b in zip(points[:-1], points[1:]):  # time across each piece of a segment, from x = −0.95 to 0.95
+        slope = (np.interp(b, grid, values) - np.interp(a, grid, values)) / (b - a)
+        w0, w1 = 2 * (energy_level - np.interp(a, grid, values)), 2 * (energy_level - np.interp(b, grid, values))
+        half_period += abs(math.sqrt(max(w0, 0.0)) - math.sqrt(max(w1, 0.0))) / abs(slope)
+    assert abs(half_period / (math.pi / 2) - 1) > 1e-3  # the chords shift it visibly from π√(m/k)/... = π/2
+    assert run.outcome_time == pytest.approx(half_period, rel=1e-9)  # x_dot turns from − to + at x = −0.95
     energy = run.column("E")
-    # The force jumps at each of the 200 grid points crossed, where dopri5's local error is of low order: |ΔE|/E
-    # 3.5e-9 at rtol 1e-12 (measured; 6e-7 at rtol 1e-10), not the round-off of a smooth force.
-    np.testing.assert_allclose(energy, energy[0], rtol=2e-8)
+    # The force jumps at each of the 20 grid points crossed, where dopri5's local error is of low order.
+    np.testing.assert_allclose(energy, energy[0], rtol=1e-9)
 
 
 def test_tables_need_a_declared_end_behaviour_and_a_grid(tmp_path):
     text = SWEEP.format(grid=GRID, values=VALUES, outside="clamp").replace("    outside: clamp\n  g:", "  g:", 1)
     with pytest.raises(ModelError, match="missing required field `outside` in table `f`"):
         load_model(_model(tmp_path, text))
+
+
+def test_a_long_time_series_is_looked_up_by_the_compiled_helper(tmp_path):
+    """1000 samples of F = 4t − 3t² (clamped after 3 s), looked up by the compiled helper: F agrees with numpy's interp
+    and m v with the exact integral of the chords between the samples."""
+    times = np.linspace(0.0, 3.0, 1000)
+    csv = "time,force\n" + "".join(f"{float(t)!r},{float(4 * t - 3 * t * t)!r}\n" for t in times)
+    path = _model(tmp_path, FORCED.format(file="long.csv").replace("duration: 3.0", "duration: 4.0"),
+                  files={"long.csv": csv})  # fmt: skip
+    compiled = compile_model(path)
+    assert "_table_push" in compiled.module.__dict__  # the helper, not 1000 conditionals
+    run = compiled.simulate()
+    t = run.times
+    np.testing.assert_allclose(run.column("F"), np.interp(t, times, 4 * times - 3 * times**2), atol=1e-12)
+    samples = 4 * times - 3 * times**2
+    cumulative = np.concatenate([[0.0], np.cumsum(np.diff(times) * (samples[1:] + samples[:-1]) / 2)])
+    k = np.clip(np.searchsorted(times, t, side="right") - 1, 0, len(times) - 2)
+    d, h = np.minimum(t, 3.0) - times[k], times[k + 1] - times[k]
+    interpolant = cumulative[k] + samples[k] * d + (samples[k + 1] - samples[k]) * d * d / (2 * h)  # ∫ of the chords
+    exact = interpolant + samples[-1] * np.maximum(t - 3.0, 0.0)  # F(3) = −15 held after the last sample
+    # dopri5 steps over many kinks of F (one every 3 ms): 3.6e-8 measured near t = 2, 1e-12 elsewhere.
+    np.testing.assert_allclose(2.0 * run.column("x_dot"), exact, rtol=0, atol=1e-7)
+    smooth = np.where(t <= 3, 2 * t**2 - t**3, -9 - 15 * (t - 3))  # ∫(4t − 3t²) dt: the chords sit below it
+    assert 1e-6 < np.abs(2.0 * run.column("x_dot") - smooth).max() < 2e-5  # by ~h² |F''| t / 12
+
+
+def test_a_large_two_dimensional_table_matches_scipy(tmp_path):
+    x, y = np.linspace(-1.5, 1.0, 8), np.linspace(-1.0, 0.5, 9)
+    z = np.cos(3 * x)[:, None] * np.sin(2 * y)[None, :] + x[:, None]
+    text = SWEEP.format(grid=GRID, values=VALUES, outside="extrapolate")
+    text = text.replace("x: [-1.5, 0.0, 1.0]", f"x: {x.tolist()}").replace("y: [-1.0, -0.5, 0.5]", f"y: {y.tolist()}")
+    text = text.replace("values: [[1.0, 2.0, 0.0], [-1.0, 0.5, 3.0], [2.0, 2.5, -2.0]]", f"values: {z.tolist()}")
+    compiled = compile_model(_model(tmp_path, text))
+    assert "_table_g" in compiled.module.__dict__ and "_table_f" not in compiled.module.__dict__  # 72 values vs 4
+    run = compiled.simulate()
+    s = run.column("s")
+    bilinear = RegularGridInterpolator((x, y), z, method="linear", bounds_error=False, fill_value=None)
+    np.testing.assert_allclose(run.column("g_out"), bilinear(np.column_stack([s, 0.5 * s - 0.2])), atol=1e-12)
+
+
+def test_a_large_table_in_a_potential_is_refused_for_want_of_a_derivative(tmp_path):
+    grid = [round(-1.5 + 0.01 * k, 10) for k in range(301)]  # 301 values: a helper, without a derivative
+    text = POTENTIAL.format(grid=grid, values=[2.0 * g * g for g in grid])
+    with pytest.raises(ModelError, match="the derivative of the table `spring_energy`"):
+        compile_model(_model(tmp_path, text))

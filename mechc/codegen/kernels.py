@@ -110,7 +110,10 @@ def kernel_sources(eom: EquationsOfMotion) -> str:
     """Source of ``rhs``, ``events``, ``observe``, ``mass_matrix`` and ``body_poses`` for ``eom``."""
     writer = _KernelWriter(eom)
     numpy_writer = _KernelWriter(eom, arrays=True)
-    parts = [HELPERS.strip("\n"), _rhs(eom, writer), _events(eom, writer), _mass_matrix(eom, numpy_writer)]
+    from .table_helpers import table_helper_sources
+
+    helpers = "\n\n\n".join(filter(None, [HELPERS.strip("\n"), table_helper_sources(getattr(eom, "tables", ()))]))
+    parts = [helpers, _rhs(eom, writer), _events(eom, writer), _mass_matrix(eom, numpy_writer)]
     parts.append(_observe(eom, _KernelWriter(eom)))
     parts.append(body_poses_source(eom, _KernelWriter(eom, arrays=True, rows=True)))
     return "\n\n\n".join(parts) + "\n"

@@ -89,6 +89,20 @@ _SPECIAL_VALUES = {
 }
 
 
+_TABLE_PREFIX = "mechc_table_"  # system/table_lookup.HELPER_PREFIX: a call to a table's helper
+
+
+def _table_in(expr) -> str | None:
+    """The name of a table helper call inside ``expr``, or None."""
+    stack = [expr]
+    while stack:
+        node = stack.pop()
+        if type(node).__name__ == "FunctionSymbol" and node.get_name().startswith(_TABLE_PREFIX):
+            return node.get_name()[len(_TABLE_PREFIX):]
+        stack.extend(node.args)
+    return None
+
+
 def _refuse(what: str) -> ModelError:
     return ModelError(Diagnostic(f"while generating code: the equations contain {what}", None, _HINT))
 
@@ -170,6 +184,16 @@ class PythonPrinter:
             return f"np.logical_not({operand})" if self.arrays else f"(not {operand})"
         if kind == "Piecewise":
             return self._piecewise(expr.args)
+        if kind == "FunctionSymbol" and expr.get_name().startswith(_TABLE_PREFIX):
+            helper = "_table_" + expr.get_name()[len(_TABLE_PREFIX):] + ("_array" if self.arrays else "")
+            return f"{helper}({', '.join(self._print(a) for a in expr.args)})"
+        if kind in ("Derivative", "Subs") and _table_in(expr):
+            name = _table_in(expr)
+            raise ModelError(Diagnostic(
+                f"while generating code: the equations need the derivative of the table `{name}`, which is "
+                "looked up by a compiled helper (it has more than 32 values) and has none",
+                None, "use a large table in forces, inputs, loads and outputs only, or resample it to 32 values "
+                "or fewer, which are written out as differentiable conditionals"))  # fmt: skip
         if not expr.free_symbols:
             return repr(real_constant(expr))
         if kind == "Add":

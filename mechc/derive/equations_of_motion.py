@@ -131,6 +131,8 @@ class EquationsOfMotion:
     mass_matrix: tuple[tuple[Any, ...], ...] | None = None
     # x = (q, v, z) with q̇ = N(q) v and the invariants (constraint rows, unit norms): ``state_layout.py``.
     layout: StateLayout | None = None
+    # Tables looked up by a compiled helper (codegen/table_helpers.py): (name, grids, values, outside).
+    tables: tuple = ()
 
     def __post_init__(self) -> None:
         if self.layout is None:

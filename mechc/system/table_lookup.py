@@ -13,7 +13,11 @@ that ends the run where the input leaves the grid. Bilinear interpolation (2-D) 
 along x between the 1-D interpolants of the two neighbouring rows in y:
 z = z_i(y) + (z_{i+1}(y) − z_i(y)) (x − x_i)/(x_{i+1} − x_i); CSE shares each row's z_i(y).
 The derivatives of these expressions are again Piecewise (slopes), so a table may be used
-anywhere an expression may.
+anywhere an expression may. A table of more than ``PIECEWISE_MAX_VALUES`` values is a call to a
+compiled helper instead (``codegen/table_helpers.py``): numba's compile time of the conditionals
+grows faster than n (0.5 s at 10 points, 5 s at 100, 270 s at 1000, ``benchmarks/tables.py``).
+Such a call has no derivative: a large table may be used in forces, inputs, loads, outputs and
+stop conditions, not in energies, positions or constraints.
 """
 
 from __future__ import annotations
@@ -52,11 +56,32 @@ def _search(x, pieces):
     return se.Piecewise((_search(x, pieces[:middle]), se.Lt(x, pieces[middle][0])), (_search(x, pieces[middle:]), True))
 
 
+PIECEWISE_MAX_VALUES = 32
+"""Tables up to this many values become conditionals; larger ones a call to a compiled helper."""
+HELPER_PREFIX = "mechc_table_"
+
+
+def is_helper(table) -> bool:
+    """Whether ``table`` is looked up by a compiled helper (``codegen/table_helpers.py``) instead of conditionals."""
+    count = len(table.values) * (len(table.grids[1]) if len(table.grids) == 2 else 1)
+    return count > PIECEWISE_MAX_VALUES
+
+
+def helper_tables(tables) -> tuple:
+    """(name, grids, values, outside) of the tables that need a helper in the generated module."""
+    return tuple((t.name, t.grids, t.values, t.outside) for t in tables.values() if is_helper(t))
+
+
 def table_expression(table, symbols):
-    """The interpolation of ``table`` (a ``schema.tables.Table``) at its inputs built with ``symbols``."""
+    """The interpolation of ``table`` (a ``schema.tables.Table``) at its inputs built with ``symbols``.
+
+    A large table is the opaque call ``mechc_table_<name>(inputs)``, printed as its helper; it has no
+    derivative (the printer refuses one, naming the table)."""
     from ..expr.symbolic import to_symengine
 
     inputs = [to_symengine(e, symbols) for e in table.inputs]
+    if is_helper(table):
+        return se.Function(HELPER_PREFIX + table.name)(*inputs)
     if len(inputs) == 1:
         return interpolate_1d(inputs[0], table.grids[0], [exact(v) for v in table.values], table.outside)
     rows = [interpolate_1d(inputs[1], table.grids[1], [exact(v) for v in row], table.outside) for row in table.values]
