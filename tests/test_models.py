@@ -55,6 +55,7 @@ TESTED_MODELS = {
     "puck_on_incline": "test_planar_joint",
     "heavy_top": "test_quaternion_joints",
     "free_rigid_body_quaternion": "test_quaternion_joints",
+    "projectile_ned": "test_navigation",
 }
 
 

@@ -76,6 +76,7 @@ class BodyScene:
     point_paths: Mapping[str, np.ndarray]  # point -> (rows, 3) world positions
     framing: SceneFraming
     up_is_y: bool
+    z_down: bool = False  # a North-East-Down world (``navigation``): x north, y east, z down
 
     def colour(self, body: str) -> Colour:
         return tuple(self.colours.get(body, owner_hue(self.names.index(body))))  # type: ignore[return-value]
@@ -101,7 +102,10 @@ class BodyScene:
         nanoseconds = np.round(self.times * 1e9).astype(np.int64).astype("timedelta64[ns]")
         times = [rr.TimeColumn("sim_time", duration=nanoseconds),
                  rr.TimeColumn("step", sequence=np.arange(len(self.times), dtype=np.int64))]  # fmt: skip
-        up = rr.ViewCoordinates.RIGHT_HAND_Y_UP if self.up_is_y else rr.ViewCoordinates.RIGHT_HAND_Z_UP
+        if self.z_down:
+            up = rr.ViewCoordinates.FRD  # NED: x forward (north), y right (east), z down
+        else:
+            up = rr.ViewCoordinates.RIGHT_HAND_Y_UP if self.up_is_y else rr.ViewCoordinates.RIGHT_HAND_Z_UP
         rec.log("world", up, static=True)
         scale = self.framing.size
         marker, link = self._radii(scale)
@@ -169,9 +173,10 @@ def body_scene(compiled: Any, run: Any, colours: Mapping[str, Colour] | None = N
         pose = poses[:, index[point.body]]
         paths[point.name] = pose[:, :3] + pose[:, 3:].reshape(-1, 3, 3) @ local
     up_is_y = _up_is_y(mechanism, values)
-    framing = scene_framing(mechanism, names, poses, paths, values, up_is_y)
+    z_down = getattr(model, "navigation", None) is not None
+    framing = scene_framing(mechanism, names, poses, paths, values, up_is_y and not z_down, z_down=z_down)
     return BodyScene(names, poses, np.asarray(run.times, dtype=np.float64), mechanism, values, dict(colours or {}),
-                     paths, framing, up_is_y)  # fmt: skip
+                     paths, framing, up_is_y and not z_down, z_down)  # fmt: skip
 
 
 def body_logger(compiled: Any, run: Any) -> Callable[[Any], None] | None:
@@ -203,8 +208,10 @@ def joint_position(body: Any, values: Mapping[str, float]) -> list[float]:
     return [_number(e, values) for e in body.offset] if body.offset else [0.0, 0.0, 0.0]
 
 
-def scene_framing(mechanism, names, poses, paths, values, up_is_y: bool) -> SceneFraming:
-    """Bounds of everything drawn over the run, the plane of motion if there is one, camera and grid."""
+def scene_framing(mechanism, names, poses, paths, values, up_is_y: bool, *, z_down: bool = False) -> SceneFraming:
+    """Bounds of everything drawn over the run, the plane of motion if there is one, camera and grid.
+
+    ``z_down``: a North-East-Down world, up is −z; a horizontal motion is seen from above with north up."""
     index = {name: b for b, name in enumerate(names)}
     moving = [poses[:, :, :3].reshape(-1, 3)] + [path for path in paths.values()]
     solids, reaches = [], []
@@ -230,13 +237,13 @@ def scene_framing(mechanism, names, poses, paths, values, up_is_y: bool) -> Scen
     if solid_reach.size:
         lower = np.minimum(lower, (solid_columns - solid_reach).min(axis=1))
         upper = np.maximum(upper, (solid_columns + solid_reach).max(axis=1))
-    up = np.array([0.0, 1.0, 0.0]) if up_is_y else np.array([0.0, 0.0, 1.0])
+    up = np.array([0.0, 1.0, 0.0]) if up_is_y else np.array([0.0, 0.0, -1.0 if z_down else 1.0])
     normal = _plane_normal(points)
     size = max(float(np.linalg.norm(upper - lower)), 1e-3)
     if normal is not None:
         if abs(normal @ up) > 1 - 1e-9:  # motion in a horizontal plane: seen from above, screen-up is y or -z
             normal = up.copy()
-            screen_up = np.array([0.0, 0.0, -1.0]) if up_is_y else np.array([0.0, 1.0, 0.0])
+            screen_up = np.array([0.0, 0.0, -1.0]) if up_is_y else np.array([1.0, 0.0, 0.0] if z_down else [0.0, 1.0, 0.0])
         else:
             screen_up = up - (up @ normal) * normal
             screen_up /= np.linalg.norm(screen_up)

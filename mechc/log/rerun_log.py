@@ -84,9 +84,13 @@ def write_rrd(
             "unset RERUN to write recordings"
         )
     spatial_view = scene.view() if scene is not None else _plain_spatial_view() if spatial else None
+    from .navigation import map_view, navigation_of
+
+    geographic = model is not None and navigation_of(model) is not None and len(trajectory.times) > 0
     with atomic_path(target) as temporary:
         try:
-            rec.save(temporary, default_blueprint=_blueprint(trajectory, layout, spatial_view))
+            rec.save(temporary, default_blueprint=_blueprint(trajectory, layout, spatial_view,
+                                                             map_view() if geographic else None))  # fmt: skip
             if hasattr(rec, "set_log_time_enabled"):
                 rec.set_log_time_enabled(False)  # a simulation has no meaningful wall-clock timeline
             _log_properties(rec, trajectory, getattr(getattr(model, "model", None), "output_units", {}))
@@ -94,6 +98,8 @@ def write_rrd(
             _log_model_and_outcome(rec, trajectory)
             if scene is not None:
                 scene.log(rec)
+            if geographic:
+                _log_map(rec, model, trajectory, scene)
             if extra_logger is not None:
                 extra_logger(rec)
         finally:
@@ -170,7 +176,20 @@ def _log_model_and_outcome(rec: Any, trajectory: Trajectory) -> None:
     rec.reset_time()
 
 
-def _blueprint(trajectory: Trajectory, layout: tuple[Panel, ...], spatial_view: Any = None) -> Any:
+def _log_map(rec: Any, model: Any, trajectory: Trajectory, scene: Any) -> None:
+    """The tracked bodies on the map (``log/navigation.py``), in their colours of the 3D view."""
+    import rerun as rr
+
+    from .navigation import log_map
+
+    nanoseconds = np.round(np.asarray(trajectory.times) * 1e9).astype(np.int64).astype("timedelta64[ns]")
+    times = [rr.TimeColumn("sim_time", duration=nanoseconds),
+             rr.TimeColumn("step", sequence=np.arange(len(trajectory.times), dtype=np.int64))]  # fmt: skip
+    colours = {name: tuple(scene.colour(name)) for name in scene.names} if scene is not None else {}
+    log_map(rec, model, trajectory, times, colours)
+
+
+def _blueprint(trajectory: Trajectory, layout: tuple[Panel, ...], spatial_view: Any = None, map_view: Any = None) -> Any:
     """The 3D view (with bodies) and the model text on the left, the plot panels in a grid on the right.
 
     A series that is exactly zero over the whole run (the z of a planar motion) stays in the recording but is
@@ -207,7 +226,9 @@ def _blueprint(trajectory: Trajectory, layout: tuple[Panel, ...], spatial_view: 
             chunks.append(rrb.Horizontal(*plots[start:start + n]) if n > 1 else plots[start])
             start += n
         grid = rrb.Vertical(*chunks) if len(chunks) > 1 else chunks[0]
-    if spatial_view is not None:
+    if spatial_view is not None and map_view is not None:
+        left = rrb.Vertical(spatial_view, map_view, model, outcome, row_shares=[4, 3, 2, 1])
+    elif spatial_view is not None:
         left = rrb.Vertical(spatial_view, model, outcome, row_shares=[6, 3, 1])
     else:
         left = rrb.Vertical(model, outcome, row_shares=[8, 1])

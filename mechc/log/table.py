@@ -50,6 +50,10 @@ def _column_views(trajectory: Trajectory, model: Any, body_columns: bool | None)
         bodies = tuple(getattr(model.module, "BODY_NAMES", ()))
         if body_columns or len(bodies) <= DEFAULT_BODY_LIMIT:
             columns.update(body_pose_columns(model, trajectory))  # `<body>.x`: a dot no declared name has
+    if model is not None:
+        from .navigation import navigation_columns
+
+        columns.update(navigation_columns(model, trajectory))  # `<body>.latitude` ... with a geodetic origin
     return columns
 
 

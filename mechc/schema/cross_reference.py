@@ -23,6 +23,7 @@ from .hamiltonian_sections import read_hamiltonian_sections, visible_names
 from .initial_values import InitialValues, read_initial_values
 from .mass_properties import refuse_impossible_mass_properties
 from .mechanism import Mechanism, has_spherical_joint, read_mechanism
+from .navigation import read_navigation
 from .names import KIND, NAMED_SECTIONS, RATE_SUFFIX, article, did_you_mean, name_problem, rate_name
 from .constraints import read_constraints
 from .stop_conditions import read_stop_conditions
@@ -43,6 +44,7 @@ class References:
     constraints: list[Constraint] = field(default_factory=list)
     mechanism: Mechanism | None = None
     tables: dict = field(default_factory=dict)
+    navigation: Any = None
     initial_values: InitialValues = field(default_factory=InitialValues)
     dynamics: Dynamics | None = None
 
@@ -80,6 +82,7 @@ def cross_reference(source: SourceDocument, diagnostics: list[Diagnostic]) -> Re
     references.constraints = read_constraints(reader, names, signals, rate_use=_rates_used(references, rates))
     carriers = rates | {name for name, used in _rates_used(references, rates).items() if used}
     references.mechanism = read_mechanism(reader, names, signals, carriers)
+    references.navigation = read_navigation(reader, references.mechanism)
     if references.mechanism is not None and not diagnostics:
         # Physics checks read numbers from fields that pydantic may have refused (a rod `axis: 1.0`).
         refuse_impossible_mass_properties(reader, references.mechanism, (references.definitions, references.inputs))

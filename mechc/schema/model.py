@@ -350,6 +350,11 @@ class ModelSpec(_Spec):
         default_factory=dict,
         description="Forces and torques on bodies, mapped to generalised forces by virtual work (notes eq. 4.13).",
     )
+    navigation: "NavigationSpec | None" = Field(
+        None,
+        description="A geodetic origin for `bodies`: the world frame is North-East-Down there (z down, gravity "
+        "[0, 0, g]); tracked bodies get latitude, longitude, height and ECEF columns (WGS-84) and a map track.",
+    )
     tables: dict[str, "TableSpec"] = Field(
         default_factory=dict,
         description="Tabulated data: name -> {input, x, (y,) values or file, outside}; the name is the value of "
@@ -363,5 +368,6 @@ class ModelSpec(_Spec):
 
 from .body_spec import BodySpec, LoadSpec, PointSpec  # noqa: E402  (the body sections, see body_spec.py)
 from .table_spec import TableSpec  # noqa: E402  (the tables section, see table_spec.py)
+from .navigation_spec import NavigationSpec  # noqa: E402  (the navigation section, see navigation_spec.py)
 
 ModelSpec.model_rebuild()

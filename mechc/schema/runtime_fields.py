@@ -30,6 +30,8 @@ RUNTIME_FIELDS: tuple[tuple[str, ...], ...] = (
     ("coordinates", "*", "unit"),
     ("coordinates", "*", "description"),
     ("bodies", "*", "description"),
+    # The geodetic origin of a NED world: read by the writers after the run (log/navigation.py).
+    ("navigation",),
     ("constraints", "*", "description"),
     # How to run: read by mechc.simulate, overridable on the command line. Stop
     # conditions and Baumgarte gains are compiled into the module, so not listed.

@@ -7,6 +7,7 @@ errors that only they can find ("coordinate `theta` has no inertia").
 from __future__ import annotations
 
 from collections.abc import Mapping
+from typing import Any
 from dataclasses import dataclass, field
 from typing import Literal
 
@@ -99,6 +100,8 @@ class ValidModel:
     """
     output_units: dict[str, str] = field(default_factory=dict)
     """Output -> its declared unit (long form only)."""
+    navigation: Any = None
+    """``schema.navigation.Navigation``: the geodetic origin of a NED world and the tracked bodies, or None."""
     tables: dict = field(default_factory=dict)
     """Table name -> ``schema.tables.Table`` (grids and values read at validation, inline or from CSV)."""
 

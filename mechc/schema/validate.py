@@ -65,6 +65,7 @@ def _valid_model(spec: ModelSpec, source: SourceDocument, references: References
         definitions=references.definitions,
         inputs=references.inputs,
         tables=dict(references.tables),
+        navigation=references.navigation,
         outputs=references.outputs,
         stop_conditions=tuple(references.stop_conditions),
         simulation=SimulationSettings(
