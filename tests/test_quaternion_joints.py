@@ -179,3 +179,15 @@ def test_body_axes_angular_velocity_of_a_zyx_free_joint_is_ed_times_the_euler_ra
                 -dtheta * np.sin(phi) + dpsi * np.cos(phi) * np.cos(theta))  # E_d(Θ) Θ̇ (2.85)  # fmt: skip
     for c, values in zip("xyz", expected):
         np.testing.assert_allclose(table[f"box.body_w{c}"], values, atol=1e-12)
+
+
+def test_the_quaternion_is_projected_onto_the_unit_sphere_unless_the_run_says_no():
+    """RK4 at h = 0.01 s (h |ω| = 0.15) leaves |q| = 1 by 1.8e-5 over 100 s (measured); the default projection after
+    every step holds it at rounding; ``constraint_projection=False`` (``--no-project``) turns it off."""
+    from mechc.simulate import RK4
+
+    compiled = compile_model(MODELS / "free_rigid_body_quaternion.yaml")
+    projected = compiled.simulate(integrator=RK4(step=0.01))
+    free = compiled.simulate(integrator=RK4(step=0.01), constraint_projection=False)
+    assert np.abs(projected.column("body_quaternion_norm") - 1).max() <= UNIT_NORM_ATOL
+    assert np.abs(free.column("body_quaternion_norm") - 1).max() > 1e-6

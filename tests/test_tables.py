@@ -264,3 +264,23 @@ def test_a_large_table_in_a_potential_is_refused_for_want_of_a_derivative(tmp_pa
     text = POTENTIAL.format(grid=grid, values=[2.0 * g * g for g in grid])
     with pytest.raises(ModelError, match="the derivative of the table `spring_energy`"):
         compile_model(_model(tmp_path, text))
+
+
+def test_a_two_dimensional_table_file_is_a_grid(tmp_path):
+    """First row: a corner cell, then the y grid; each further row: its x, then one value per y."""
+    grid = "s \\ u,-1.0,-0.5,0.5\n-1.5,1.0,2.0,0.0\n0.0,-1.0,0.5,3.0\n1.0,2.0,2.5,-2.0\n"
+    text = SWEEP.format(grid=GRID, values=VALUES, outside="extrapolate")
+    text = text.replace("""    x: [-1.5, 0.0, 1.0]
+    y: [-1.0, -0.5, 0.5]
+    values: [[1.0, 2.0, 0.0], [-1.0, 0.5, 3.0], [2.0, 2.5, -2.0]]
+""", "    file: grid.csv\n")
+    run = compile_model(_model(tmp_path, text, files={"grid.csv": grid})).simulate()
+    s = run.column("s")
+    z = np.array([[1.0, 2.0, 0.0], [-1.0, 0.5, 3.0], [2.0, 2.5, -2.0]])
+    bilinear = RegularGridInterpolator((np.array([-1.5, 0.0, 1.0]), np.array([-1.0, -0.5, 0.5])), z,
+                                       method="linear", bounds_error=False, fill_value=None)  # fmt: skip
+    np.testing.assert_allclose(run.column("g_out"), bilinear(np.column_stack([s, 0.5 * s - 0.2])), atol=1e-12)
+    (tmp_path / "grid.csv").write_text(grid.replace("0.0,-1.0,0.5,3.0", "0.0,-1.0,0.5"))
+    with pytest.raises(ModelError, match="this row has 3 cells, the header 4") as raised:
+        load_model(tmp_path / "model.yaml")
+    assert raised.value.diagnostics[0].span.line == 3
