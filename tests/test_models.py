@@ -54,6 +54,9 @@ TESTED_MODELS = {
     "free_rigid_body": "test_free_joint",
     "puck_on_incline": "test_planar_joint",
     "rolling_disk_monte_carlo": "test_sweep",
+    "heavy_top": "test_quaternion_joints",
+    "free_rigid_body_quaternion": "test_quaternion_joints",
+    "projectile_ned": "test_navigation",
 }
 
 

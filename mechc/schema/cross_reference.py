@@ -22,11 +22,13 @@ from .dynamics import Constraint, Dynamics, assemble_dynamics, refuse_combinatio
 from .hamiltonian_sections import read_hamiltonian_sections, visible_names
 from .initial_values import InitialValues, read_initial_values
 from .mass_properties import refuse_impossible_mass_properties
-from .mechanism import Mechanism, read_mechanism
+from .mechanism import Mechanism, has_spherical_joint, read_mechanism
+from .navigation import read_navigation
 from .names import KIND, NAMED_SECTIONS, RATE_SUFFIX, article, did_you_mean, name_problem, rate_name
 from .constraints import read_constraints
 from .stop_conditions import read_stop_conditions
 from .sweep_section import check_sweep_section
+from .tables import read_tables
 from .valid_model import StopCondition
 
 
@@ -42,6 +44,8 @@ class References:
     stop_conditions: list[StopCondition] = field(default_factory=list)
     constraints: list[Constraint] = field(default_factory=list)
     mechanism: Mechanism | None = None
+    tables: dict = field(default_factory=dict)
+    navigation: Any = None
     initial_values: InitialValues = field(default_factory=InitialValues)
     dynamics: Dynamics | None = None
 
@@ -55,6 +59,7 @@ def cross_reference(source: SourceDocument, diagnostics: list[Diagnostic]) -> Re
         return References()  # the names are unknown: every expression would report them
     rates = {rate_name(q) for q in names["coordinates"]}
     signals = names["parameters"] | names["coordinates"] | rates | names["definitions"] | names["inputs"]
+    signals |= names["tables"]
     signals = visible_names(source.data, signals, rates)
 
     references = References()
@@ -65,6 +70,7 @@ def cross_reference(source: SourceDocument, diagnostics: list[Diagnostic]) -> Re
     checks.named("definitions", references.definitions)
     checks.named("inputs", references.inputs)
     reader.after_read = checks.check
+    references.tables = read_tables(reader, names, signals, _tables_used(references, names["tables"]))
     references.energies = _read_energies(reader, signals)
     if "potential" in references.energies:
         _refuse_rates_in_potential(reader, references, rates)
@@ -78,6 +84,7 @@ def cross_reference(source: SourceDocument, diagnostics: list[Diagnostic]) -> Re
     references.constraints = read_constraints(reader, names, signals, rate_use=_rates_used(references, rates))
     carriers = rates | {name for name, used in _rates_used(references, rates).items() if used}
     references.mechanism = read_mechanism(reader, names, signals, carriers)
+    references.navigation = read_navigation(reader, references.mechanism)
     if references.mechanism is not None and not diagnostics:
         # Physics checks read numbers from fields that pydantic may have refused (a rod `axis: 1.0`).
         refuse_impossible_mass_properties(reader, references.mechanism, (references.definitions, references.inputs))
@@ -169,7 +176,7 @@ def _declared_names(source: SourceDocument, diagnostics: list[Diagnostic]) -> di
                 first[name] = (section, str(source.key_span((section, name)).line))
                 names[section].add(name)
     coordinates = source.data.get("coordinates", ...)
-    if coordinates is None or coordinates == {}:
+    if (coordinates is None or coordinates == {}) and not has_spherical_joint(source.data):
         diagnostics.append(
             Diagnostic(
                 "a model needs at least one coordinate",
@@ -215,6 +222,17 @@ def _rates_used(references: References, rates: set[str]) -> dict[str, set[str]]:
     for named in (references.definitions, references.inputs):
         for name, expression in named.items():  # dependency order: what it uses is done
             depends[name] = set(expression.names & rates)
+            for used in expression.names - {name}:
+                depends[name] |= depends.get(used, set())
+    return depends
+
+
+def _tables_used(references: References, tables: set[str]) -> dict[str, set[str]]:
+    """For each definition and input, the tables it uses, directly or through others."""
+    depends: dict[str, set[str]] = {}
+    for named in (references.definitions, references.inputs):
+        for name, expression in named.items():  # dependency order: what it uses is done
+            depends[name] = set(expression.names & tables)
             for used in expression.names - {name}:
                 depends[name] |= depends.get(used, set())
     return depends

@@ -360,6 +360,16 @@ class ModelSpec(_Spec):
         "or `latin_hypercube` over parameters, coordinates and rates, plus `seed`, `summaries` and `trajectories`; "
         "checked by mechc (see the README, \"Sweeps\").",
     )
+    navigation: "NavigationSpec | None" = Field(
+        None,
+        description="A geodetic origin for `bodies`: the world frame is North-East-Down there (z down, gravity "
+        "[0, 0, g]); tracked bodies get latitude, longitude, height and ECEF columns (WGS-84) and a map track.",
+    )
+    tables: dict[str, "TableSpec"] = Field(
+        default_factory=dict,
+        description="Tabulated data: name -> {input, x, (y,) values or file, outside}; the name is the value of "
+        "the linear (1-D) or bilinear (2-D) interpolation at `input`, usable in expressions like a definition.",
+    )
 
     _empty_sections = field_validator(
         "parameters", "coordinates", "definitions", "forces", "inputs", "outputs", mode="before"
@@ -368,5 +378,7 @@ class ModelSpec(_Spec):
 
 from .body_spec import BodySpec, LoadSpec, PointSpec  # noqa: E402  (the body sections, see body_spec.py)
 from .checks_spec import ChecksSpec  # noqa: E402  (the checks section, see checks_spec.py)
+from .table_spec import TableSpec  # noqa: E402  (the tables section, see table_spec.py)
+from .navigation_spec import NavigationSpec  # noqa: E402  (the navigation section, see navigation_spec.py)
 
 ModelSpec.model_rebuild()

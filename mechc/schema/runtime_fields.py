@@ -30,6 +30,8 @@ RUNTIME_FIELDS: tuple[tuple[str, ...], ...] = (
     ("coordinates", "*", "unit"),
     ("coordinates", "*", "description"),
     ("bodies", "*", "description"),
+    # The geodetic origin of a NED world: read by the writers after the run (log/navigation.py).
+    ("navigation",),
     ("constraints", "*", "description"),
     # How to run: read by mechc.simulate, overridable on the command line. Stop
     # conditions and Baumgarte gains are compiled into the module, so not listed.
@@ -53,6 +55,7 @@ RUNTIME_FIELDS: tuple[tuple[str, ...], ...] = (
 DEFAULT_VALUE_FIELDS: tuple[tuple[str, ...], ...] = (
     ("parameters", "*"),  # the parameter vector p (``--set name=value``); the names are keys, so they stay
     ("coordinates", "*"),  # q(0) and q_dot(0)
+    ("bodies", "*", "joint", "initial"),  # a quaternion attitude's q(0) and ω(0)
 )
 """Default values and the initial state: runtime, unless a section below checks them while deriving.
 
