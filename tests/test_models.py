@@ -24,7 +24,9 @@ ENERGY_BOUND_100S = 1e-7
 def _with_stop(tmp_path, name, stop_block):
     text = (MODELS / f"{name}.yaml").read_text()
     path = tmp_path / f"{name}_stop.yaml"
-    path.write_text(text.rstrip("\n") + "\n" + stop_block)
+    lines = text.splitlines(keepends=True)
+    at = lines.index("simulate:\n") + 1  # the block goes into the simulate section, wherever it is in the file
+    path.write_text("".join(lines[:at]) + stop_block + "".join(lines[at:]))
     return compile_model(path)
 
 
