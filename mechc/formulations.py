@@ -3,7 +3,7 @@
 ``build`` turns the validated model's spec into the symbolic system (``mechc.system``),
 ``derive`` turns that system into ``EquationsOfMotion`` (``mechc.derive``). The wrappers
 (``legendre``, ``ida_pbc``) build their plant through this table and derive in their
-own way; a new formulation (e.g. Newton–Euler vehicles) is a spec in ``schema.dynamics``
+own way; a new formulation (as the Newton–Euler vehicles) is a spec in ``schema.dynamics``
 and a row here. Imports symengine: only the symbolic stages use this module.
 """
 
@@ -17,6 +17,7 @@ from .derive.derive import derive_lagrangian
 from .derive.hamilton import derive_hamilton
 from .derive.ida_pbc import derive_ida_pbc
 from .derive.legendre import derive_legendre
+from .derive.newton_euler import derive_newton_euler
 from .derive.port_hamiltonian import derive_port_hamiltonian
 from .system.build import (
     build_bodies_system,
@@ -26,6 +27,7 @@ from .system.build import (
     build_legendre_system,
     build_port_hamiltonian_system,
 )
+from .system.vehicle_system import build_vehicle_system
 
 
 @dataclass(frozen=True)
@@ -43,4 +45,5 @@ FORMULATIONS: dict[str, Formulation] = {
     "legendre": Formulation(build_legendre_system, derive_legendre),
     "port_hamiltonian": Formulation(build_port_hamiltonian_system, derive_port_hamiltonian),
     "ida_pbc": Formulation(build_ida_pbc_system, derive_ida_pbc),
+    "vehicle": Formulation(build_vehicle_system, derive_newton_euler),
 }

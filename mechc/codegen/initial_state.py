@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..schema.dynamics import Hamiltonian, LegendreTransform, PortHamiltonian, simulated_plant
+from ..schema.dynamics import Hamiltonian, LegendreTransform, PortHamiltonian, Vehicle, simulated_plant
 from ..schema.initial_values import initial_values_at
 from ..schema.names import rate_name
 
@@ -24,6 +24,8 @@ def initial_values(model, p: np.ndarray) -> dict[str, float]:
         values.update({"p_" + q: plant.section.momenta.get(q, 0.0) for q in model.coordinates})
     if isinstance(plant, PortHamiltonian):
         values.update(plant.section.states)
+    if isinstance(plant, Vehicle):
+        values.update(plant.section.initial)
     if model.initial_expressions:
         values.update(initial_values_at(model, dict(zip(model.parameters, (float(v) for v in p)))))
     return values
@@ -35,6 +37,8 @@ def initial_state(model, module, p: np.ndarray) -> np.ndarray:
     plant = simulated_plant(model.dynamics)
     if isinstance(plant, PortHamiltonian):
         return np.array([values[x] for x in plant.section.states], dtype=np.float64)
+    if isinstance(plant, Vehicle):
+        return _vehicle_state(plant.section, values)
     q0 = [values[q] for q in model.coordinates]
     if isinstance(plant, Hamiltonian):
         return np.array(q0 + [values["p_" + q] for q in model.coordinates], dtype=np.float64)
@@ -44,3 +48,17 @@ def initial_state(model, module, p: np.ndarray) -> np.ndarray:
         module.initial_momenta(0.0, np.array(q0 + rates, dtype=np.float64), np.asarray(p, dtype=np.float64), momenta)
         return np.array(q0 + list(momenta), dtype=np.float64)
     return np.array(q0 + rates, dtype=np.float64)
+
+
+def _vehicle_state(section, values: dict[str, float]) -> np.ndarray:
+    """(η, ν) of a vehicle: a quaternion attitude from the initial ZYX angles (eq. 2.64), others as given (0)."""
+    from ..kinematics.quaternion import from_zyx
+
+    state = []
+    for name in section.positions:
+        if name == "qw":
+            state.extend(from_zyx(*(values.get(a, 0.0) for a in ("phi", "theta", "psi"))))
+        elif name not in ("qx", "qy", "qz"):
+            state.append(values.get(name, 0.0))
+    state.extend(values.get(v, 0.0) for v in section.dof)
+    return np.array(state, dtype=np.float64)

@@ -26,6 +26,7 @@ from .mechanism import Mechanism, read_mechanism
 from .names import KIND, NAMED_SECTIONS, RATE_SUFFIX, article, did_you_mean, name_problem, rate_name
 from .constraints import read_constraints
 from .stop_conditions import read_stop_conditions
+from .vehicle_section import read_vehicle, refuse_vehicle_name_collisions, vehicle_names
 from .valid_model import StopCondition
 
 
@@ -55,6 +56,9 @@ def cross_reference(source: SourceDocument, diagnostics: list[Diagnostic]) -> Re
     rates = {rate_name(q) for q in names["coordinates"]}
     signals = names["parameters"] | names["coordinates"] | rates | names["definitions"] | names["inputs"]
     signals = visible_names(source.data, signals, rates)
+    if isinstance(source.data.get("vehicle"), dict):
+        refuse_vehicle_name_collisions(reader, names)
+        signals = signals | set(vehicle_names(source.data))
 
     references = References()
     references.initial_values = read_initial_values(reader, names, signals)
@@ -80,11 +84,15 @@ def cross_reference(source: SourceDocument, diagnostics: list[Diagnostic]) -> Re
         # Physics checks read numbers from fields that pydantic may have refused (a rod `axis: 1.0`).
         refuse_impossible_mass_properties(reader, references.mechanism, (references.definitions, references.inputs))
     refuse_derived_quantity_names(source, diagnostics)
+    vehicle = None
+    if isinstance(source.data.get("vehicle"), dict):
+        vehicle = read_vehicle(reader, names, signals, references.initial_values.values, references.definitions)
     if refuse_combinations(reader):
         references.dynamics = assemble_dynamics(
             source.data, energies=references.energies,
             forces={q: references.forces[q] for q in _section(source.data, "coordinates") if q in references.forces},
             constraints=tuple(references.constraints), mechanism=references.mechanism, sections=sections,
+            vehicle=vehicle,
         )  # fmt: skip
     return references
 

@@ -14,14 +14,16 @@ kind                what it is                                                  
 ``legendre``        a Lagrangian plant simulated in (q, p) (eq. 4.149)           no           as plant
 ``port_hamiltonian``ẋ = (J − R)∇H + g u (eq. 4.172)                             no           no
 ``ida_pbc``         a plant above (not port-Hamiltonian) with IDA-PBC (4.196)   no           it is one
+``vehicle``         Newton–Euler in body velocities: η̇ = J(η)ν, M ν̇ = τ − Cν    no           no
+                    − Dν − g (3.77–3.84)
 ==================  ===========================================================  ===========  ==========
 
 Constraints are a field of the two Lagrangian kinds only, and a controller is the
 ``ida_pbc`` wrapper of its plant, so a combination the table refuses cannot be built:
 the wrappers check their plant at construction. The located error a user sees for each
 refused combination comes earlier, from ``refuse_combinations`` on the file's sections.
-A Newton–Euler vehicle (state η, ν with η̇ = J(η) ν) is one more spec here and one more
-row of the dispatch table.
+A Newton–Euler vehicle (state η, ν with η̇ = J(η) ν) is the ``vehicle`` spec and its row
+of the dispatch table.
 """
 
 from __future__ import annotations
@@ -35,8 +37,8 @@ from ..expr import Expression
 from .expressions import ExpressionReader
 from .hamiltonian_sections import HamiltonianSection, HamiltonianSections, IdaPbcSection, PortHamiltonianSection
 
-KINDS = ("lagrangian", "bodies", "hamiltonian", "legendre", "port_hamiltonian", "ida_pbc")
-ENERGY_SOURCES = ("lagrangian", "hamiltonian", "port_hamiltonian")
+KINDS = ("lagrangian", "bodies", "hamiltonian", "legendre", "port_hamiltonian", "ida_pbc", "vehicle")
+ENERGY_SOURCES = ("lagrangian", "hamiltonian", "port_hamiltonian", "vehicle")
 
 
 @dataclass(frozen=True)
@@ -132,7 +134,15 @@ class IdaPbc:
             raise ValueError("an IDA-PBC controller with H_d needs a Hamiltonian plant")
 
 
-Dynamics = Union[Lagrangian, Bodies, Hamiltonian, LegendreTransform, PortHamiltonian, IdaPbc]
+@dataclass(frozen=True)
+class Vehicle:
+    """A Newton–Euler vehicle (``schema.vehicle_section.VehicleSection``): η̇ = J(η) ν, eqs. 3.77–3.84."""
+
+    section: Any  # a ``VehicleSection``
+    kind: Literal["vehicle"] = field(default="vehicle", init=False)
+
+
+Dynamics = Union[Lagrangian, Bodies, Hamiltonian, LegendreTransform, PortHamiltonian, IdaPbc, Vehicle]
 MechanicalPlant = Union[Lagrangian, Bodies]
 
 
@@ -169,7 +179,7 @@ def mechanism_of(dynamics: Dynamics):
 
 def assemble_dynamics(
     data: dict, *, energies: Mapping[str, Expression], forces: Mapping[str, Expression],
-    constraints: tuple[Constraint, ...], mechanism, sections: HamiltonianSections,
+    constraints: tuple[Constraint, ...], mechanism, sections: HamiltonianSections, vehicle=None,
 ) -> Dynamics | None:  # fmt: skip
     """The spec of a file whose combination of sections ``refuse_combinations`` accepted.
 
@@ -177,6 +187,8 @@ def assemble_dynamics(
     """
     given = [key for key in ENERGY_SOURCES if data.get(key) is not None]
     dynamics: Dynamics | None
+    if "vehicle" in given:
+        return Vehicle(vehicle) if vehicle is not None else None
     if "port_hamiltonian" in given:
         dynamics = PortHamiltonian(sections.port_hamiltonian) if sections.port_hamiltonian is not None else None
     elif "hamiltonian" in given:
@@ -246,7 +258,13 @@ def _refuse_energy_sources(reader: ExpressionReader, given: list[str]) -> None:
             f"give one energy source: `{given[0]}` or `{extra}`, not both", source.key_span((extra,)),
             "a model has exactly one of `lagrangian`, `hamiltonian` and `port_hamiltonian`",
         ))  # fmt: skip
-    if "port_hamiltonian" in given:
+    if "vehicle" in given:
+        if "coordinates" in data:
+            reader.diagnostics.append(Diagnostic(
+                "a vehicle model has the states η and ν of its `vehicle:` section, not `coordinates`",
+                source.key_span(("coordinates",)), "remove `coordinates:`; give initial values in `vehicle: initial:`",
+            ))  # fmt: skip
+    elif "port_hamiltonian" in given:
         if _mapping(data, "coordinates"):
             reader.diagnostics.append(Diagnostic(
                 "a port-Hamiltonian model has `states`, not `coordinates`", source.key_span(("coordinates",)),
@@ -263,6 +281,7 @@ _WITHOUT_CONSTRAINTS = {
     "hamiltonian": "a `hamiltonian` model",
     "port_hamiltonian": "a `port_hamiltonian` model",
     "controller": "a `controller`",
+    "vehicle": "a `vehicle`",
 }
 
 
@@ -288,6 +307,12 @@ def _refuse_controller(reader: ExpressionReader) -> None:
         reader.diagnostics.append(Diagnostic(
             "IDA-PBC here is for the mechanical form (4.190): give the plant as `hamiltonian` or `lagrangian`",
             source.key_span(("controller",)), "write the plant with coordinates and `hamiltonian: H:`",
+        ))  # fmt: skip
+        return
+    if data.get("vehicle") is not None:
+        reader.diagnostics.append(Diagnostic(
+            "IDA-PBC is not available for a `vehicle`", source.key_span(("controller",)),
+            "write the control law in `vehicle: forces:` (or `point_forces:`)",
         ))  # fmt: skip
         return
     loc = ("controller", "ida_pbc")

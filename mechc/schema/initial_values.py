@@ -64,6 +64,10 @@ def initial_value_locs(data: dict) -> Iterator[tuple[str, tuple]]:
     states = port.get("states") if isinstance(port.get("states"), dict) else {}
     for x in states:
         yield str(x), ("port_hamiltonian", "states", x)
+    vehicle = data.get("vehicle") if isinstance(data.get("vehicle"), dict) else {}
+    initial = vehicle.get("initial") if isinstance(vehicle.get("initial"), dict) else {}
+    for x in initial:
+        yield str(x), ("vehicle", "initial", x)
 
 
 def read_initial_values(reader: ExpressionReader, names: dict[str, set[str]], visible: set[str]) -> InitialValues:

@@ -350,6 +350,11 @@ class ModelSpec(_Spec):
         default_factory=dict,
         description="Forces and torques on bodies, mapped to generalised forces by virtual work (notes eq. 4.13).",
     )
+    vehicle: "VehicleSpec | None" = Field(
+        None,
+        description="A Newton-Euler vehicle in body-fixed velocities nu (notes 3.77-3.84), instead of `coordinates` "
+        "and an energy: states x, y, z, attitude and u, v, w, p, q, r.",
+    )
 
     _empty_sections = field_validator(
         "parameters", "coordinates", "definitions", "forces", "inputs", "outputs", mode="before"
@@ -357,5 +362,6 @@ class ModelSpec(_Spec):
 
 
 from .body_spec import BodySpec, LoadSpec, PointSpec  # noqa: E402  (the body sections, see body_spec.py)
+from .vehicle_spec import VehicleSpec  # noqa: E402  (the vehicle section, see vehicle_spec.py)
 
 ModelSpec.model_rebuild()

@@ -1,0 +1,27 @@
+# yaml-language-server: $schema=../schemas/mechc-model-v1.json
+mechc: 1
+name: free_rigid_body_quaternion
+description: >
+  A torque-free rigid body as a 6-DOF vehicle with a unit-quaternion attitude (Poisson
+  kinematics, eq. 2.88): I = diag(10, 20, 26) kg m^2 about its centre of mass, spun at
+  omega0 = (1, 15, 1) rad/s, close to the intermediate (pitch) axis. The spin is unstable
+  there, so the body flips over again and again (the Dzhanibekov effect); the Euler angles
+  pass theta = +-90 deg without any singularity. Euler's equations keep
+  T = 1/2 omega^T I omega = 2268 J and |L| = |I omega| = 301.2906 kg m^2/s.
+parameters:
+  m: {value: 1.0, unit: kg}
+  Ixx: {value: 10.0, unit: kg m^2}
+  Iyy: {value: 20.0, unit: kg m^2}
+  Izz: {value: 26.0, unit: kg m^2}
+vehicle:
+  mass: m
+  inertia: [Ixx, Iyy, Izz]
+  initial: {p: 1.0, q: 15.0, r: 1.0}
+outputs:
+  L_norm: {expression: sqrt((Ixx*p)**2 + (Iyy*q)**2 + (Izz*r)**2), unit: kg m^2/s}
+simulate:
+  duration: 100.0
+  dt: 0.01
+  integrator: dopri5
+  rtol: 1.0e-12
+  atol: 1.0e-12
