@@ -53,6 +53,8 @@ TESTED_MODELS = {
     "rigid_rod_pendulum": "test_bodies",
     "free_rigid_body": "test_free_joint",
     "puck_on_incline": "test_planar_joint",
+    "free_rigid_body_quaternion": "test_vehicles",
+    "naval_vessel_4dof": "test_vehicles",
 }
 
 

@@ -318,7 +318,8 @@ def _refuse_impossible_mass(reader: ExpressionReader, section: VehicleSection, d
     if section.dof == VELOCITIES:
         problem = inertia_problem(inertia_c, moved)
         if problem is not None:
-            reader.diagnostics.append(Diagnostic(problem[0], span((*loc, "inertia")), problem[1]))
+            reader.diagnostics.append(Diagnostic("the vehicle's inertia about its centre of mass " + problem[0],
+                                                 span((*loc, "inertia")), problem[1]))  # fmt: skip
             return
     axes = [VELOCITIES.index(d) for d in section.dof]
     rigid = _rigid_body_mass(m, r, inertia_b)
