@@ -29,7 +29,7 @@ from ..errors import Diagnostic
 from ..expr import Expression
 from .expressions import ExpressionReader
 from .mass_properties import _evaluate, _to_centre_of_mass, inertia_problem, numeric_values, parameter_defaults
-from .names import KIND, NAMED_SECTIONS
+from .names import KIND, NAMED_SECTIONS, article
 
 VELOCITIES = ("u", "v", "w", "p", "q", "r")
 AXES = ("X", "Y", "Z", "K", "M", "N")
@@ -146,7 +146,7 @@ def refuse_vehicle_name_collisions(reader: ExpressionReader, names: dict[str, se
     for section in NAMED_SECTIONS:
         for name in sorted(names[section] & states.keys()):
             reader.diagnostics.append(Diagnostic(
-                f"`{name}` is {states[name]} of the vehicle and cannot be declared as {KIND[section]}",
+                f"`{name}` is {states[name]} of the vehicle and cannot be declared as {article(KIND[section])}",
                 reader.source.key_span((section, name)),
                 f"rename the {KIND[section]}, e.g. `{name}_{KIND[section]}`",
             ))  # fmt: skip
@@ -178,7 +178,17 @@ def read_vehicle(reader: ExpressionReader, names: dict[str, set[str]], visible: 
     loc = ("vehicle",)
 
     def expression(key, value, allowed):
-        return reader.read(key, value, allowed)
+        if allowed is not constant:
+            return reader.read(key, value, allowed)
+        parsed = reader.read(key, value, visible)  # a state used here is refused by name, not as unknown
+        if parsed is not None and reader.refuse_names(
+            key, parsed, parsed.names - constant,
+            "mass properties, added mass, linear and quadratic damping and restoring data are constants: "
+            "`{name}` changes during the run",
+            "use parameters (and definitions of parameters) here; write state-dependent terms in `forces:`",
+        ):  # fmt: skip
+            return None
+        return parsed
 
     def vector(key, value, allowed):
         if not isinstance(value, list) or len(value) != 3:
