@@ -55,6 +55,9 @@ TESTED_MODELS = {
     "puck_on_incline": "test_planar_joint",
     "free_rigid_body_quaternion": "test_vehicles",
     "naval_vessel_4dof": "test_vehicles",
+    "naval_vessel_4dof_blocks": "test_vehicles",
+    "underwater_vehicle_6dof": "test_vehicles",
+    "quadrotor": "test_vehicles",
 }
 
 

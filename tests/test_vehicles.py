@@ -212,3 +212,54 @@ def test_power_residual_is_zero_on_every_vehicle_model(compiled_models, name):
     run = compiled_models(name).simulate(duration=min(20.0, compiled_models(name).settings.duration))
     assert run.outcome in (Outcome.finished, Outcome.stop_condition)
     assert np.max(np.abs(run.column("power_residual"))) <= POWER_RESIDUAL_BOUND
+
+
+def test_example_8_force_blocks_move_the_vessel_exactly_as_the_hand_written_forces(compiled_models):
+    """`naval_vessel_4dof_blocks` writes the same hydrodynamics as M_A, D_L, D_Q (|ν| ∘ ν) and D(ν) blocks."""
+    a = compiled_models("naval_vessel_4dof").simulate()
+    b = compiled_models("naval_vessel_4dof_blocks").simulate()
+    for name in ("x", "y", "phi", "psi", "u", "v", "p", "r"):
+        scale = np.max(np.abs(a.column(name)))
+        assert np.max(np.abs(a.column(name) - b.column(name))) <= 1e-10 * scale, name
+
+
+def test_underwater_vehicle_reaches_the_speed_where_drag_balances_thrust(compiled_models):
+    """d_u u + d_uu u² = X_T: u = (−d_u + √(d_u² + 4 d_uu X_T)) / (2 d_uu); the heel dies out (W = B)."""
+    run = compiled_models("underwater_vehicle_6dof").simulate(duration=200.0)
+    d_u, d_uu, X_T = (run.parameters[n] for n in ("d_u", "d_uu", "X_T"))
+    assert run.column("u")[-1] == pytest.approx((-d_u + math.sqrt(d_u**2 + 4 * d_uu * X_T)) / (2 * d_uu), rel=1e-9)
+    assert abs(run.column("phi")[-1]) < 1e-8
+    assert np.max(np.abs(run.column("quaternion_norm") - 1)) < 1e-9
+
+
+def test_underwater_vehicle_rolls_with_the_metacentric_period(compiled_models):
+    """Without roll damping and thrust: (I_xx + A_p) φ̈ = −m g BG sin φ, period 2π √((I_xx + A_p)/(m g BG))
+    (amplitude 0.01 rad: the finite-amplitude correction φ0²/16 is 6e-6)."""
+    compiled = compiled_models("underwater_vehicle_6dof")
+    run = compiled.simulate(parameters={"X_T": 0.0, "d_p": 0.0, "d_pp": 0.0}, initial_state={"phi": 0.01},
+                            duration=20.0, integrator=TIGHT)  # fmt: skip
+    phi, t = run.column("phi"), run.times
+    down = np.flatnonzero(np.diff(np.sign(phi)) < 0)
+    crossings = t[down] - phi[down] * (t[down + 1] - t[down]) / (phi[down + 1] - phi[down])
+    P = run.parameters
+    period = 2 * math.pi * math.sqrt((P["I_xx"] + P["A_p"]) / (P["m"] * P["g"] * P["BG"]))
+    assert np.diff(crossings) == pytest.approx(period, rel=1e-5)
+
+
+def test_quadrotor_hovers_in_equilibrium(compiled_models):
+    run = compiled_models("quadrotor").simulate(parameters={"z_step": 0.0, "psi_step": 0.0})
+    assert np.max(np.abs(run.column("z") - run.parameters["z_hover"])) < 1e-12
+    assert max(np.max(np.abs(run.column(n))) for n in "uvwpqr") < 1e-12
+    thrusts = [run.column(f"T_{k}") for k in range(1, 5)]
+    assert np.allclose(thrusts, run.parameters["m"] * run.parameters["g"] / 4, rtol=1e-14, atol=0)
+
+
+def test_quadrotor_steps_in_yaw_and_altitude(compiled_models):
+    """Heading to 30 deg after t = 1 s, altitude from 1 m to 2 m after t = 5 s; both settle (PD, ζ = 0.7)."""
+    run = compiled_models("quadrotor").simulate()
+    t, heading, altitude = run.times, run.column("heading"), run.column("altitude")
+    assert np.max(np.abs(heading[t < 1.0])) < 1e-12 and np.max(np.abs(altitude[t < 5.0] - 1.0)) < 1e-9
+    assert heading[-1] == pytest.approx(30.0, abs=1e-3) and altitude[-1] == pytest.approx(2.0, abs=1e-3)
+    assert heading.max() < 30.0 * 1.1 and altitude.max() < 2.0 + 0.1  # overshoot of ζ = 0.7: 4.6 %
+    # The turn and the climb do not tilt a symmetric quadrotor: roll and pitch stay at round-off.
+    assert np.max(np.abs(run.column("phi"))) < 1e-9 and np.max(np.abs(run.column("theta"))) < 1e-9

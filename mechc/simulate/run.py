@@ -144,6 +144,8 @@ def _initial_state(compiled: Any, override: Mapping[str, float] | Sequence[float
     names = tuple(compiled.state_names)
     at_p = getattr(compiled, "initial_state_at", None)
     values = _by_name(names, at_p(p) if at_p is not None and p is not None else compiled.initial_state)
+    if isinstance(override, Mapping) and "qw" in values and {"phi", "theta", "psi"} & override.keys():
+        override = _with_quaternion_attitude(values, override)
     if isinstance(override, Mapping):
         for name, value in override.items():
             if name not in values:
@@ -188,3 +190,21 @@ def _detail(outcome: Outcome, result: LoopResult, compiled: Any, max_steps: int,
     if outcome is Outcome.step_size_underflow:
         return f"at step size {result.last_step:.3g}"
     return ""
+
+
+def _with_quaternion_attitude(values: dict[str, float], override: Mapping[str, float]) -> dict[str, float]:
+    """A vehicle's quaternion state from ZYX angles given by name (eq. 2.64); the angles not given are kept."""
+    import math
+
+    from ..kinematics.quaternion import from_zyx
+
+    w, x, y, z = (values[c] for c in ("qw", "qx", "qy", "qz"))
+    angles = {"phi": math.atan2(2 * (y * z + w * x), 1 - 2 * (x * x + y * y)),
+              "theta": math.asin(max(-1.0, min(1.0, -2 * (x * z - w * y)))),
+              "psi": math.atan2(2 * (x * y + w * z), 1 - 2 * (y * y + z * z))}  # fmt: skip
+    rest = dict(override)
+    for name in angles:
+        if name in rest:
+            angles[name] = _finite("initial state", name, rest.pop(name))
+    rest.update(zip(("qw", "qx", "qy", "qz"), from_zyx(angles["phi"], angles["theta"], angles["psi"])))
+    return rest

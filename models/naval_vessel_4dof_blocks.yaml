@@ -1,0 +1,120 @@
+# yaml-language-server: $schema=../schemas/mechc-model-v1.json
+mechc: 1
+name: naval_vessel_4dof_blocks
+description: >
+  Example 8's 4-DOF manoeuvring model (notes eqs. 3.84-3.87) written with mechc's force blocks, for
+  the naval vessel of `naval_vessel_4dof` (same data, same scenario): added mass M_A without C_A
+  (its terms are in X_vr), the damping D(nu) nu of eqs. 3.86-3.87 as a linear part (K_p), a
+  quadratic part D_Q (|nu| o nu: X_u|u|, Y_v|v|, Y_r|r|, K_v|v|, K_p|p|, K_r|r|, N_r|r|) and a
+  velocity-dependent matrix for the cross terms (|u| v, u r, v |r|, r |v|, |u| p), and the
+  roll-dependent and restoring terms (GM and K_bbb) as forces. It must move exactly as
+  `naval_vessel_4dof`, where the same forces are written out by hand.
+parameters:
+  rho: {value: 1014.0, unit: kg/m^3}
+  g: {value: 9.81, unit: m/s^2}
+  nabla: {value: 357.0, unit: m^3, description: displacement}
+  I_xx: {value: 2.3763e6, unit: kg m^2}
+  I_zz: {value: 47.934e6, unit: kg m^2}
+  GM: {value: 1.1, unit: m}
+  x_G: {value: -3.38, unit: m}
+  draught: {value: 2.3, unit: m}
+  VCG: {value: 3.36, unit: m}
+  X_udot: -17400.0
+  Y_vdot: -393000.0
+  Y_pdot: -296000.0
+  Y_rdot: -1400000.0
+  K_vdot: 296000.0
+  K_pdot: -774000.0
+  K_rdot: 0.0
+  N_vdot: 538000.0
+  N_pdot: 0.0
+  N_rdot: -38.7e6
+  X_uau: -1.96e3
+  X_vr_per_m: 0.33
+  Y_auv: -11800.0
+  Y_ur: 131000.0
+  Y_vav: -3700.0
+  Y_rar: 0.0
+  Y_var: -794000.0
+  Y_rav: -182000.0
+  Y_bauv: 10800.0
+  Y_baur: 251000.0
+  Y_buu: -74.0
+  K_auv: 9260.0
+  K_ur: -102000.0
+  K_vav: 29300.0
+  K_rar: 0.0
+  K_var: 621000.0
+  K_rav: 142000.0
+  K_bauv: -8400.0
+  K_baur: -196000.0
+  K_buu: -1180.0
+  K_aup: -15500.0
+  K_pap: -416000.0
+  K_p_lin: -500000.0
+  K_bbb_per_mg: -0.325
+  N_auv: -92000.0
+  N_aur: -4710000.0
+  N_vav: 0.0
+  N_rar: -202000000.0
+  N_var: 0.0
+  N_rav: -15600000.0
+  N_bauv: -214000.0
+  N_buar: -4980000.0
+  N_buau: -8000.0
+  X_thrust: {value: 1.0e5, unit: N, description: constant surge force}
+  psi_d: {value: 0.3490658503988659, unit: rad, description: desired heading (20 deg)}
+  K_heading: {value: 1.0e6, unit: N m/rad}
+  T_d: {value: 20.0, unit: s}
+definitions:
+  m: rho*nabla
+  z_G: -(VCG - draught)
+  Y_phi: Y_bauv*phi*abs(u*v) + Y_baur*phi*abs(u*r) + Y_buu*phi*u**2
+  K_phi: >-
+    K_bauv*phi*abs(u*v) + K_baur*phi*abs(u*r) + K_buu*phi*u**2 + K_bbb_per_mg*m*g*phi**3 - rho*g*GM*nabla*phi
+  N_phi: N_bauv*phi*abs(u*v) + N_buar*phi*u*abs(r) + N_buau*phi*u*abs(u)
+inputs:
+  heading_error: atan2(sin(psi - psi_d), cos(psi - psi_d))
+  N_autopilot: -K_heading*(heading_error + T_d*r)
+vehicle:
+  dof: [u, v, p, r]
+  mass: m
+  centre_of_mass: [x_G, 0, z_G]
+  inertia: [I_xx, 0, I_zz]  # about B; I_yy is not used by a 4-DOF vehicle
+  added_mass:
+    matrix:
+      - [-X_udot, 0, 0, 0]
+      - [0, -Y_vdot, -Y_pdot, -Y_rdot]
+      - [0, -K_vdot, -K_pdot, -K_rdot]
+      - [0, -N_vdot, -N_pdot, -N_rdot]
+    coriolis: false
+  damping:
+    linear:
+      - [0, 0, 0, 0]
+      - [0, 0, 0, 0]
+      - [0, 0, -K_p_lin, 0]
+      - [0, 0, 0, 0]
+    quadratic:  # the force -D_Q[i][j] |nu_j| nu_j
+      - [-X_uau, 0, 0, 0]
+      - [0, -Y_vav, 0, -Y_rar]
+      - [0, -K_vav, -K_pap, -K_rar]
+      - [0, 0, 0, -N_rar]
+    matrix:  # D(nu) of the cross terms (3.86): the force -D(nu) nu
+      - [0, 0, 0, -X_vr_per_m*m*v]
+      - [0, -(Y_auv*abs(u) + Y_var*abs(r)), 0, -(Y_ur*u + Y_rav*abs(v))]
+      - [0, -(K_auv*abs(u) + K_var*abs(r)), -K_aup*abs(u), -(K_ur*u + K_rav*abs(v))]
+      - [0, -N_auv*abs(u), 0, -(N_aur*abs(u) + N_rav*abs(v))]
+  initial: {u: 6.0}
+  forces:
+    X: X_thrust
+    Y: Y_phi
+    K: K_phi
+    N: N_phi + N_autopilot
+outputs:
+  heading: {expression: psi*180/pi, unit: deg}
+  roll: {expression: phi*180/pi, unit: deg}
+simulate:
+  duration: 600.0
+  dt: 0.05
+  integrator: rk4
+  step: 0.05
