@@ -263,3 +263,11 @@ def test_quadrotor_steps_in_yaw_and_altitude(compiled_models):
     assert heading.max() < 30.0 * 1.1 and altitude.max() < 2.0 + 0.1  # overshoot of ζ = 0.7: 4.6 %
     # The turn and the climb do not tilt a symmetric quadrotor: roll and pitch stay at round-off.
     assert np.max(np.abs(run.column("phi"))) < 1e-9 and np.max(np.abs(run.column("theta"))) < 1e-9
+
+
+def test_a_quaternion_vehicle_starts_from_zyx_angles_given_by_name(compiled_models):
+    """initial_state={"theta": ...} (and `--set theta=...`) sets q of R_z(ψ) R_y(θ) R_x(φ) (eq. 2.64)."""
+    compiled = compiled_models("free_rigid_body_quaternion")
+    run = compiled.simulate(initial_state={"phi": 0.3, "theta": -0.4, "psi": 2.0}, duration=0.01)
+    assert [run.column(n)[0] for n in ("phi", "theta", "psi")] == pytest.approx([0.3, -0.4, 2.0], abs=1e-14)
+    assert run.column("quaternion_norm")[0] == pytest.approx(1.0, abs=1e-15)

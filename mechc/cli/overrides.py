@@ -32,6 +32,8 @@ def split_overrides(compiled, values: dict[str, float]) -> tuple[dict[str, float
 
     parameters, state = {}, {}
     rates = legendre_rate_names(compiled)  # (q, p) models from a Lagrangian: q̇0 sets p0
+    if "qw" in compiled.state_names:  # a quaternion vehicle: its initial attitude by ZYX angles
+        rates = rates + ("phi", "theta", "psi")
     known = tuple(compiled.parameter_names) + tuple(compiled.state_names) + rates
     for name, value in values.items():
         if name in compiled.parameter_names:
