@@ -10,7 +10,7 @@ from typing import Literal, Union
 
 from pydantic import Field
 
-from .model import Expression, InitialValue, Matrix, _Spec
+from .model import Description, Expression, InitialValue, Matrix, _Spec
 
 VELOCITY = Literal["u", "v", "w", "p", "q", "r"]
 AXIS = Literal["X", "Y", "Z", "K", "M", "N"]
@@ -51,7 +51,7 @@ class PointForceSpec(_Spec):
 
     position: Vector3 = Field(description="Point of application in body axes relative to B, [x, y, z].")
     force: Vector3 = Field(description="The force in body axes [Fx, Fy, Fz]; expressions of the state and `t`.")
-    description: str | None = None
+    description: Description = None
 
 
 class VehicleSpec(_Spec):
