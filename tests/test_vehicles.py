@@ -271,3 +271,65 @@ def test_a_quaternion_vehicle_starts_from_zyx_angles_given_by_name(compiled_mode
     run = compiled.simulate(initial_state={"phi": 0.3, "theta": -0.4, "psi": 2.0}, duration=0.01)
     assert [run.column(n)[0] for n in ("phi", "theta", "psi")] == pytest.approx([0.3, -0.4, 2.0], abs=1e-14)
     assert run.column("quaternion_norm")[0] == pytest.approx(1.0, abs=1e-15)
+
+
+BOAT_WITH_ACTUATOR = """mechc: 1
+name: boat_with_a_thruster
+parameters: {m: 100.0, d: 50.0, T: 0.5, F: 200.0}
+vehicle:
+  dof: [u, v, r]
+  mass: m
+  inertia: [1.0, 1.0, 10.0]
+  damping: {linear: [[d, 0, 0], [0, d, 0], [0, 0, d]]}
+  actuators:
+    thrust: {command: CMD, time_constant: T, initial: 0.0LIMITS}
+  forces: {X: F*thrust}
+simulate: {duration: 4.0, dt: 0.01}
+"""
+
+
+@pytest.mark.parametrize("command, limits, expected", [
+    ("1.0", "", lambda t: 1 - np.exp(-t / 0.5)),                                   # first-order lag
+    ("1.0", ", limits: [-0.6, 0.6]", lambda t: 0.6 * (1 - np.exp(-t / 0.5))),      # saturated command
+    ("1.0", ", rate_limit: 0.25", lambda t: np.minimum(0.25 * t, 1 - np.exp(-t / 0.5))),  # slew, then the lag
+])  # fmt: skip
+def test_actuator_state_lags_saturates_and_slews(command, limits, expected):
+    """δ̇ = clip((clip(u, limits) − δ)/T, ±rate): with the rate limit δ = 0.25 t until the lag is slower
+    (the lag's rate (1 − δ)/T equals 0.25 at δ = 0.875, t = 3.5 s; up to then δ = 0.25 t < 1 − e^(−t/T))."""
+    text = BOAT_WITH_ACTUATOR.replace("CMD", command).replace("LIMITS", limits)
+    run = _vehicle(text).simulate(integrator=TIGHT)
+    t = run.times[run.times <= 3.5]
+    assert run.column("thrust")[: len(t)] == pytest.approx(expected(t), abs=1e-8)
+
+
+BOAT_IN_A_CURRENT = """mechc: 1
+name: boat_in_a_current
+parameters: {m: 100.0, d: 50.0, rho: 1025.0, V_c: 0.8}
+vehicle:
+  dof: [u, v, r]
+  mass: m
+  inertia: [1.0, 1.0, 10.0]
+  damping: {linear: [[d, 0, 0], [0, d, 0], [0, 0, d]]}
+  flow: {density: rho, velocity: [0, V_c, 0]}
+  initial: {psi: 0.5}
+outputs:
+  speed_through_water: V_T
+  drift_angle: beta
+  pressure: qbar
+simulate: {duration: 30.0, dt: 0.1}
+"""
+
+
+def test_a_boat_drifts_with_the_current_its_damping_acts_on_the_relative_velocity():
+    """Only the damping −d ν_r acts: ν_r → 0, so the boat moves with the current (east at V_c):
+    ẋ → 0 and ẏ → V_c; at the start (ν = 0) ν_r = −Rᵀ v_c, V_T = V_c and β = asin(v_r/V_T)."""
+    run = _vehicle(BOAT_IN_A_CURRENT).simulate(integrator=TIGHT)
+    V_c, psi0 = 0.8, 0.5
+    assert run.column("speed_through_water")[0] == pytest.approx(V_c, rel=1e-14)
+    v_r0 = -V_c * math.cos(psi0)  # −(Rᵀ (0, V_c, 0))_y at ψ0
+    assert run.column("drift_angle")[0] == pytest.approx(math.asin(v_r0 / V_c), abs=1e-14)  # β = asin(v_r/V_T)
+    assert run.column("pressure")[0] == pytest.approx(1025.0 * V_c**2 / 2, rel=1e-14)
+    y = run.column("y")
+    assert (y[-1] - y[-2]) / 0.1 == pytest.approx(V_c, rel=1e-6)
+    assert run.column("speed_through_water")[-1] < 1e-6
+    assert np.max(np.abs(run.column("power_residual"))) <= POWER_RESIDUAL_BOUND

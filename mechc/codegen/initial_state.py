@@ -61,4 +61,5 @@ def _vehicle_state(section, values: dict[str, float]) -> np.ndarray:
         elif name not in ("qx", "qy", "qz"):
             state.append(values.get(name, 0.0))
     state.extend(values.get(v, 0.0) for v in section.dof)
+    state.extend(values.get(a.name, 0.0) for a in section.actuators)
     return np.array(state, dtype=np.float64)

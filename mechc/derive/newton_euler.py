@@ -12,6 +12,8 @@ kinematics (2.88) in quaternion form and a stabilising term that pulls |q| back 
 k = ``QUATERNION_NORM_GAIN`` without changing the motion on |q| = 1 (the norm is logged); or ZYX
 Euler angles with T(Θ) (2.87), stopped where |cos θ| falls to 1e-3 from either side.
 
+Actuators are further states δ with their own first-order rates (``vehicle_system.py``).
+
 Energy: T = ½ νᵀ sym(M) ν (3.85 with M_RB), V(η) of the restoring block, H = T + V. Along the
 motion dH/dt = νᵀ(τ − D ν) − νᵀ skew(M) ν̇ since νᵀ C ν = 0 (C skew-symmetric, checked here
 symbolically) and νᵀ g = dV/dt; that is ``power``, and ``power_residual`` = dH/dt − power ≈ 0.
@@ -23,7 +25,6 @@ import symengine as se
 
 from ..errors import Diagnostic, ModelError
 from ..kinematics import quaternion
-from ..kinematics.rotation import zyx
 from ..kinematics.vehicle_matrices import (
     added_mass_coriolis, euler_kinematics, is_skew_symmetric, restrict, rigid_body_coriolis, rigid_body_mass,
 )  # fmt: skip
@@ -88,17 +89,18 @@ def derive_newton_euler(system: VehicleSystem, *, location=None) -> EquationsOfM
     stops = system.stop_conditions
     if system.attitude == "euler" and len(axes) == 6:
         stops = stops + euler_singularity_stops("vehicle", system.symbols["theta"])
-    state = system.positions + system.velocities
+    state = system.positions + system.velocities + system.actuators
     return EquationsOfMotion(
         formulation="newton_euler", name=system.name, time=system.time, state=state,
-        state_names=system.position_names + system.velocity_names, coordinate_names=(),
+        state_names=system.position_names + system.velocity_names + tuple(str(a) for a in system.actuators),
+        coordinate_names=(),
         parameters=system.parameters, parameter_names=system.parameter_names, solve=solve,
-        rates=tuple(position_rates) + accelerations, kinetic=kinetic, potential=potential, hamiltonian=hamiltonian,
+        rates=tuple(position_rates) + accelerations + system.actuator_rates, kinetic=kinetic, potential=potential, hamiltonian=hamiltonian,
         energy_balance=EnergyBalance(supplied=supplied, explicit_time=ZERO, gradient=None, time_derivative=ZERO),
         inputs=system.inputs, outputs=system.outputs, stop_conditions=stops, observed_extra=observed,
         mass_matrix=tuple(tuple(row) for row in M) if symmetric else None,
         layout=StateLayout(positions=system.positions, velocities=system.velocities,
-                           kinematics=kinematics_rows, invariants=invariants),
+                           others=system.actuators, kinematics=kinematics_rows, invariants=invariants),
     )  # fmt: skip
 
 
@@ -106,9 +108,9 @@ def _kinematics(system: VehicleSystem):
     """R_b^n, η̇ (with the stabilising term of a quaternion), N = ∂η̇/∂ν on the unit sphere, invariants."""
     nu6 = system.nu6
     symbols = system.symbols
+    rotation = system.rotation
     if system.attitude == "quaternion" and QUATERNION[0] in system.position_names:
         q = tuple(symbols[c] for c in QUATERNION)
-        rotation = quaternion.rotation(q)
         xi = quaternion.xi(q)
         linear = tuple(sum((rotation[i][j] * nu6[j] for j in range(3)), ZERO) for i in range(3))
         poisson = tuple(sum((xi[i][j] * nu6[3 + j] for j in range(3)), ZERO) / 2 for i in range(4))
@@ -118,7 +120,6 @@ def _kinematics(system: VehicleSystem):
         invariants = (unit_norm("attitude", q, system.positions),)
     else:
         phi, theta, psi = system.angles
-        rotation = zyx(phi, theta, psi)
         full = euler_kinematics((phi, theta, psi), nu6)
         rates = exact = tuple(full[_ETA_INDEX[name]] for name in system.position_names)
         invariants = ()

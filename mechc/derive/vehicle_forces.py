@@ -1,7 +1,8 @@
 """The force blocks of a vehicle, each a body-axes vector over (X, Y, Z, K, M, N) (notes §3.8).
 
 * ``applied``: the section's ``forces`` by axis plus every point force, τ = Σ [F; r × F];
-* ``damping``: −D(ν) ν = −(D_L ν + D_Q (|ν| ∘ ν) + D(η, ν) ν) (3.86–3.87);
+* ``damping``: −D(ν_r) ν_r = −(D_L ν_r + D_Q (|ν_r| ∘ ν_r) + D(η, ν) ν_r) (3.86–3.87), ν_r = ν − ν_c the
+  velocity relative to a `flow` (ν without one);
 * ``restoring``: g(η) of weight W = m g at C and buoyancy B at r_B, with f_g = Rᵀ (0, 0, W) and
   f_b = −Rᵀ (0, 0, B) in body axes (NED, z down):
 
@@ -48,7 +49,7 @@ def applied(system) -> list:
 def damping(system) -> list:
     """−D(ν) ν over the DOF (3.86–3.87), embedded in six axes."""
     section, build = system.section, system.build
-    nu = system.velocities
+    nu = system.relative_velocities  # ν_r = ν − ν_c in a `flow` (3.86–3.87 act on the relative velocity)
     n = len(nu)
     force = [ZERO] * n
     for matrix, of in ((section.damping_linear, lambda v: v), (section.damping_quadratic, lambda v: se.Abs(v) * v),

@@ -68,6 +68,10 @@ def initial_value_locs(data: dict) -> Iterator[tuple[str, tuple]]:
     initial = vehicle.get("initial") if isinstance(vehicle.get("initial"), dict) else {}
     for x in initial:
         yield str(x), ("vehicle", "initial", x)
+    actuators = vehicle.get("actuators") if isinstance(vehicle.get("actuators"), dict) else {}
+    for name, spec in actuators.items():
+        if isinstance(spec, dict) and "initial" in spec:
+            yield str(name), ("vehicle", "actuators", name, "initial")
 
 
 def read_initial_values(reader: ExpressionReader, names: dict[str, set[str]], visible: set[str]) -> InitialValues:

@@ -29,7 +29,7 @@ from ..errors import Diagnostic
 from ..expr import Expression
 from .expressions import ExpressionReader
 from .mass_properties import _evaluate, _to_centre_of_mass, inertia_problem, numeric_values, parameter_defaults
-from .names import KIND, NAMED_SECTIONS, article
+from .names import KIND, NAMED_SECTIONS, article, name_problem
 
 VELOCITIES = ("u", "v", "w", "p", "q", "r")
 AXES = ("X", "Y", "Z", "K", "M", "N")
@@ -51,7 +51,24 @@ STATE_MEANING = {
     "qz": "a quaternion component",
 }  # fmt: skip
 
+FLOW_NAMES = {
+    "u_r": "the surge speed relative to the flow", "v_r": "the sway speed relative to the flow",
+    "w_r": "the heave speed relative to the flow", "V_T": "the speed relative to the flow",
+    "alpha": "the angle of attack", "beta": "the sideslip angle", "qbar": "the dynamic pressure",
+}  # fmt: skip
+
 Matrix = tuple[tuple[Expression, ...], ...]
+
+
+@dataclass(frozen=True)
+class Actuator:
+    """δ̇ = clip((clip(command, limits) − δ) / time_constant, ±rate_limit) (``vehicle_spec.ActuatorSpec``)."""
+
+    name: str
+    command: Expression
+    time_constant: Expression
+    limits: tuple[Expression, Expression] | None = None
+    rate_limit: Expression | None = None
 
 
 @dataclass(frozen=True)
@@ -85,6 +102,9 @@ class VehicleSection:
     centre_of_buoyancy: tuple[Expression, ...] | None = None
     forces: dict[str, Expression] = field(default_factory=dict)
     point_forces: tuple[PointForce, ...] = ()
+    actuators: tuple[Actuator, ...] = ()
+    flow_density: Expression | None = None
+    flow_velocity: tuple[Expression, ...] | None = None
 
     @property
     def velocities(self) -> tuple[str, ...]:
@@ -129,7 +149,15 @@ def vehicle_names(data: dict) -> dict[str, str]:
     names = {n: STATE_MEANING[n] for n in positions + dof}
     if QUATERNION[0] in positions:
         names.update({n: STATE_MEANING[n] + " (of the quaternion)" for n in EULER})
+    if isinstance(raw.get("flow"), dict):
+        names.update(FLOW_NAMES)
+    names.update({str(a): "an actuator state" for a in _mapping(raw, "actuators") if str(a) not in names})
     return names
+
+
+def actuator_names(data: dict) -> list[str]:
+    """The names of the vehicle's actuators (their states), in file order."""
+    return [str(a) for a in _mapping(_mapping(data, "vehicle"), "actuators")]
 
 
 def initial_names(raw: dict) -> tuple[str, ...]:
@@ -143,6 +171,14 @@ def initial_names(raw: dict) -> tuple[str, ...]:
 def refuse_vehicle_name_collisions(reader: ExpressionReader, names: dict[str, set[str]]) -> None:
     """A state of the vehicle cannot also be declared in a named section."""
     states = vehicle_names(reader.source.data)
+    fixed = {k: v for k, v in states.items() if v != "an actuator state"}
+    for name in actuator_names(reader.source.data):
+        problem = name_problem(name)
+        if problem is None and name in fixed:
+            problem = (f"actuator `{name}` takes the name of {fixed[name]}", f"rename it, e.g. `{name}_actuator`")
+        if problem is not None:
+            reader.diagnostics.append(Diagnostic(problem[0], reader.source.key_span(("vehicle", "actuators", name)),
+                                                 problem[1]))  # fmt: skip
     for section in NAMED_SECTIONS:
         for name in sorted(names[section] & states.keys()):
             reader.diagnostics.append(Diagnostic(
@@ -254,6 +290,29 @@ def read_vehicle(reader: ExpressionReader, names: dict[str, set[str]], visible: 
         force = vector((*loc, "point_forces", name, "force"), spec.get("force"), visible)
         if position is not None and force is not None:
             points.append(PointForce(str(name), position, force))
+    actuators = []
+    for name, spec in _mapping(raw, "actuators").items():
+        spec = spec if isinstance(spec, dict) else {}
+        a_loc = (*loc, "actuators", name)
+        command = expression((*a_loc, "command"), spec.get("command"), visible)
+        time_constant = expression((*a_loc, "time_constant"), spec.get("time_constant"), constant)
+        limits = spec.get("limits")
+        bounds = None
+        if isinstance(limits, list):
+            if len(limits) != 2:
+                reader.diagnostics.append(Diagnostic(
+                    f"`limits` takes two values [lowest, highest], got {len(limits)}", source.span((*a_loc, "limits")),
+                    "write e.g. `limits: [-0.6, 0.6]`",
+                ))  # fmt: skip
+            else:
+                bounds = tuple(expression((*a_loc, "limits", k), c, constant) for k, c in enumerate(limits))
+                bounds = bounds if None not in bounds else None
+        rate = expression((*a_loc, "rate_limit"), spec.get("rate_limit"), constant)
+        if command is not None and time_constant is not None:
+            actuators.append(Actuator(str(name), command, time_constant, bounds, rate))
+    flow = _mapping(raw, "flow")
+    density = expression((*loc, "flow", "density"), flow.get("density"), constant) if flow else None
+    flow_velocity = vector((*loc, "flow", "velocity"), flow.get("velocity", [0.0, 0.0, 0.0]), constant) if flow else None
     allowed_initial = initial_names(raw)
     for name in _mapping(raw, "initial"):
         if name not in allowed_initial:
@@ -266,12 +325,15 @@ def read_vehicle(reader: ExpressionReader, names: dict[str, set[str]], visible: 
     section = VehicleSection(
         dof=dof, attitude=attitude, positions=vehicle_positions(raw), mass=mass, centre_of_mass=centre,
         inertia=inertia, inertia_about=raw.get("inertia_about", "reference_point"),
-        initial={k: initial[k] for k in allowed_initial if k in initial}, added_mass=added_mass,
+        initial={k: initial[k] for k in (*allowed_initial, *(a.name for a in actuators)) if k in initial},
+        added_mass=added_mass,
         added_mass_coriolis=bool(added.get("coriolis", True)), damping_linear=damping_parts[0],
         damping_quadratic=damping_parts[1], damping_matrix=damping_parts[2], gravity=gravity, buoyancy=buoyancy,
-        centre_of_buoyancy=centre_b, forces=forces, point_forces=tuple(points),
+        centre_of_buoyancy=centre_b, forces=forces, point_forces=tuple(points), actuators=tuple(actuators),
+        flow_density=density, flow_velocity=flow_velocity,
     )  # fmt: skip
     _refuse_impossible_mass(reader, section, definitions)
+    _refuse_nonpositive(reader, section, definitions)
     _refuse_singular_start(reader, section)
     return section if len(reader.diagnostics) == before else None
 
@@ -297,6 +359,27 @@ def _refuse_singular_start(reader: ExpressionReader, section: VehicleSection) ->
             reader.source.span(("vehicle", "initial", "theta")),
             "use the default `attitude: quaternion`, or start away from theta = +-pi/2",
         ))  # fmt: skip
+
+
+def _refuse_nonpositive(reader: ExpressionReader, section: VehicleSection, definitions) -> None:
+    """An actuator's time constant and rate limit are > 0, its limits ordered, at the default parameters."""
+    values = numeric_values(parameter_defaults(reader.source.data), (definitions,))
+    for actuator in section.actuators:
+        loc = ("vehicle", "actuators", actuator.name)
+        for key, value in (("time_constant", actuator.time_constant), ("rate_limit", actuator.rate_limit)):
+            number = _evaluate(value, values) if value is not None else None
+            if number is not None and not number > 0:
+                reader.diagnostics.append(Diagnostic(
+                    f"the `{key}` of actuator `{actuator.name}` must be > 0, got {number:g}",
+                    reader.source.span((*loc, key)), "a first-order lag needs T > 0 (a rate limit, a positive rate)",
+                ))  # fmt: skip
+        if actuator.limits is not None:
+            low, high = (_evaluate(b, values) for b in actuator.limits)
+            if low is not None and high is not None and not low < high:
+                reader.diagnostics.append(Diagnostic(
+                    f"the `limits` of actuator `{actuator.name}` must be [lowest, highest] with lowest < highest, "
+                    f"got [{low:g}, {high:g}]", reader.source.span((*loc, "limits")), "swap them, or widen the range",
+                ))  # fmt: skip
 
 
 def _refuse_impossible_mass(reader: ExpressionReader, section: VehicleSection, definitions) -> None:

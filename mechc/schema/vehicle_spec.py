@@ -54,6 +54,32 @@ class PointForceSpec(_Spec):
     description: Description = None
 
 
+class ActuatorSpec(_Spec):
+    """An actuator with its own state δ (rudder, thruster, control surface): first-order lag, saturation, rate limit.
+
+    δ̇ = clip((clip(command, limits) − δ) / time_constant, −rate_limit, rate_limit).
+    """
+
+    command: Expression = Field(description="The commanded value; an expression of the state, inputs and `t`.")
+    time_constant: Expression = Field(description="Time constant T > 0 (s) of the first-order lag.")
+    limits: list[Expression] | None = Field(
+        None, description="[lowest, highest] value the command is clipped to (two entries; default: none)."
+    )
+    rate_limit: Expression | None = Field(None, description="Largest |rate| of the actuator, > 0 (default: none).")
+    initial: InitialValue = Field(0.0, description="Initial value of the actuator state (default 0).")
+    description: Description = None
+
+
+class FlowSpec(_Spec):
+    """The fluid the vehicle moves in (air or water), moving at a constant NED velocity (wind, current)."""
+
+    density: Expression = Field(description="Fluid density rho (kg/m^3), for the dynamic pressure `qbar`.")
+    velocity: Vector3 = Field(
+        default_factory=lambda: [0.0, 0.0, 0.0],
+        description="Fluid velocity in NED [north, east, down] (m/s); constant in space and time.",
+    )
+
+
 class VehicleSpec(_Spec):
     """A vehicle: η̇ = J(η) ν (2.117), (M_RB + M_A) ν̇ = τ − C(ν) ν − D(ν) ν − g(η) (3.78, 3.84).
 
@@ -95,4 +121,14 @@ class VehicleSpec(_Spec):
     )
     point_forces: dict[str, PointForceSpec] = Field(
         default_factory=dict, description="Named body-frame forces at points (thrusters), summed into tau."
+    )
+    actuators: dict[str, ActuatorSpec] = Field(
+        default_factory=dict,
+        description="Actuators as states of their own: name -> {command, time_constant, limits, rate_limit, "
+        "initial}; the name is the actuator's value in expressions.",
+    )
+    flow: FlowSpec | None = Field(
+        None,
+        description="Air or water moving at a constant NED velocity: gives the names u_r, v_r, w_r (nu_r = nu - "
+        "nu_c), V_T, alpha, beta, qbar; the damping blocks act on nu_r.",
     )

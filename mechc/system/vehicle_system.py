@@ -15,6 +15,8 @@ from typing import Any
 import symengine as se
 
 from ..expr.symbolic import to_symengine
+from ..kinematics import quaternion
+from ..kinematics.rotation import zyx
 from ..kinematics.vehicle_matrices import zyx_of_quaternion
 from ..schema.vehicle_section import EULER, QUATERNION, VELOCITIES
 from .mechanical_system import StopExpression
@@ -37,6 +39,10 @@ class VehicleSystem:
     centre_of_mass: tuple[Any, ...]
     inertia_b: tuple[tuple[Any, ...], ...]  # about B (moved by 3.42 when given about C)
     angles: tuple[Any, Any, Any]  # (φ, θ, ψ): states, zeros for absent DOF, or of the quaternion
+    rotation: tuple[tuple[Any, ...], ...]  # R_b^n of the attitude (2.64, or R(q))
+    relative_velocities: tuple[Any, ...]  # ν_r = ν − ν_c over the DOF (ν without a `flow`)
+    actuators: tuple[Any, ...]  # the actuator states δ
+    actuator_rates: tuple[Any, ...]  # δ̇ of each
     section: Any
     build: Any  # Expression -> symengine, with the model's symbols
     inputs: dict[str, Any]
@@ -70,6 +76,22 @@ def build_vehicle_system(model, dynamics) -> VehicleSystem:
         symbols.update(zip(EULER, angles))
     else:
         angles = tuple(symbols.get(n, zero) for n in EULER)
+    rotation = quaternion.rotation(tuple(symbols[n] for n in QUATERNION)) if QUATERNION[0] in section.positions \
+        else zyx(*angles)  # fmt: skip
+    actuators = tuple(se.Symbol(a.name) for a in section.actuators)
+    symbols.update((a.name, x) for a, x in zip(section.actuators, actuators))
+    given = dict(zip(section.dof, velocities))
+    nu6 = tuple(given.get(n, zero) for n in VELOCITIES)
+    relative6 = nu6
+    if section.flow_velocity is not None:
+        flow_n = tuple(to_symengine(c, symbols) for c in section.flow_velocity)
+        flow_b = tuple(sum((rotation[i][k] * flow_n[i] for i in range(3)), zero) for k in range(3))  # Rᵀ v_c^n
+        relative6 = tuple(nu6[k] - flow_b[k] for k in range(3)) + nu6[3:]
+        u_r, v_r, w_r = relative6[:3]
+        density = to_symengine(section.flow_density, symbols)
+        speed_squared = u_r**2 + v_r**2 + w_r**2
+        symbols.update(u_r=u_r, v_r=v_r, w_r=w_r, V_T=se.sqrt(speed_squared), alpha=se.atan2(w_r, u_r),
+                       beta=se.atan2(v_r, se.sqrt(u_r**2 + w_r**2)), qbar=density * speed_squared / 2)  # fmt: skip
     inputs = _resolve_named({**model.definitions, **model.inputs}, symbols)
 
     def build(expression):
@@ -83,6 +105,8 @@ def build_vehicle_system(model, dynamics) -> VehicleSystem:
         inertia = tuple(tuple(inertia[i][j] - m * (r[i] * r[j] - (rr if i == j else zero)) for j in range(3))
                         for i in range(3))  # fmt: skip
     return VehicleSystem(
+        rotation=rotation, relative_velocities=tuple(relative6[VELOCITIES.index(n)] for n in section.dof),
+        actuators=actuators, actuator_rates=tuple(_actuator_rate(a, x, build) for a, x in zip(section.actuators, actuators)),
         name=model.name, time=time, positions=positions, position_names=section.positions, velocities=velocities,
         velocity_names=section.dof, attitude=section.attitude, parameters=parameters,
         parameter_names=parameter_names, mass=m, centre_of_mass=r, inertia_b=inertia, angles=tuple(angles),
@@ -91,3 +115,16 @@ def build_vehicle_system(model, dynamics) -> VehicleSystem:
         stop_conditions=tuple(StopExpression(s.name, build(s.expression), s.direction) for s in model.stop_conditions),
         dynamics=dynamics, symbols=symbols,
     )  # fmt: skip
+
+
+def _actuator_rate(actuator, state, build):
+    """δ̇ = clip((clip(command, limits) − δ) / T, −rate_limit, rate_limit)."""
+    command = build(actuator.command)
+    if actuator.limits is not None:
+        low, high = (build(b) for b in actuator.limits)
+        command = se.Min(se.Max(command, low), high)
+    rate = (command - state) / build(actuator.time_constant)
+    if actuator.rate_limit is not None:
+        limit = build(actuator.rate_limit)
+        rate = se.Min(se.Max(rate, -limit), limit)
+    return rate
