@@ -7,7 +7,8 @@ description: >
   (its terms are in X_vr), the damping D(nu) nu of eqs. 3.86-3.87 as a linear part (K_p), a
   quadratic part D_Q (|nu| o nu: X_u|u|, Y_v|v|, Y_r|r|, K_v|v|, K_p|p|, K_r|r|, N_r|r|) and a
   velocity-dependent matrix for the cross terms (|u| v, u r, v |r|, r |v|, |u| p), and the
-  roll-dependent and restoring terms (GM and K_bbb) as forces. It must move exactly as
+  small-angle restoring moment -m g GM phi as the metacentric restoring block (with V = m g GM phi^2/2),
+  and the roll-dependent terms (K_bbb phi^3 among them) as forces. It must move exactly as
   `naval_vessel_4dof`, where the same forces are written out by hand.
 parameters:
   rho: {value: 1014.0, unit: kg/m^3}
@@ -71,7 +72,7 @@ definitions:
   z_G: -(VCG - draught)
   Y_phi: Y_bauv*phi*abs(u*v) + Y_baur*phi*abs(u*r) + Y_buu*phi*u**2
   K_phi: >-
-    K_bauv*phi*abs(u*v) + K_baur*phi*abs(u*r) + K_buu*phi*u**2 + K_bbb_per_mg*m*g*phi**3 - rho*g*GM*nabla*phi
+    K_bauv*phi*abs(u*v) + K_baur*phi*abs(u*r) + K_buu*phi*u**2 + K_bbb_per_mg*m*g*phi**3
   N_phi: N_bauv*phi*abs(u*v) + N_buar*phi*u*abs(r) + N_buau*phi*u*abs(u)
 inputs:
   heading_error: atan2(sin(psi - psi_d), cos(psi - psi_d))
@@ -104,6 +105,7 @@ vehicle:
       - [0, -(Y_auv*abs(u) + Y_var*abs(r)), 0, -(Y_ur*u + Y_rav*abs(v))]
       - [0, -(K_auv*abs(u) + K_var*abs(r)), -K_aup*abs(u), -(K_ur*u + K_rav*abs(v))]
       - [0, -N_auv*abs(u), 0, -(N_aur*abs(u) + N_rav*abs(v))]
+  restoring: {gravity: g, metacentric_height: GM}  # K = -m g GM phi, m = rho nabla (the reference's -rho g GM nabla phi)
   initial: {u: 6.0}
   forces:
     X: X_thrust

@@ -54,7 +54,12 @@ def format_equations(eom, *, latex: bool = False) -> str:
         return "\n".join(lines)
     lines = [f"{eom.name}: {eom.formulation} equations of motion (notes eq. 4.79 for Lagrange): M v = f, v = "
              + ", ".join(unknowns)]
-    lines.append(f"coordinates: {', '.join(eom.coordinate_names)}")
+    if eom.coordinate_names or not eom.layout.nv:
+        lines.append(f"coordinates: {', '.join(eom.coordinate_names)}")
+    else:  # a vehicle: η̇ = J(η) ν (2.117), M ν̇ = τ − C ν − D ν − g (3.84)
+        layout = eom.layout
+        lines.append(f"positions (eta): {', '.join(map(str, layout.positions))}; "
+                     f"velocities (nu): {', '.join(map(str, layout.velocities))}")  # fmt: skip
     if solve is not None:
         for i, row in enumerate(solve.matrix):
             for j, entry in enumerate(row):

@@ -10,6 +10,9 @@
 
   z^n the down coordinate of the point (z + (R r)_3), so that dV/dt = νᵀ g along η̇ = J(η) ν.
   With fewer DOF (z and θ fixed) this holds for a floating vehicle, W = B.
+  Or, with metacentric heights, the small-angle moments of a floating vessel (W = B = m g):
+  g(η) = (0, 0, 0, W GM_T φ, W GM_L θ, 0), V = W (GM_T φ² + GM_L θ²) / 2 (dV/dt = νᵀ g exactly
+  where φ̇ = p, θ̇ = q: with fewer DOF; to second order in the angles in 6-DOF).
 
 Rows of axes the vehicle does not have are zero (they are dropped by the derivation).
 """
@@ -69,6 +72,10 @@ def restoring(system, rotation, down) -> tuple[list, Any]:
     if section.gravity is None and section.buoyancy is None:
         return [ZERO] * 6, ZERO
     W = system.mass * build(section.gravity) if section.gravity is not None else ZERO
+    if section.metacentric_heights is not None:
+        phi, theta, _ = system.angles
+        gm_t, gm_l = (build(h) if h is not None else ZERO for h in section.metacentric_heights)
+        return [ZERO, ZERO, ZERO, W * gm_t * phi, W * gm_l * theta, ZERO], W * (gm_t * phi**2 + gm_l * theta**2) / 2
     B = build(section.buoyancy) if section.buoyancy is not None else ZERO
     r_c = system.centre_of_mass
     r_b = tuple(build(c) for c in section.centre_of_buoyancy) if section.centre_of_buoyancy else (ZERO,) * 3

@@ -100,6 +100,7 @@ class VehicleSection:
     gravity: Expression | None = None
     buoyancy: Expression | None = None
     centre_of_buoyancy: tuple[Expression, ...] | None = None
+    metacentric_heights: tuple[Expression | None, Expression | None] | None = None  # (GM_T, GM_L)
     forces: dict[str, Expression] = field(default_factory=dict)
     point_forces: tuple[PointForce, ...] = ()
     actuators: tuple[Actuator, ...] = ()
@@ -270,6 +271,22 @@ def read_vehicle(reader: ExpressionReader, names: dict[str, set[str]], visible: 
     gravity = expression((*r_loc, "gravity"), restoring.get("gravity"), constant)
     buoyancy = expression((*r_loc, "buoyancy"), restoring.get("buoyancy"), constant)
     centre_b = vector((*r_loc, "centre_of_buoyancy"), restoring.get("centre_of_buoyancy", [0.0, 0.0, 0.0]), constant)
+    gm_t = expression((*r_loc, "metacentric_height"), restoring.get("metacentric_height"), constant)
+    gm_l = expression((*r_loc, "longitudinal_metacentric_height"), restoring.get("longitudinal_metacentric_height"),
+                      constant)  # fmt: skip
+    if restoring and (gm_t is not None or gm_l is not None):
+        for key in ("buoyancy", "centre_of_buoyancy"):
+            if key in restoring:
+                reader.diagnostics.append(Diagnostic(
+                    f"`{key}` and `metacentric_height` are two models of the restoring forces; give one",
+                    source.key_span((*r_loc, key)),
+                    "the metacentric form (small angles, W = B) needs only `gravity` and the heights",
+                ))  # fmt: skip
+        if restoring.get("gravity") is None:
+            reader.diagnostics.append(Diagnostic(
+                "the metacentric restoring moments -m g GM phi need `gravity`", source.key_span(r_loc),
+                "add `gravity: g`",
+            ))  # fmt: skip
     forces = {}
     for axis, value in _mapping(raw, "forces").items():
         if axis in AXIS_OF and AXIS_OF[axis] not in dof:
@@ -329,7 +346,8 @@ def read_vehicle(reader: ExpressionReader, names: dict[str, set[str]], visible: 
         added_mass=added_mass,
         added_mass_coriolis=bool(added.get("coriolis", True)), damping_linear=damping_parts[0],
         damping_quadratic=damping_parts[1], damping_matrix=damping_parts[2], gravity=gravity, buoyancy=buoyancy,
-        centre_of_buoyancy=centre_b, forces=forces, point_forces=tuple(points), actuators=tuple(actuators),
+        centre_of_buoyancy=centre_b, forces=forces,
+        metacentric_heights=(gm_t, gm_l) if gm_t is not None or gm_l is not None else None, point_forces=tuple(points), actuators=tuple(actuators),
         flow_density=density, flow_velocity=flow_velocity,
     )  # fmt: skip
     _refuse_impossible_mass(reader, section, definitions)

@@ -44,6 +44,14 @@ class RestoringSpec(_Spec):
     gravity: Expression | None = Field(None, description="Gravitational acceleration g (m/s^2): weight W = m g.")
     buoyancy: Expression | None = Field(None, description="Buoyancy force B (N), acting upwards.")
     centre_of_buoyancy: Vector3 | None = Field(None, description="r_B/B in body axes [x, y, z] (default [0, 0, 0]).")
+    metacentric_height: Expression | None = Field(
+        None,
+        description="Transverse metacentric height GM_T (m): instead of buoyancy, the small-angle restoring moments "
+        "K = -m g GM_T phi, M = -m g GM_L theta of a floating vessel (W = B), V = m g (GM_T phi^2 + GM_L theta^2)/2.",
+    )
+    longitudinal_metacentric_height: Expression | None = Field(
+        None, description="Longitudinal metacentric height GM_L (m), with `metacentric_height` (default 0)."
+    )
 
 
 class PointForceSpec(_Spec):
