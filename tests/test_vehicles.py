@@ -333,3 +333,21 @@ def test_a_boat_drifts_with_the_current_its_damping_acts_on_the_relative_velocit
     assert (y[-1] - y[-2]) / 0.1 == pytest.approx(V_c, rel=1e-6)
     assert run.column("speed_through_water")[-1] < 1e-6
     assert np.max(np.abs(run.column("power_residual"))) <= POWER_RESIDUAL_BOUND
+
+
+def test_a_run_with_impossible_mass_properties_is_refused_at_the_field(compiled_models):
+    from mechc.errors import ModelError
+
+    compiled = compiled_models("free_rigid_body_quaternion")
+    with pytest.raises(ModelError) as raised:
+        compiled.simulate(parameters={"Izz": 40.0}, duration=0.1)
+    message = raised.value.format()
+    assert "breaks the triangle inequality" in message and "with this run's Izz = 40" in message
+    assert raised.value.diagnostics[0].span.line == compiled.model.location(("vehicle", "inertia")).line
+
+
+def test_quaternion_projection_keeps_the_norm_at_round_off(compiled_models):
+    """The layout's unit-norm row |q|² − 1 (state_layout.unit_norm) drives the generated projection."""
+    run = compiled_models("free_rigid_body_quaternion").simulate(
+        integrator=RK4(step=1e-2), duration=20.0, constraint_projection=True)  # fmt: skip
+    assert np.max(np.abs(run.column("quaternion_norm") - 1)) < 1e-15

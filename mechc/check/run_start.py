@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..errors import Diagnostic, ModelError
-from ..schema.dynamics import mechanism_of
+from ..schema.dynamics import Vehicle, mechanism_of
 
 
 def check_run_start(compiled, parameters: np.ndarray, x0: np.ndarray) -> None:
@@ -20,6 +20,9 @@ def check_run_start(compiled, parameters: np.ndarray, x0: np.ndarray) -> None:
     Each body's mass properties at these numbers, and no free joint starting at the Euler-angle singularity.
     """
     model = getattr(compiled, "model", None)  # simulate() takes any object with the CompiledModel layout
+    if model is not None and isinstance(model.dynamics, Vehicle):
+        check_vehicle_mass(compiled, parameters)
+        return
     if model is None or mechanism_of(model.dynamics) is None:
         return
     from .euler_singularity import check_euler_angles
@@ -53,3 +56,19 @@ def check_mass_properties(compiled, parameters: np.ndarray, x0: np.ndarray) -> N
         message = problem.message + (f", with this run's {', '.join(changed)}" if changed else "")
         diagnostics.append(Diagnostic(message, model.source.span(model.source.deepest(problem.loc)), problem.hint))
     raise ModelError(diagnostics).with_stage("checking the bodies")
+
+
+def check_vehicle_mass(compiled, parameters: np.ndarray) -> None:
+    """A located ``ModelError`` when the vehicle's mass properties are impossible at this run's ``parameters``."""
+    from ..schema.mass_properties import numeric_values
+    from ..schema.vehicle_section import vehicle_mass_problems
+
+    model = compiled.model
+    known = dict(zip(compiled.parameter_names, (float(v) for v in parameters)))
+    defaults = dict(zip(compiled.parameter_names, (float(v) for v in compiled.parameter_defaults)))
+    problems = vehicle_mass_problems(model.dynamics.section, numeric_values(known, (model.definitions,)))
+    if problems:
+        changed = [f"{n} = {known[n]:g}" for n in known if known[n] != defaults[n]]
+        raise ModelError([Diagnostic(message + (f", with this run's {', '.join(changed)}" if changed else ""),
+                                     model.source.span(model.source.deepest(loc)), hint)
+                          for loc, message, hint in problems]).with_stage("checking the vehicle")  # fmt: skip

@@ -401,24 +401,26 @@ def _refuse_nonpositive(reader: ExpressionReader, section: VehicleSection, defin
 
 
 def _refuse_impossible_mass(reader: ExpressionReader, section: VehicleSection, definitions) -> None:
-    """m > 0, I_C physical (6-DOF), and M_RB and sym(M_RB + M_A) positive definite on the DOF, at the defaults."""
+    """Validation: ``vehicle_mass_problems`` at the default parameters, each at its field."""
     values = numeric_values(parameter_defaults(reader.source.data), (definitions,))
+    for loc, message, hint in vehicle_mass_problems(section, values):
+        reader.diagnostics.append(Diagnostic(message, reader.source.span(loc), hint))
+
+
+def vehicle_mass_problems(section: VehicleSection, values) -> list[tuple[tuple, str, str]]:
+    """(loc, message, hint) when m ≤ 0, I_C is impossible (6-DOF), or M_RB or sym(M_RB + M_A) on the DOF is not
+    positive definite with the parameter (and definition) ``values``; [] when they hold or cannot be evaluated."""
     number = lambda e: _evaluate(e, values)  # noqa: E731
     loc = ("vehicle",)
     m = number(section.mass)
     r = [number(c) for c in section.centre_of_mass]
     inertia = [[number(e) for e in row] for row in section.inertia]
     if m is None or None in r or any(None in row for row in inertia):
-        return  # depends on something without a default; pydantic or the reader reported it
-    span = reader.source.span
+        return []  # depends on something without a value; reported elsewhere
     if not m > 0:
-        reader.diagnostics.append(Diagnostic(f"the vehicle's mass must be > 0, got {m:g}", span((*loc, "mass")),
-                                             "give the mass in kg"))  # fmt: skip
-        return
+        return [((*loc, "mass"), f"the vehicle's mass must be > 0, got {m:g}", "give the mass in kg")]
     if any(abs(inertia[i][j] - inertia[j][i]) > 1e-12 * (1 + abs(inertia[i][j])) for i in range(3) for j in range(3)):
-        reader.diagnostics.append(Diagnostic("the inertia matrix must be symmetric", span((*loc, "inertia")),
-                                             "write I_xy in both (1, 2) and (2, 1), and so on"))  # fmt: skip
-        return
+        return [((*loc, "inertia"), "the inertia matrix must be symmetric", "write I_xy in both (1, 2) and (2, 1), and so on")]
     if section.inertia_about == "reference_point":
         inertia_c, moved = _to_centre_of_mass(inertia, m, r)
         inertia_b = inertia
@@ -429,30 +431,24 @@ def _refuse_impossible_mass(reader: ExpressionReader, section: VehicleSection, d
     if section.dof == VELOCITIES:
         problem = inertia_problem(inertia_c, moved)
         if problem is not None:
-            reader.diagnostics.append(Diagnostic("the vehicle's inertia about its centre of mass " + problem[0],
-                                                 span((*loc, "inertia")), problem[1]))  # fmt: skip
-            return
+            return [((*loc, "inertia"), "the vehicle's inertia about its centre of mass " + problem[0], problem[1])]
     axes = [VELOCITIES.index(d) for d in section.dof]
     rigid = _rigid_body_mass(m, r, inertia_b)
     M = [[rigid[i][j] for j in axes] for i in axes]
     if not _positive_definite(M):
-        reader.diagnostics.append(Diagnostic(
-            f"M_RB (eq. 3.79) on the DOF {', '.join(section.dof)} is not positive definite at the default parameters",
-            span((*loc, "inertia")), "each moment about B of a DOF must exceed m times the squared offset of C "
-            "from that axis: check the inertia and `centre_of_mass`",
-        ))  # fmt: skip
-        return
+        return [((*loc, "inertia"),
+                 f"M_RB (eq. 3.79) on the DOF {', '.join(section.dof)} is not positive definite",
+                 "each moment about B of a DOF must exceed m times the squared offset of C from that axis: "
+                 "check the inertia and `centre_of_mass`")]  # fmt: skip
     if section.added_mass is not None:
         added = [[number(e) for e in row] for row in section.added_mass]
         if any(None in row for row in added):
-            return
+            return []
         total = [[M[i][j] + (added[i][j] + added[j][i]) / 2 for j in range(len(M))] for i in range(len(M))]
         if not _positive_definite(total):
-            reader.diagnostics.append(Diagnostic(
-                "M_RB + M_A is not positive definite (its symmetric part) at the default parameters",
-                span((*loc, "added_mass", "matrix")),
-                "M_A = -[X_udot ...] has positive diagonal entries for a body in a fluid: check the signs",
-            ))  # fmt: skip
+            return [((*loc, "added_mass", "matrix"), "M_RB + M_A is not positive definite (its symmetric part)",
+                     "M_A = -[X_udot ...] has positive diagonal entries for a body in a fluid: check the signs")]
+    return []
 
 
 def _rigid_body_mass(m: float, r: list[float], inertia_b: list[list[float]]) -> list[list[float]]:

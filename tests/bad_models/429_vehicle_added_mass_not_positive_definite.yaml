@@ -1,4 +1,4 @@
-# expect: 10:13: M_RB + M_A is not positive definite (its symmetric part) at the default parameters
+# expect: 10:13: M_RB + M_A is not positive definite (its symmetric part)
 # hint: M_A = -[X_udot ...] has positive diagonal entries for a body in a fluid: check the signs
 mechc: 1
 name: boat_with_added_mass_of_the_wrong_sign
