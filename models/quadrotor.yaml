@@ -5,7 +5,8 @@ description: >
   A quadrotor as a 6-DOF vehicle with a quaternion attitude (NED, z down; notes eqs. 3.77-3.83):
   four rotors at distance l on the body x and y axes, each a point force (0, 0, -T_i) in body axes,
   and the rotors' drag torques k_m T_i about z (rotors 1 and 3 one way, 2 and 4 the other). A PD
-  controller mixes a total thrust, roll, pitch and yaw moments into the four rotor thrusts. It
+  controller (no tilt compensation: the manoeuvres stay level) mixes a total thrust, roll, pitch and
+  yaw moments into the four rotor thrusts. It
   hovers 1 m up (T_i = m g/4 exactly), steps its heading to 30 deg at t = 1 s and climbs to 2 m at
   t = 5 s.
 parameters:
@@ -32,10 +33,10 @@ definitions:
 inputs:
   z_ref: z_hover + where(t >= t_climb, z_step, 0)
   psi_ref: where(t >= t_turn, psi_step, 0)
-  F_total: m*(g + k_z*(z - z_ref) + c_z*climb_rate_down)/(cos(phi)*cos(theta))
+  F_total: m*(g + k_z*(z - z_ref) + c_z*climb_rate_down)  # level flight here: no tilt compensation
   K_cmd: -k_att*phi - c_att*p
   M_cmd: -k_att*theta - c_att*q
-  N_cmd: -k_yaw*atan2(sin(psi - psi_ref), cos(psi - psi_ref)) - c_yaw*r
+  N_cmd: -k_yaw*(psi - psi_ref) - c_yaw*r  # psi stays within (-pi, pi) here: no wrapping needed
   T_1: F_total/4 + M_cmd/(2*l) + N_cmd/(4*k_m)
   T_2: F_total/4 - K_cmd/(2*l) - N_cmd/(4*k_m)
   T_3: F_total/4 - M_cmd/(2*l) + N_cmd/(4*k_m)

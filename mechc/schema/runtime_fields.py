@@ -31,6 +31,8 @@ RUNTIME_FIELDS: tuple[tuple[str, ...], ...] = (
     ("coordinates", "*", "description"),
     ("bodies", "*", "description"),
     ("constraints", "*", "description"),
+    ("vehicle", "point_forces", "*", "description"),
+    ("vehicle", "actuators", "*", "description"),
     # How to run: read by mechc.simulate, overridable on the command line. Stop
     # conditions and Baumgarte gains are compiled into the module, so not listed.
     ("simulate", "duration"),
@@ -49,6 +51,8 @@ RUNTIME_FIELDS: tuple[tuple[str, ...], ...] = (
 DEFAULT_VALUE_FIELDS: tuple[tuple[str, ...], ...] = (
     ("parameters", "*"),  # the parameter vector p (``--set name=value``); the names are keys, so they stay
     ("coordinates", "*"),  # q(0) and q_dot(0)
+    ("vehicle", "initial"),  # η(0), ν(0) of a vehicle
+    ("vehicle", "actuators", "*", "initial"),  # δ(0) of its actuators
 )
 """Default values and the initial state: runtime, unless a section below checks them while deriving.
 
