@@ -126,6 +126,8 @@ def _read_forces(reader: ExpressionReader, coordinates: set[str], visible: set[s
                 hint = f"forces are given per coordinate: did you mean `{stem}`?"
             if hint is None and coordinates:
                 hint = "forces are given per coordinate: " + ", ".join(f"`{q}`" for q in sorted(coordinates))
+            if isinstance(reader.source.data.get("vehicle"), dict):
+                hint = "a vehicle's forces are given in body axes under `vehicle: forces:` (X, Y, Z, K, M, N)"
             span = reader.source.key_span(("forces", name))
             reader.diagnostics.append(Diagnostic(f"force on unknown coordinate `{name}`", span, hint))
         expression = reader.read(("forces", name), value, visible)

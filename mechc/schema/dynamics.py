@@ -256,7 +256,7 @@ def _refuse_energy_sources(reader: ExpressionReader, given: list[str]) -> None:
     for extra in given[1:]:
         reader.diagnostics.append(Diagnostic(
             f"give one energy source: `{given[0]}` or `{extra}`, not both", source.key_span((extra,)),
-            "a model has exactly one of `lagrangian`, `hamiltonian` and `port_hamiltonian`",
+            "a model has exactly one of `lagrangian`, `hamiltonian`, `port_hamiltonian` and `vehicle`",
         ))  # fmt: skip
     if "vehicle" in given:
         if "coordinates" in data:

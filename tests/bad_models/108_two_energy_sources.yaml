@@ -1,5 +1,5 @@
 # expect: 9:1: give one energy source: `lagrangian` or `hamiltonian`, not both
-# hint: exactly one of `lagrangian`, `hamiltonian` and `port_hamiltonian`
+# hint: exactly one of `lagrangian`, `hamiltonian`, `port_hamiltonian` and `vehicle`
 mechc: 1
 name: two_energies
 coordinates:
