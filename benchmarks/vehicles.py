@@ -8,8 +8,9 @@ In one run, at the same fixed step:
   (8 states, non-symmetric 4 x 4 M solved by LU), RK4 at h = 1 ms for ``--steps`` steps with a
   row stored every 1000 steps; µs per step = best wall time of the integrator run / steps;
 * MuJoCo: one body on a free joint (quaternion attitude too), I = diag(10, 20, 26), no gravity, no
-  contacts, ``integrator="RK4"`` at the same step; ``mujoco.rollout`` runs the steps in C (no
-  Python per step), and the Python ``mj_step`` loop is given for reference;
+  contacts, ``integrator="RK4"`` at the same step; ``mj_step(..., nstep)`` and ``mujoco.rollout`` run
+  the steps in C (no Python per step; the speed-up is against the faster of the two), and the
+  Python ``mj_step`` loop is given for reference;
 * the whole ``mechc simulate models/naval_vessel_4dof.yaml --no-rrd`` process (600 s scenario at
   h = 0.05 s), cold (empty cache directory: derive, generate, compile kernels and the RK4 driver)
   and warm (the same directory again), best of ``--repeats`` for warm.
@@ -77,13 +78,19 @@ def mujoco_step_us(steps: int, repeats: int) -> dict | None:
         start = time.perf_counter()
         rollout.rollout(model, data, state[None, :], control, nstep=steps)
         best = min(best, time.perf_counter() - start)
+    inside = float("inf")  # mj_step with nstep: the loop inside MuJoCo, no state copied out per step
+    for _ in range(repeats):
+        mujoco.mj_setState(model, data, state, spec)
+        start = time.perf_counter()
+        mujoco.mj_step(model, data, nstep=steps)
+        inside = min(inside, time.perf_counter() - start)
     loop_steps = min(steps, 50_000)
     start = time.perf_counter()
     for _ in range(loop_steps):
         mujoco.mj_step(model, data)
     python_loop = time.perf_counter() - start
-    return {"rollout_us_per_step": 1e6 * best / steps, "python_loop_us_per_step": 1e6 * python_loop / loop_steps,
-            "version": mujoco.__version__}  # fmt: skip
+    return {"nstep_us_per_step": 1e6 * inside / steps, "rollout_us_per_step": 1e6 * best / steps,
+            "python_loop_us_per_step": 1e6 * python_loop / loop_steps, "version": mujoco.__version__}  # fmt: skip
 
 
 def vessel_process_seconds(repeats: int) -> dict:
@@ -112,8 +119,9 @@ def main() -> None:
     mujoco_figures = mujoco_step_us(args.steps, args.repeats)
     figures = {"step": STEP, "mechc_free_body_quaternion": body, "mechc_naval_vessel": vessel, "mujoco_free_body": mujoco_figures}
     if mujoco_figures:
-        figures["speedup_free_body_vs_mujoco_rollout"] = mujoco_figures["rollout_us_per_step"] / body["us_per_step"]
-        figures["speedup_vessel_vs_mujoco_rollout"] = mujoco_figures["rollout_us_per_step"] / vessel["us_per_step"]
+        fastest = min(mujoco_figures["nstep_us_per_step"], mujoco_figures["rollout_us_per_step"])
+        figures["speedup_free_body_vs_mujoco"] = fastest / body["us_per_step"]
+        figures["speedup_vessel_vs_mujoco"] = fastest / vessel["us_per_step"]
     figures["naval_vessel_600s_process"] = vessel_process_seconds(args.repeats)
     print(json.dumps(figures, indent=2))
 

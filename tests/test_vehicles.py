@@ -351,3 +351,15 @@ def test_quaternion_projection_keeps_the_norm_at_round_off(compiled_models):
     run = compiled_models("free_rigid_body_quaternion").simulate(
         integrator=RK4(step=1e-2), duration=20.0, constraint_projection=True)  # fmt: skip
     assert np.max(np.abs(run.column("quaternion_norm") - 1)) < 1e-15
+
+
+def test_an_accelerometer_in_free_fall_reads_zero_and_at_rest_reads_minus_g(compiled_models):
+    """Specific force f = v̇ + ω × v − Rᵀ (0, 0, g) at B: 0 for a tumbling body in free fall (B = C), and
+    −g along the body's down axis for a neutrally buoyant vehicle at rest (NED: f_z = −g)."""
+    falling = _vehicle(VEHICLE_OF_THE_SAME_BODY).simulate(integrator=TIGHT)
+    for axis in "xyz":
+        assert np.max(np.abs(falling.column(f"specific_force_{axis}"))) < 1e-9
+    resting = compiled_models("underwater_vehicle_6dof").simulate(
+        parameters={"X_T": 0.0}, initial_state={"phi": 0.0}, duration=1.0)  # fmt: skip
+    assert resting.column("specific_force_z") == pytest.approx(-resting.parameters["g"], rel=1e-14)
+    assert np.max(np.abs(resting.column("specific_force_x"))) < 1e-14

@@ -61,8 +61,9 @@ def derive_newton_euler(system: VehicleSystem, *, location=None) -> EquationsOfM
     M = [[mass6[i][j] + added[i][j] for j in axes] for i in axes]
     C = restrict(coriolis6, axes)
     if not is_skew_symmetric(C):  # pragma: no cover - 3.80 and C_A are skew by construction
-        raise ModelError(Diagnostic("C(ν) is not skew-symmetric", location(("vehicle",)) if location else None,
-                                    "report this: C_RB + C_A must satisfy C = −Cᵀ (3.80)")).with_stage("deriving (newton-euler)")  # fmt: skip
+        where = location(("vehicle",)) if location else None
+        raise ModelError(Diagnostic("C(ν) is not skew-symmetric", where, "report this: C_RB + C_A must be −Cᵀ (3.80)")
+                         ).with_stage("deriving (newton-euler)")  # fmt: skip
 
     rotation, position_rates, kinematics_rows, invariants = _kinematics(system)
     down = system.symbols.get("z", ZERO)
@@ -95,7 +96,8 @@ def derive_newton_euler(system: VehicleSystem, *, location=None) -> EquationsOfM
         state_names=system.position_names + system.velocity_names + tuple(str(a) for a in system.actuators),
         coordinate_names=(),
         parameters=system.parameters, parameter_names=system.parameter_names, solve=solve,
-        rates=tuple(position_rates) + accelerations + system.actuator_rates, kinetic=kinetic, potential=potential, hamiltonian=hamiltonian,
+        rates=tuple(position_rates) + accelerations + system.actuator_rates,
+        kinetic=kinetic, potential=potential, hamiltonian=hamiltonian,
         energy_balance=EnergyBalance(supplied=supplied, explicit_time=ZERO, gradient=None, time_derivative=ZERO),
         inputs=system.inputs, outputs=system.outputs, stop_conditions=stops, observed_extra=observed,
         mass_matrix=tuple(tuple(row) for row in M) if symmetric else None,

@@ -106,7 +106,8 @@ def build_vehicle_system(model, dynamics) -> VehicleSystem:
                         for i in range(3))  # fmt: skip
     return VehicleSystem(
         rotation=rotation, relative_velocities=tuple(relative6[VELOCITIES.index(n)] for n in section.dof),
-        actuators=actuators, actuator_rates=tuple(_actuator_rate(a, x, build) for a, x in zip(section.actuators, actuators)),
+        actuators=actuators,
+        actuator_rates=tuple(_actuator_rate(a, x, build) for a, x in zip(section.actuators, actuators)),
         name=model.name, time=time, positions=positions, position_names=section.positions, velocities=velocities,
         velocity_names=section.dof, attitude=section.attitude, parameters=parameters,
         parameter_names=parameter_names, mass=m, centre_of_mass=r, inertia_b=inertia, angles=tuple(angles),
