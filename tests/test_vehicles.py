@@ -363,3 +363,23 @@ def test_an_accelerometer_in_free_fall_reads_zero_and_at_rest_reads_minus_g(comp
         parameters={"X_T": 0.0}, initial_state={"phi": 0.0}, duration=1.0)  # fmt: skip
     assert resting.column("specific_force_z") == pytest.approx(-resting.parameters["g"], rel=1e-14)
     assert np.max(np.abs(resting.column("specific_force_x"))) < 1e-14
+
+
+def test_the_unrolled_lu_of_a_non_symmetric_mass_matrix_equals_a_pivoted_solve(compiled_models):
+    """The vessel's M (sym(M) > 0, not symmetric) is solved by LU without pivoting in the rhs kernel:
+    ν̇ equals numpy's pivoted solve of M ν̇ = b at random states."""
+    from mechc.pipeline import load_model
+
+    compiled = compiled_models("naval_vessel_4dof")
+    eom = derive_model(load_model(MODELS / "naval_vessel_4dof.yaml"))
+    assert eom.solve.positive_real and not eom.solve.positive_definite
+    p = compiled.parameter_defaults
+    rng = np.random.default_rng(12)
+    for _ in range(5):
+        x = np.concatenate([rng.normal(size=4) * [100, 100, 0.1, 1], rng.normal(size=4) * [5, 1, 0.05, 0.05]])
+        values = {**dict(zip(eom.state, x)), **dict(zip(eom.parameters, p)), eom.time: 0.0}
+        M = np.array([[float(se.sympify(e).xreplace(values)) for e in row] for row in eom.solve.matrix])
+        b = np.array([float(se.sympify(e).xreplace(values)) for e in eom.solve.rhs])
+        dx = np.zeros(compiled.module.N_RATES)
+        assert compiled.kernels.rhs(0.0, x, np.asarray(p), dx) == 0
+        assert dx[4:8] == pytest.approx(np.linalg.solve(M, b), rel=1e-11, abs=1e-14)

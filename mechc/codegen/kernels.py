@@ -163,6 +163,10 @@ def _rhs_body(eom: EquationsOfMotion, writer: _KernelWriter) -> tuple[list[str],
             lines += [f"    m_{i}_{j} = {matrix[i, j]}" for i, j in pairs]
             lines += [f"    f_{i} = {value}" for i, value in enumerate(rhs)]
             lines += _unrolled_solve(k)
+        elif solve.positive_real and k <= LARGEST_UNROLLED_SOLVE:
+            lines += [f"    m_{i}_{j} = {matrix[i, j]}" for i, j in pairs]
+            lines += [f"    f_{i} = {value}" for i, value in enumerate(rhs)]
+            lines += _unrolled_lu_solve(k)
         else:
             solver = "_solve_positive_definite" if solve.positive_definite else "_solve_general"
             lines += [f"    A = np.empty(({k}, {k}))", f"    b = np.empty({k})"]
@@ -190,6 +194,30 @@ def _rhs(eom: EquationsOfMotion, writer: _KernelWriter) -> str:
 def _unrolled_solve(n: int) -> list[str]:
     """LDLᵀ of the symmetric ``m_i_j`` (i ≥ j) and the solve of ``M u = f``, as straight-line code."""
     return _ldl("m", "l", "d", n, SINGULAR_MASS_MATRIX) + _ldl_solve("l", "d", n, lambda i: f"f_{i}", lambda i: f"u_{i}", "y")
+
+
+def _unrolled_lu_solve(n: int) -> list[str]:
+    """Doolittle LU without pivoting of the full ``m_i_j`` and the solve of ``A u = f``, as straight-line code.
+
+    For an A whose symmetric part is positive definite (``LinearSolve.positive_real``) every pivot
+    is non-zero in exact arithmetic; one below round-off returns SINGULAR_MASS_MATRIX."""
+    lines = []
+    for j in range(n):
+        for c in range(j, n):
+            terms = "".join(f" - ll_{j}_{k}*lu_{k}_{c}" for k in range(j))
+            lines.append(f"    lu_{j}_{c} = m_{j}_{c}{terms}")
+        lines.append(f"    if not abs(lu_{j}_{j}) > {PIVOT_TOLERANCE!r} * abs(m_{j}_{j}):")
+        lines.append(f"        return {SINGULAR_MASS_MATRIX}")
+        for i in range(j + 1, n):
+            terms = "".join(f" - ll_{i}_{k}*lu_{k}_{j}" for k in range(j))
+            lines.append(f"    ll_{i}_{j} = (m_{i}_{j}{terms}) / lu_{j}_{j}")
+    for i in range(n):
+        terms = "".join(f" - ll_{i}_{k}*ly_{k}" for k in range(i))
+        lines.append(f"    ly_{i} = f_{i}{terms}")
+    for i in reversed(range(n)):
+        terms = "".join(f" - lu_{i}_{k}*u_{k}" for k in range(i + 1, n))
+        lines.append(f"    u_{i} = (ly_{i}{terms}) / lu_{i}_{i}")
+    return lines
 
 
 def _ldl(prefix_matrix: str, prefix_l: str, prefix_d: str, n: int, code: int) -> list[str]:

@@ -34,6 +34,10 @@ class LinearSolve:
     (code 5). Otherwise A is solved by LU with partial pivoting, and a zero pivot is
     reported as singular constraints (code 6).
 
+    ``positive_real``: A is not symmetric but its symmetric part ½(A + Aᵀ) is positive definite
+    (a vehicle's M_RB + M_A with published, non-symmetric added mass). Every leading block of such
+    an A is non-singular, so small systems are solved by LU without pivoting as straight-line code.
+
     ``saddle_point = m > 0`` says more: the last m unknowns are multipliers and
     ``A = [[M, −Gᵀ], [G, 0]]`` with M symmetric positive definite (notes eq. 4.87).
     Small systems are then solved through the Schur complement: LDLᵀ of M, then of
@@ -46,10 +50,13 @@ class LinearSolve:
     rhs: tuple[Any, ...]
     positive_definite: bool = True
     saddle_point: int = 0
+    positive_real: bool = False
 
     def __post_init__(self) -> None:
         if self.saddle_point and self.positive_definite:
             raise ValueError("a saddle-point system [[M, -Gᵀ], [G, 0]] is not positive definite")
+        if self.positive_real and (self.positive_definite or self.saddle_point):
+            raise ValueError("`positive_real` is for a non-symmetric A (a symmetric one is `positive_definite`)")
 
 
 @dataclass(frozen=True)

@@ -5,7 +5,8 @@
 
 M_RB (3.79) and C_RB (3.80) from m, r_C/B and I_B; M_A, C_A, D and g from the force blocks
 (``vehicle_forces.py``); the vehicle's DOF keep their rows and columns. M ν̇ = b is solved in
-the kernel (LDLᵀ when M is symmetric, LU otherwise: a manoeuvring model's M_A often is not).
+the kernel: LDLᵀ when M is symmetric, else LU without pivoting (sym(M) is positive definite, checked
+at validation and before each run; a manoeuvring model's published M_A often is not symmetric).
 
 Attitude: a unit quaternion q = (w, x, y, z) with q̇ = ½ Ξ(q) ω + k (1 − |q|²) q — Poisson
 kinematics (2.88) in quaternion form and a stabilising term that pulls |q| back to 1 at the rate
@@ -75,7 +76,8 @@ def derive_newton_euler(system: VehicleSystem, *, location=None) -> EquationsOfM
     accelerations = tuple(se.Dummy(f"{name}_dot") for name in system.velocity_names)
     symmetric = all(se.expand(M[i][j] - M[j][i]) == 0 for i in range(n) for j in range(i + 1, n))
     solve = LinearSolve(unknowns=accelerations, unknown_names=tuple(f"{v}_dot" for v in system.velocity_names),
-                        matrix=tuple(tuple(row) for row in M), rhs=rhs, positive_definite=symmetric)  # fmt: skip
+                        matrix=tuple(tuple(row) for row in M), rhs=rhs, positive_definite=symmetric,
+                        positive_real=not symmetric)  # fmt: skip  (sym(M) > 0: checked at validation, run start)
 
     M_sym = [[(M[i][j] + M[j][i]) / 2 for j in range(n)] for i in range(n)]
     kinetic = sum((nu[i] * M_sym[i][j] * nu[j] for i in range(n) for j in range(n)), ZERO) / 2
