@@ -59,6 +59,11 @@ TESTED_MODELS = {
     "heavy_top": "test_quaternion_joints",
     "free_rigid_body_quaternion": "test_quaternion_joints",
     "projectile_ned": "test_navigation",
+    "free_rigid_body_vehicle": "test_vehicles",
+    "naval_vessel_4dof": "test_vehicles",
+    "naval_vessel_4dof_blocks": "test_vehicles",
+    "underwater_vehicle_6dof": "test_vehicles",
+    "quadrotor": "test_vehicles",
 }
 
 

@@ -29,6 +29,7 @@ from .constraints import read_constraints
 from .stop_conditions import read_stop_conditions
 from .sweep_section import check_sweep_section
 from .tables import read_tables
+from .vehicle_section import read_vehicle, refuse_vehicle_name_collisions, vehicle_names
 from .valid_model import StopCondition
 
 
@@ -61,6 +62,9 @@ def cross_reference(source: SourceDocument, diagnostics: list[Diagnostic]) -> Re
     signals = names["parameters"] | names["coordinates"] | rates | names["definitions"] | names["inputs"]
     signals |= names["tables"]
     signals = visible_names(source.data, signals, rates)
+    if isinstance(source.data.get("vehicle"), dict):
+        refuse_vehicle_name_collisions(reader, names)
+        signals = signals | set(vehicle_names(source.data))
 
     references = References()
     references.initial_values = read_initial_values(reader, names, signals)
@@ -89,11 +93,15 @@ def cross_reference(source: SourceDocument, diagnostics: list[Diagnostic]) -> Re
         # Physics checks read numbers from fields that pydantic may have refused (a rod `axis: 1.0`).
         refuse_impossible_mass_properties(reader, references.mechanism, (references.definitions, references.inputs))
     refuse_derived_quantity_names(source, diagnostics)
+    vehicle = None
+    if isinstance(source.data.get("vehicle"), dict):
+        vehicle = read_vehicle(reader, names, signals, references.initial_values.values, references.definitions)
     if refuse_combinations(reader):
         references.dynamics = assemble_dynamics(
             source.data, energies=references.energies,
             forces={q: references.forces[q] for q in _section(source.data, "coordinates") if q in references.forces},
             constraints=tuple(references.constraints), mechanism=references.mechanism, sections=sections,
+            vehicle=vehicle,
         )  # fmt: skip
     return references
 
@@ -127,6 +135,8 @@ def _read_forces(reader: ExpressionReader, coordinates: set[str], visible: set[s
                 hint = f"forces are given per coordinate: did you mean `{stem}`?"
             if hint is None and coordinates:
                 hint = "forces are given per coordinate: " + ", ".join(f"`{q}`" for q in sorted(coordinates))
+            if isinstance(reader.source.data.get("vehicle"), dict):
+                hint = "a vehicle's forces are given in body axes under `vehicle: forces:` (X, Y, Z, K, M, N)"
             span = reader.source.key_span(("forces", name))
             reader.diagnostics.append(Diagnostic(f"force on unknown coordinate `{name}`", span, hint))
         expression = reader.read(("forces", name), value, visible)

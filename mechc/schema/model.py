@@ -370,6 +370,11 @@ class ModelSpec(_Spec):
         description="Tabulated data: name -> {input, x, (y,) values or file, outside}; the name is the value of "
         "the linear (1-D) or bilinear (2-D) interpolation at `input`, usable in expressions like a definition.",
     )
+    vehicle: "VehicleSpec | None" = Field(
+        None,
+        description="A Newton-Euler vehicle in body-fixed velocities nu (notes 3.77-3.84), instead of `coordinates` "
+        "and an energy: states x, y, z, attitude and u, v, w, p, q, r.",
+    )
 
     _empty_sections = field_validator(
         "parameters", "coordinates", "definitions", "forces", "inputs", "outputs", mode="before"
@@ -380,5 +385,6 @@ from .body_spec import BodySpec, LoadSpec, PointSpec  # noqa: E402  (the body se
 from .checks_spec import ChecksSpec  # noqa: E402  (the checks section, see checks_spec.py)
 from .table_spec import TableSpec  # noqa: E402  (the tables section, see table_spec.py)
 from .navigation_spec import NavigationSpec  # noqa: E402  (the navigation section, see navigation_spec.py)
+from .vehicle_spec import VehicleSpec  # noqa: E402  (the vehicle section, see vehicle_spec.py)
 
 ModelSpec.model_rebuild()

@@ -33,6 +33,8 @@ RUNTIME_FIELDS: tuple[tuple[str, ...], ...] = (
     # The geodetic origin of a NED world: read by the writers after the run (log/navigation.py).
     ("navigation",),
     ("constraints", "*", "description"),
+    ("vehicle", "point_forces", "*", "description"),
+    ("vehicle", "actuators", "*", "description"),
     # How to run: read by mechc.simulate, overridable on the command line. Stop
     # conditions and Baumgarte gains are compiled into the module, so not listed.
     ("simulate", "duration"),
@@ -56,6 +58,8 @@ DEFAULT_VALUE_FIELDS: tuple[tuple[str, ...], ...] = (
     ("parameters", "*"),  # the parameter vector p (``--set name=value``); the names are keys, so they stay
     ("coordinates", "*"),  # q(0) and q_dot(0)
     ("bodies", "*", "joint", "initial"),  # a quaternion attitude's q(0) and ω(0)
+    ("vehicle", "initial"),  # η(0), ν(0) of a vehicle
+    ("vehicle", "actuators", "*", "initial"),  # δ(0) of its actuators
 )
 """Default values and the initial state: runtime, unless a section below checks them while deriving.
 

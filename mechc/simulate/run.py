@@ -149,6 +149,8 @@ def _initial_state(compiled: Any, override: Mapping[str, float] | Sequence[float
     names = tuple(compiled.state_names)
     at_p = getattr(compiled, "initial_state_at", None)
     values = _by_name(names, at_p(p) if at_p is not None and p is not None else compiled.initial_state)
+    if isinstance(override, Mapping) and "qw" in values and {"phi", "theta", "psi"} & override.keys():
+        override = _with_quaternion_attitude(values, override)
     if isinstance(override, Mapping):
         for name, value in override.items():
             if name not in values:
@@ -199,3 +201,19 @@ def _has_attitudes(compiled) -> bool:
     """Quaternion attitudes are projected onto |q| = 1 after every step unless the run says otherwise
     (``constraint_projection=False``, ``--no-project``); models with them have no other invariants."""
     return any(name.endswith("_attitude") for name in getattr(compiled.module, "POSITION_ROW_NAMES", ()))
+def _with_quaternion_attitude(values: dict[str, float], override: Mapping[str, float]) -> dict[str, float]:
+    """A vehicle's quaternion state from ZYX angles given by name (eq. 2.64); the angles not given are kept."""
+    import math
+
+    from ..kinematics.quaternion import from_zyx
+
+    w, x, y, z = (values[c] for c in ("qw", "qx", "qy", "qz"))
+    angles = {"phi": math.atan2(2 * (y * z + w * x), 1 - 2 * (x * x + y * y)),
+              "theta": math.asin(max(-1.0, min(1.0, -2 * (x * z - w * y)))),
+              "psi": math.atan2(2 * (x * y + w * z), 1 - 2 * (y * y + z * z))}  # fmt: skip
+    rest = dict(override)
+    for name in angles:
+        if name in rest:
+            angles[name] = _finite("initial state", name, rest.pop(name))
+    rest.update(zip(("qw", "qx", "qy", "qz"), from_zyx(angles["phi"], angles["theta"], angles["psi"])))
+    return rest
