@@ -19,16 +19,6 @@ lagrangian:
   potential: m*g*(ell - r*q)*sin(alpha)
 outputs:
   x: r*q
-simulate:
-  duration: 10.0
-  dt: 0.01
-  integrator: dopri5
-  rtol: 1.0e-10
-  atol: 1.0e-12
-  stop_when:
-    - name: end_of_slope
-      expression: ell/r - q
-      direction: falling
 checks:
   outcome:                            # the run ends at the end of the slope, q = ell/r, at t = sqrt(4 ell/(g sin(alpha)))
     stop: end_of_slope
@@ -48,3 +38,13 @@ checks:
       reduction: drift
       below: 1.0e-8
   golden: {dt: 0.05, rtol: 1.0e-6, atol: 1.0e-8}
+simulate:
+  duration: 10.0
+  dt: 0.01
+  integrator: dopri5
+  rtol: 1.0e-10
+  atol: 1.0e-12
+  stop_when:
+    - name: end_of_slope
+      expression: ell/r - q
+      direction: falling

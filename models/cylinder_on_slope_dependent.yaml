@@ -23,16 +23,6 @@ lagrangian:
 constraints:
   - name: no_slip
     holonomic: q1 - r*q2
-simulate:
-  duration: 10.0
-  dt: 0.01
-  integrator: dopri5
-  rtol: 1.0e-10
-  atol: 1.0e-12
-  stop_when:
-    - name: end_of_slope
-      expression: ell - q1
-      direction: falling
 checks:
   outcome: {stop: end_of_slope, between: [2.03, 2.04]}
   expect:
@@ -54,3 +44,13 @@ checks:
       reduction: drift
       below: 1.0e-8
   golden: {dt: 0.05, rtol: 1.0e-6, atol: 1.0e-8}
+simulate:
+  duration: 10.0
+  dt: 0.01
+  integrator: dopri5
+  rtol: 1.0e-10
+  atol: 1.0e-12
+  stop_when:
+    - name: end_of_slope
+      expression: ell - q1
+      direction: falling

@@ -24,12 +24,6 @@ forces:
   theta: -c*theta_dot + tau
 outputs:
   friction_torque: -c*theta_dot
-simulate:
-  duration: 20.0
-  dt: 0.01
-  integrator: dopri5
-  rtol: 1.0e-10
-  atol: 1.0e-12
 checks:
   expect:
     - name: friction_only_takes_energy   # with tau = 0, dE/dt = theta_dot Q = -c theta_dot^2 <= 0 (eq. 4.162)
@@ -45,3 +39,9 @@ checks:
       reduction: final
       below: 1.0
   golden: {dt: 0.05, rtol: 1.0e-6, atol: 1.0e-8}
+simulate:
+  duration: 20.0
+  dt: 0.01
+  integrator: dopri5
+  rtol: 1.0e-10
+  atol: 1.0e-12

@@ -32,11 +32,6 @@ outputs:
   bob1_y: y1
   bob2_x: x2
   bob2_y: y2
-simulate:
-  duration: 10.0
-  dt: 0.001
-  integrator: rk4
-  step: 0.001
 checks:
   expect:
     - name: energy_conserved          # RK4 at step 1e-3: the energy error is O(step^4)
@@ -47,3 +42,8 @@ checks:
       quantity: sqrt((bob2_x - bob1_x)**2 + (bob2_y - bob1_y)**2)
       equals: l2
   golden: {dt: 0.05, rtol: 1.0e-5, atol: 1.0e-7, time_tolerance: 0.001}
+simulate:
+  duration: 10.0
+  dt: 0.001
+  integrator: rk4
+  step: 0.001

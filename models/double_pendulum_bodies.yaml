@@ -31,11 +31,6 @@ gravity: [0, -g, 0]
 points:
   bob1: {body: rod1, position: [0, -l1, 0]}
   bob2: {body: rod2, position: [0, -l2, 0]}
-simulate:
-  duration: 10.0
-  dt: 0.001
-  integrator: rk4
-  step: 0.001
 checks:
   expect:
     - name: energy_conserved          # the same system as double_pendulum.yaml, T and V from the bodies
@@ -43,3 +38,8 @@ checks:
       reduction: drift
       below: 1.0e-6
   golden: {dt: 0.05, rtol: 1.0e-5, atol: 1.0e-7, time_tolerance: 0.001}
+simulate:
+  duration: 10.0
+  dt: 0.001
+  integrator: rk4
+  step: 0.001

@@ -38,11 +38,6 @@ outputs:
   bob1_y: y1
   bob2_x: x2
   bob2_y: y2
-simulate:
-  duration: 10.0
-  dt: 0.01
-  integrator: discrete_gradient
-  step: 0.001
 checks:
   expect:
     - name: energy_conserved          # the discrete gradient keeps H to its quadrature error
@@ -50,3 +45,8 @@ checks:
       reduction: drift
       below: 1.0e-10
   golden: {dt: 0.05, rtol: 1.0e-5, atol: 1.0e-7, time_tolerance: 0.001}
+simulate:
+  duration: 10.0
+  dt: 0.01
+  integrator: discrete_gradient
+  step: 0.001

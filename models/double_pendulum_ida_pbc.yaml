@@ -37,11 +37,6 @@ controller:
     V_d: k1/2*(theta1 - a1)**2 + k2/2*(theta2 - a2)**2
     D_d: [[c1, 0], [0, c2]]
     equilibrium: {theta1: a1, theta2: a2}
-simulate:
-  duration: 20.0
-  dt: 0.01
-  integrator: implicit_midpoint
-  step: 0.005
 checks:
   expect:
     - name: reaches_theta1_star       # potential shaping (eq. 4.196) settles at (a1, a2)
@@ -59,3 +54,8 @@ checks:
       reduction: min
       above: 0
   golden: {dt: 0.05, rtol: 1.0e-6, atol: 1.0e-8}
+simulate:
+  duration: 20.0
+  dt: 0.01
+  integrator: implicit_midpoint
+  step: 0.005

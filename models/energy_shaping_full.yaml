@@ -32,11 +32,6 @@ controller:
     V_d: K1/2*(q1 - q1s)**2 + K2/2*(q2 - q2s)**2
     D_d: [[d1d, 0], [0, d2d]]
     equilibrium: {q1: q1s, q2: q2s}
-simulate:
-  duration: 30.0
-  dt: 0.01
-  integrator: discrete_gradient
-  step: 0.01
 checks:
   expect:
     - name: reaches_q1_star           # IDA-PBC (eq. 4.203): the closed loop settles at q* = (q1s, q2s)
@@ -58,3 +53,8 @@ checks:
       reduction: min
       above: 0
   golden: {dt: 0.05, rtol: 1.0e-6, atol: 1.0e-8}
+simulate:
+  duration: 30.0
+  dt: 0.01
+  integrator: discrete_gradient
+  step: 0.01

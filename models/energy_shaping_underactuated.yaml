@@ -27,11 +27,6 @@ controller:
     controls: [F1]
     V_d: K1/2*(q1 - q1s)**2 + K/2*(q2 - q1 - l0)**2
     equilibrium: {q1: q1s, q2: q1s + l0}
-simulate:
-  duration: 60.0
-  dt: 0.01
-  integrator: discrete_gradient
-  step: 0.01
 checks:
   expect:
     - name: reaches_q1_star           # matched (eq. 4.208): F1 = -K1 (q1 - q1s) brings q1 to q1s
@@ -49,3 +44,8 @@ checks:
       reduction: min
       above: 0
   golden: {dt: 0.05, rtol: 1.0e-6, atol: 1.0e-8}
+simulate:
+  duration: 60.0
+  dt: 0.01
+  integrator: discrete_gradient
+  step: 0.01

@@ -33,9 +33,6 @@ bodies:
 gravity: [0, 0, -g]
 points:
   corner: {body: box, position: [a/2, b/2, c/2]}
-simulate:
-  duration: 4.0
-  dt: 0.01
 checks:
   expect:
     - name: centre_of_mass_falls_freely   # r0 + v0 t + g t^2/2, whatever the box spins
@@ -60,3 +57,6 @@ checks:
       reduction: max_abs
       above: 1.5
   golden: {dt: 0.05, rtol: 1.0e-5, atol: 1.0e-7}
+simulate:
+  duration: 4.0
+  dt: 0.01

@@ -24,12 +24,6 @@ forces:
   q2: F2
 outputs:
   spring_force: K*(q2 - q1 - l0)
-simulate:
-  duration: 20.0
-  dt: 0.01
-  integrator: dopri5
-  rtol: 1.0e-10
-  atol: 1.0e-12
 checks:
   expect:
     - name: stretch_oscillates        # F = 0: q2 - q1 - l0 = 0.5 cos(omega t), omega^2 = K (m1 + m2)/(m1 m2)
@@ -50,3 +44,9 @@ checks:
       equals: 0.5*K
       rtol: 1.0e-8
   golden: {dt: 0.05, rtol: 1.0e-6, atol: 1.0e-8}
+simulate:
+  duration: 20.0
+  dt: 0.01
+  integrator: dopri5
+  rtol: 1.0e-10
+  atol: 1.0e-12

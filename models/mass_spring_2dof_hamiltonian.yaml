@@ -20,11 +20,6 @@ hamiltonian:
 forces:
   q1: F1
   q2: F2
-simulate:
-  duration: 20.0
-  dt: 0.01
-  integrator: implicit_midpoint
-  step: 0.001
 checks:
   expect:
     - name: energy_conserved          # implicit midpoint keeps a quadratic H exactly (up to the Newton tolerance)
@@ -40,3 +35,8 @@ checks:
       equals: 0.5*cos(sqrt(K*(m1 + m2)/(m1*m2))*t)
       atol: 1.0e-2
   golden: {dt: 0.05, rtol: 1.0e-6, atol: 1.0e-8}
+simulate:
+  duration: 20.0
+  dt: 0.01
+  integrator: implicit_midpoint
+  step: 0.001

@@ -23,11 +23,6 @@ port_hamiltonian:
   R: [[d1 + d12, -d12, 0, 0], [-d12, d2 + d12, 0, 0], [0, 0, 0, 0], [0, 0, 0, 0]]
   g: [[1, 0], [0, 1], [0, 0], [0, 0]]
   inputs: [F1, F2]
-simulate:
-  duration: 20.0
-  dt: 0.01
-  integrator: discrete_gradient
-  step: 0.01
 checks:
   expect:
     - name: energy_only_dissipated    # F = 0: dH/dt = -dH^T R dH <= 0 (eq. 4.174)
@@ -43,3 +38,8 @@ checks:
       reduction: final
       below: 0.05
   golden: {dt: 0.05, rtol: 1.0e-6, atol: 1.0e-8}
+simulate:
+  duration: 20.0
+  dt: 0.01
+  integrator: discrete_gradient
+  step: 0.01

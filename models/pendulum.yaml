@@ -17,12 +17,6 @@ lagrangian:
 outputs:
   bob_x: l*sin(theta)
   bob_y: -l*cos(theta)
-simulate:
-  duration: 10.0
-  dt: 0.01
-  integrator: dopri5
-  rtol: 1.0e-10
-  atol: 1.0e-12
 checks:                        # what every run must satisfy (mechc check); see README "Checks"
   expect:
     - name: energy_conserved          # no forces: E = T + V is constant (eq. 1.19)
@@ -43,3 +37,9 @@ checks:                        # what every run must satisfy (mechc check); see 
       quantity: bob_x**2 + bob_y**2
       equals: l**2
   golden: {dt: 0.05, rtol: 1.0e-6, atol: 1.0e-8}
+simulate:
+  duration: 10.0
+  dt: 0.01
+  integrator: dopri5
+  rtol: 1.0e-10
+  atol: 1.0e-12

@@ -25,12 +25,6 @@ outputs:
     expression: atan2(x, y)
     unit: rad
     description: angle of the rod from the downward vertical
-simulate:
-  duration: 10.0
-  dt: 0.01
-  integrator: dopri5
-  rtol: 1.0e-10
-  atol: 1.0e-12
 checks:
   expect:
     - name: lambda_closed_form        # eq. 1.18: lambda = -(m/l)(x_dot^2 + y_dot^2 + g y)
@@ -55,3 +49,9 @@ checks:
       equals: 0.5
       rtol: 1.0e-6
   golden: {dt: 0.05, rtol: 1.0e-6, atol: 1.0e-8}
+simulate:
+  duration: 10.0
+  dt: 0.01
+  integrator: dopri5
+  rtol: 1.0e-10
+  atol: 1.0e-12

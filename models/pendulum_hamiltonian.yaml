@@ -14,11 +14,6 @@ coordinates:
 hamiltonian:
   momenta: {theta: 0.0}
   H: p_theta**2/(2*m*l**2) + m*g*l*(1 - cos(theta))
-simulate:
-  duration: 10.0
-  dt: 0.01
-  integrator: stormer_verlet
-  step: 0.001
 checks:
   expect:
     - name: energy_bounded            # Stormer-Verlet is symplectic: the energy error stays bounded, O(step^2)
@@ -31,3 +26,8 @@ checks:
       equals: 0.5
       rtol: 1.0e-4
   golden: {dt: 0.05, rtol: 1.0e-6, atol: 1.0e-8}
+simulate:
+  duration: 10.0
+  dt: 0.01
+  integrator: stormer_verlet
+  step: 0.001

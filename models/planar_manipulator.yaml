@@ -39,11 +39,6 @@ points:
   tool: {body: link2, position: [l2, 0, 0], acceleration: true}
 loads:
   shoulder: {body: link1, torque: [0, 0, tau]}
-simulate:
-  duration: 10.0
-  dt: 0.01
-  integrator: rk4
-  step: 0.001
 checks:
   expect:
     - name: energy_conserved          # tau = 0: no work on the arm; RK4 at step 1e-3
@@ -59,3 +54,8 @@ checks:
       reduction: max_abs
       below: 1.0000001
   golden: {dt: 0.05, rtol: 1.0e-5, atol: 1.0e-7, time_tolerance: 0.001}
+simulate:
+  duration: 10.0
+  dt: 0.01
+  integrator: rk4
+  step: 0.001

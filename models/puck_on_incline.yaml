@@ -32,9 +32,6 @@ lagrangian:
 points:
   centre: {body: puck, position: [0, 0, 0]}
   rim: {body: puck, position: [r, 0, 0]}
-simulate:
-  duration: 5.0
-  dt: 0.01
 checks:
   expect:
     - name: spin_rate_constant        # no torque about the normal: theta_dot stays 4
@@ -50,3 +47,6 @@ checks:
       equals: -m*g*sin(alpha)/k*(1 - cos(sqrt(k/m)*t)) + 0.3/sqrt(k/m)*sin(sqrt(k/m)*t)
       atol: 1.0e-6
   golden: {dt: 0.05, rtol: 1.0e-6, atol: 1.0e-8}
+simulate:
+  duration: 5.0
+  dt: 0.01

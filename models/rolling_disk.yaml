@@ -34,12 +34,6 @@ constraints:
     nonholonomic: x_dot - r*theta_dot*cos(psi)
   - name: roll_y
     nonholonomic: y_dot - r*theta_dot*sin(psi)
-simulate:
-  duration: 10.0
-  dt: 0.01
-  integrator: dopri5
-  rtol: 1.0e-10
-  atol: 1.0e-12
 checks:
   expect:
     - name: heading_eq_4_125          # J_z q3_ddot = tau3: psi = 0.5 t + tau3_0 t^2 / (2 J_z)
@@ -61,3 +55,9 @@ checks:
       reduction: max_abs
       below: 1.0e-8
   golden: {dt: 0.05, rtol: 1.0e-6, atol: 1.0e-8}
+simulate:
+  duration: 10.0
+  dt: 0.01
+  integrator: dopri5
+  rtol: 1.0e-10
+  atol: 1.0e-12

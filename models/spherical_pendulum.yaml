@@ -42,9 +42,6 @@ bodies:
 gravity: [0, 0, -g]
 points:
   tip: {body: rod, position: [0, 0, -l2], acceleration: true}
-simulate:
-  duration: 10.0
-  dt: 0.01
 checks:
   expect:
     - name: energy_conserved          # no forces, gravity only
@@ -52,3 +49,6 @@ checks:
       reduction: drift
       below: 1.0e-6
   golden: {dt: 0.05, rtol: 1.0e-5, atol: 1.0e-7}
+simulate:
+  duration: 10.0
+  dt: 0.01

@@ -28,12 +28,6 @@ constraints:
     holonomic: (x1 - x2)**2 + (y1 - y2)**2 + (z1 - z2)**2 - a**2
 outputs:
   distance: sqrt((x1 - x2)**2 + (y1 - y2)**2 + (z1 - z2)**2)
-simulate:
-  duration: 10.0
-  dt: 0.01
-  integrator: dopri5
-  rtol: 1.0e-10
-  atol: 1.0e-12
 checks:
   expect:
     - name: distance_kept             # eq. 4.1: |r1 - r2| = a
@@ -50,3 +44,9 @@ checks:
       reduction: drift
       below: 1.0e-7
   golden: {dt: 0.05, rtol: 1.0e-6, atol: 1.0e-8}
+simulate:
+  duration: 10.0
+  dt: 0.01
+  integrator: dopri5
+  rtol: 1.0e-10
+  atol: 1.0e-12

@@ -42,12 +42,6 @@ constraints:
     nonholonomic: -x_dot*sin(psi) + y_dot*cos(psi)
 outputs:
   forward_speed: x_dot*cos(psi) + y_dot*sin(psi)
-simulate:
-  duration: 12.0
-  dt: 0.01
-  integrator: dopri5
-  rtol: 1.0e-10
-  atol: 1.0e-12
 checks:
   expect:
     - name: parks_at_x                # after the five phases: x = 0, y = 2 d sin(phi), psi = 0, at rest
@@ -75,3 +69,9 @@ checks:
       reduction: max_abs
       below: 1.0e-8
   golden: {dt: 0.05, rtol: 1.0e-6, atol: 1.0e-8}
+simulate:
+  duration: 12.0
+  dt: 0.01
+  integrator: dopri5
+  rtol: 1.0e-10
+  atol: 1.0e-12

@@ -143,7 +143,9 @@ def test_check_good_models_exit_0():
 
 def test_check_exit_codes_for_invalid_and_failing(tmp_path):
     failing = tmp_path / "few_steps.yaml"
-    failing.write_text((MODELS / "pendulum.yaml").read_text().split("checks:")[0] + "  max_steps: 3\n")
+    from .test_regression_checks import without_checks
+
+    failing.write_text(without_checks((MODELS / "pendulum.yaml").read_text()) + "  max_steps: 3\n")
     result = _invoke("check", failing)
     assert result.exit_code == 1
     assert ": outcome: FAILED: Reached max_steps" in result.output and "raise --max-steps" in result.output

@@ -34,6 +34,13 @@ def _copy(tmp_path: Path, name: str, old: str | None = None, new: str | None = N
     return target
 
 
+def without_checks(text: str) -> str:
+    """A model's text without its `checks:` section (it stands before `simulate:`)."""
+    import re
+
+    return re.sub(r"^checks:.*?(?=^simulate:)", "", text, flags=re.S | re.M)
+
+
 def _check(*args: str):
     result = CliRunner().invoke(app, ["check", "-j", "1", *args])
     assert "Traceback" not in result.output, result.output
@@ -99,7 +106,7 @@ def test_the_right_cylinder_lambda_sign_is_checked(tmp_path):
 
 
 def test_a_model_without_checks_gets_the_defaults_and_an_early_stop_fails_them(tmp_path):
-    text = (MODELS / "pendulum.yaml").read_text().split("checks:")[0]
+    text = without_checks((MODELS / "pendulum.yaml").read_text())
     plain = tmp_path / "plain.yaml"
     plain.write_text(text)
     result = _check(str(plain))
@@ -292,7 +299,9 @@ for k, name in enumerate(sys.argv[2:]):
 
 def test_an_empty_golden_section_takes_the_defaults(tmp_path):
     model = tmp_path / "pendulum.yaml"
-    model.write_text((MODELS / "pendulum.yaml").read_text().split("  golden:")[0] + "  golden:\n")
+    text = (MODELS / "pendulum.yaml").read_text()
+    golden = next(line for line in text.splitlines() if line.startswith("  golden:"))
+    model.write_text(text.replace(golden, "  golden:"))
     result = _check(str(model), "--record")
     assert result.exit_code == 0, result.output
     assert (tmp_path / "golden" / "pendulum.parquet").is_file()
