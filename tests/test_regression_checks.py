@@ -307,3 +307,18 @@ def test_an_empty_golden_section_takes_the_defaults(tmp_path):
     assert (tmp_path / "golden" / "pendulum.parquet").is_file()
     result = _check(str(model))
     assert result.exit_code == 0 and {"golden[theta]", "golden[theta_dot]"} <= set(_lines(result.output, "ok"))
+
+
+def test_reference_sections_are_only_those_the_model_sets():
+    """A reference names the sections a model file uses: one that a later mechc adds to the format
+    (e.g. `vehicle`, `tables`) and the model leaves unset must not read as "sections changed"."""
+    from mechc.pipeline import load_model
+    from mechc.regression.golden import Reference, changed_sections, section_hashes
+
+    sections = section_hashes(load_model(MODELS / "pendulum.yaml").spec)
+    assert {"parameters", "coordinates", "lagrangian", "simulate"} <= set(sections)
+    assert not {"vehicle", "tables", "sweep", "navigation", "bodies"} & set(sections)
+    recorded = Reference(np.zeros(1), {}, {"sections": dict(sections)})
+    assert changed_sections(recorded, sections) == []
+    edited = dict(sections, lagrangian="0" * 16)
+    assert changed_sections(recorded, edited) == ["lagrangian"]

@@ -34,12 +34,14 @@ def golden_path(model_path: str | Path) -> Path:
 
 
 def section_hashes(spec: Any) -> dict[str, str]:
-    """SHA-256 (first 16 hex digits) of each section of the validated model, ``checks`` left out."""
+    """SHA-256 (first 16 hex digits) of each section of the validated model that the file sets, ``checks``
+    left out: a section the model does not use (None, empty) has no hash, so a mechc release that adds a
+    section to the format does not make every reference look recorded for another model."""
     from ..schema.runtime_fields import canonical_data
 
     data = canonical_data(spec)
     return {name: hashlib.sha256(json.dumps(value, sort_keys=True, separators=(",", ":")).encode()).hexdigest()[:16]
-            for name, value in data.items() if name != "checks"}  # fmt: skip
+            for name, value in data.items() if name != "checks" and value not in (None, {}, [])}  # fmt: skip
 
 
 def content_hash(sections: dict[str, str]) -> str:
