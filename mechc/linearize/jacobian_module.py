@@ -1,0 +1,98 @@
+"""The Jacobian kernel of a model: generated on demand into a module of its own, cached like the others.
+
+The module ``<model module>_jacobian`` is derived, written and compiled only when a model is
+linearised or trimmed (never by ``simulate``), from a copy of the model whose inputs carry
+perturbation parameters (:mod:`.inputs`). It is keyed by the model's content hash, so the
+model's own module, its cache key and its trajectories are untouched; a warm start imports it
+and numba loads its machine code from the cache.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from types import ModuleType
+
+import numpy as np
+
+from ..codegen.cache import content_hash, module_name_for
+from ..codegen.module_loader import GENERATED_HEADER, load_cached_module, load_generated_module
+
+
+@dataclass
+class JacobianKernel:
+    """``evaluate(t, x, p, ncol)`` -> (code, rows, d rows / d (x, p)[:, :ncol]) of one model."""
+
+    module: ModuleType
+    seconds: dict = field(default_factory=dict)
+
+    @property
+    def state_names(self) -> tuple[str, ...]:
+        return tuple(self.module.STATE_NAMES)
+
+    @property
+    def parameter_names(self) -> tuple[str, ...]:
+        """The model's parameters, then one ``input:<name>`` per input."""
+        return tuple(self.module.PARAMETER_NAMES)
+
+    @property
+    def n_state(self) -> int:
+        return int(self.module.N_STATE)
+
+    def evaluate(self, t: float, x: np.ndarray, p: np.ndarray, ncol: int | None = None):
+        module = self.module
+        ncol = module.N_STATE + module.N_PARAM if ncol is None else int(ncol)
+        if not 0 <= ncol <= module.N_STATE + module.N_PARAM:
+            raise ValueError(f"ncol must be within 0..{module.N_STATE + module.N_PARAM}")
+        x = np.ascontiguousarray(x, dtype=np.float64).reshape(-1)
+        p = np.ascontiguousarray(p, dtype=np.float64).reshape(-1)
+        if x.size != module.N_STATE or p.size != module.N_PARAM:
+            raise ValueError(f"x needs {module.N_STATE} values and p {module.N_PARAM}; got {x.size} and {p.size}")
+        value = np.empty(module.N_ROW)
+        out = np.zeros((module.N_ROW, max(ncol, 1)))
+        started = time.perf_counter()
+        code = int(module.jacobian(float(t), x, p, ncol, value, out))
+        self.seconds.setdefault("first_call", time.perf_counter() - started)
+        return code, value, out[:, :ncol]
+
+
+def module_text(eom, digest: str) -> str:
+    """The whole module: its layout constants, then the kernel."""
+    from .jacobian_source import jacobian_source, row_expressions
+
+    _, rows = row_expressions(eom)
+    layout = eom.layout
+    constants = [
+        f"CONTENT_HASH = {digest!r}",
+        f"N_STATE = {len(eom.state)}",
+        f"N_PARAM = {len(eom.parameters)}",
+        f"N_ROW = {len(rows)}",
+        f"N_POSITION = {layout.nq}",
+        f"N_VELOCITY = {layout.nv}",
+        f"STATE_NAMES = {tuple(eom.state_names)!r}",
+        f"PARAMETER_NAMES = {tuple(eom.parameter_names)!r}",
+        f"OUTPUT_NAMES = {tuple(eom.outputs)!r}",
+        f"INPUT_NAMES = {tuple(eom.inputs)!r}",
+        f"INVARIANTS = {tuple((row.level, row.name, row.kind) for row in layout.invariants)!r}",
+        f"ROW_NAMES = {tuple(rows)!r}",
+    ]
+    return GENERATED_HEADER + "\n".join(constants) + "\n\n" + jacobian_source(eom)
+
+
+def jacobian_kernel(model, *, cache_dir: Path | None = None) -> JacobianKernel:
+    """The Jacobian kernel of the validated ``model``: imported from the cache, or derived and generated."""
+    digest = content_hash(model)
+    name = module_name_for(model, digest) + "_jacobian"
+    seconds = {}
+    started = time.perf_counter()
+    module = load_cached_module(cache_dir, name)
+    if module is None or getattr(module, "CONTENT_HASH", None) != digest:
+        from ..pipeline import derive_model
+        from .inputs import with_input_perturbations
+
+        eom = derive_model(with_input_perturbations(model))
+        seconds["derive"] = time.perf_counter() - started
+        module = load_generated_module(module_text(eom, digest), cache_dir=cache_dir, module_name=name)
+    seconds["load"] = time.perf_counter() - started
+    return JacobianKernel(module, seconds)
