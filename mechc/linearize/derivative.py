@@ -12,11 +12,14 @@ from __future__ import annotations
 
 import symengine as se
 
+_BOOLEAN = type(se.true).__mro__[2]  # symengine.Boolean: relations, and, or, not, true, false
 _NON_SMOOTH = {"Abs", "sign", "Piecewise", "Max", "Min", "floor", "ceiling"}
 
 
 def derivative(expression, argument):
-    """∂expression/∂argument (see the module docstring)."""
+    """∂expression/∂argument (see the module docstring); 0 for a condition (a comparison, and, or, not)."""
+    if isinstance(expression, _BOOLEAN):
+        return se.Integer(0)
     found = _outermost_non_smooth(expression)
     if not found:
         return expression.diff(argument)
