@@ -13,6 +13,7 @@ from .. import __version__
 from . import check as _check
 from . import equations as _equations
 from . import inspect as _inspect
+from . import linearize as _linearize
 from . import schema as _schema
 from . import simulate as _simulate
 from . import validate as _validate
@@ -46,6 +47,8 @@ app.command("check")(_check.check)
 app.command("equations")(_equations.equations)
 app.command("schema")(_schema.schema)
 app.command("inspect")(_inspect.inspect)
+app.command("linearize")(_linearize.linearize)
+app.command("trim")(_linearize.trim)
 
 
 def main() -> None:

@@ -350,6 +350,10 @@ class ModelSpec(_Spec):
         default_factory=dict,
         description="Forces and torques on bodies, mapped to generalised forces by virtual work (notes eq. 4.13).",
     )
+    trim: "TrimSpec | None" = Field(
+        None, description="An operating point for `mechc trim` / `mechc linearize --at trim`: which state "
+        "derivatives vanish, which states, inputs and parameters are free."
+    )
 
     _empty_sections = field_validator(
         "parameters", "coordinates", "definitions", "forces", "inputs", "outputs", mode="before"
@@ -357,5 +361,6 @@ class ModelSpec(_Spec):
 
 
 from .body_spec import BodySpec, LoadSpec, PointSpec  # noqa: E402  (the body sections, see body_spec.py)
+from .trim_spec import TrimSpec  # noqa: E402  (the operating point, see trim_spec.py)
 
 ModelSpec.model_rebuild()

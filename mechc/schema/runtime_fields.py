@@ -44,6 +44,8 @@ RUNTIME_FIELDS: tuple[tuple[str, ...], ...] = (
     ("simulate", "constraint_projection"),
     ("simulate", "project_initial"),
     ("simulate", "constraint_tolerance"),
+    # The operating point of `mechc trim` / `linearize`: read after compilation only.
+    ("trim",),
 )
 
 DEFAULT_VALUE_FIELDS: tuple[tuple[str, ...], ...] = (

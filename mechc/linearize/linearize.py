@@ -1,0 +1,87 @@
+"""``linearize(compiled, ...)``: the exact linear model of a compiled model at an operating point."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..errors import Diagnostic, ModelError
+from .independent import tangent_basis
+from .inputs import input_parameter
+from .jacobian_module import jacobian_kernel
+from .linear_model import LinearModel
+
+
+def extended_parameters(compiled, kernel, parameters=None) -> np.ndarray:
+    """The model's parameter vector (defaults, overridden by name) followed by zero input perturbations."""
+    p = np.array(compiled.parameter_defaults, dtype=np.float64)
+    for name, value in (parameters or {}).items():
+        if name not in compiled.parameter_names:
+            raise ModelError([Diagnostic(f"unknown parameter `{name}`", None,
+                                         hint=f"the parameters are {', '.join(compiled.parameter_names)}")])  # fmt: skip
+        p[compiled.parameter_names.index(name)] = float(value)
+    extra = len(kernel.parameter_names) - len(p)
+    return np.concatenate([p, np.zeros(extra)])
+
+
+def evaluate(kernel, t: float, x: np.ndarray, p: np.ndarray, ncol: int | None = None):
+    """(rows, Jacobian) at (t, x, p); a located error when the solve is singular there."""
+    code, value, jacobian = kernel.evaluate(t, x, p, ncol)
+    if code != 0:
+        what = "the mass matrix is not positive definite" if code == 5 else "the constraints are singular"
+        raise ModelError([Diagnostic(f"cannot linearise at this point: {what} (code {code})", None,
+                                     hint="choose an operating point where the equations of motion are regular")])  # fmt: skip
+    if not (np.all(np.isfinite(value)) and np.all(np.isfinite(jacobian))):
+        raise ModelError([Diagnostic("cannot linearise at this point: the equations are not finite there", None,
+                                     hint="choose an operating point inside the domain of the model's functions")])  # fmt: skip
+    return value, jacobian
+
+
+def linearize(compiled, *, x=None, t: float = 0.0, parameters=None, cache_dir=None, kernel=None) -> LinearModel:
+    """A, B, C, D of ``compiled`` at state ``x`` (default: the initial state), time ``t`` and ``parameters``.
+
+    Inputs u are the model's ``inputs:`` (perturbed additively); outputs y its ``outputs:``.
+    A constrained model is linearised in independent states (``independent.py``).
+    """
+    kernel = kernel or jacobian_kernel(compiled.model, cache_dir=cache_dir)
+    module = kernel.module
+    p = extended_parameters(compiled, kernel, parameters)
+    n_model_param = len(compiled.parameter_names)
+    if x is None:
+        x = compiled.initial_state_at(p[:n_model_param])
+    x = np.array(x, dtype=np.float64).reshape(-1)
+    value, J = evaluate(kernel, t, x, p)
+    n, n_out = module.N_STATE, len(module.OUTPUT_NAMES)
+    input_names = tuple(module.INPUT_NAMES)
+    columns = [n + kernel.parameter_names.index(input_parameter(u)) for u in input_names]
+    A, B = J[:n, :n], J[:n, columns]
+    C, D = J[n : n + n_out, :n], J[n : n + n_out, columns]
+    state_names = tuple(module.STATE_NAMES)
+    reduced_from = ()
+    if module.INVARIANTS:
+        independent, T = tangent_basis(J[n + n_out :, :n])
+        A, B = (A @ T)[independent], B[independent]
+        C = C @ T
+        reduced_from, state_names = state_names, tuple(state_names[i] for i in independent)
+    units = compiled.units
+    model_units = getattr(compiled.model, "output_units", {}) or {}
+    observed = np.empty(len(compiled.observed_names))
+    compiled.kernels.observe(t, x, p[:n_model_param], observed)
+    return LinearModel(
+        A=np.ascontiguousarray(A), B=np.ascontiguousarray(B), C=np.ascontiguousarray(C), D=np.ascontiguousarray(D),
+        state_names=state_names, input_names=input_names, output_names=tuple(module.OUTPUT_NAMES),
+        state_units=tuple(_state_unit(s, units) for s in state_names),
+        output_units=tuple(model_units.get(o) for o in module.OUTPUT_NAMES),
+        t=float(t), x=dict(zip(module.STATE_NAMES, map(float, x))),
+        parameters=dict(zip(compiled.parameter_names, map(float, p[:n_model_param]))),
+        inputs={u: float(observed[compiled.observed_names.index(u)]) for u in input_names},
+        model=compiled.name, reduced_from=reduced_from,
+    )  # fmt: skip
+
+
+def _state_unit(state: str, units: dict) -> str | None:
+    """A coordinate's unit, or unit/s for its rate ``q_dot``."""
+    if state in units:
+        return units[state]
+    if state.endswith("_dot") and state[:-4] in units:
+        return f"{units[state[:-4]]}/s"
+    return None

@@ -1,0 +1,126 @@
+"""Equilibria and trim: a point where chosen state derivatives vanish, by Levenberg–Marquardt.
+
+Unknowns z are the free states, inputs (their perturbations δu, :mod:`.inputs`) and parameters;
+equations are ẋ_i(z) = 0 for the chosen states, plus the invariants Φ(x) = 0 of a constrained
+model. Each iteration evaluates the residual and its Jacobian with the compiled Jacobian kernel
+and solves (JᵀJ + μ diag JᵀJ) δ = −Jᵀr, shrinking μ on success and growing it otherwise. A
+square problem is required; a Jacobian of lower rank than the free variables at the solution
+(the point is not isolated) is refused as singular, as is a solve that does not converge.
+"""
+
+from __future__ import annotations
+
+import difflib
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..errors import Diagnostic, ModelError
+from .inputs import input_parameter
+from .jacobian_module import jacobian_kernel
+from .linearize import evaluate, extended_parameters
+
+
+@dataclass(frozen=True)
+class TrimResult:
+    t: float
+    x: np.ndarray
+    p: np.ndarray  # the extended parameter vector (model parameters, then input perturbations)
+    free: dict  # free name -> value found
+    residual: dict  # equation name -> residual at the point
+    iterations: int
+
+    @property
+    def largest_residual(self) -> float:
+        return max((abs(v) for v in self.residual.values()), default=0.0)
+
+
+def _error(model, loc, message: str, hint: str | None = None) -> ModelError:
+    span = model.location(loc) if model.spec.trim is not None else None
+    return ModelError([Diagnostic(message, span, hint=hint)]).with_stage("trimming")
+
+
+def trim(compiled, *, zero=None, free=None, parameters=None, x=None, t: float = 0.0, tolerance=None,
+         max_iterations=None, cache_dir=None, kernel=None) -> TrimResult:  # fmt: skip
+    """Solve the trim problem of ``compiled`` (arguments default to its ``trim:`` section, then to every state)."""
+    model = compiled.model
+    spec = model.spec.trim
+    kernel = kernel or jacobian_kernel(model, cache_dir=cache_dir)
+    module = kernel.module
+    states = tuple(module.STATE_NAMES)
+    n = len(states)
+    zero = list(zero if zero is not None else (spec.zero if spec and spec.zero is not None else states))
+    free = list(free if free is not None else (spec.free if spec and spec.free is not None else states))
+    tolerance = tolerance if tolerance is not None else (spec.tolerance if spec else 1e-10)
+    max_iterations = max_iterations if max_iterations is not None else (spec.max_iterations if spec else 50)
+    rows = []
+    for i, name in enumerate(zero):
+        if name not in states:
+            raise _error(model, ("trim", "zero", i), f"`{name}` is not a state; `zero` lists states whose derivative vanishes",
+                         _did_you_mean(name, states))  # fmt: skip
+        rows.append(states.index(name))
+    inputs = tuple(module.INPUT_NAMES)
+    known = states + inputs + tuple(compiled.parameter_names)
+    columns = []
+    for i, name in enumerate(free):
+        if name in states:
+            columns.append(states.index(name))
+        elif name in inputs:
+            columns.append(n + kernel.parameter_names.index(input_parameter(name)))
+        elif name in compiled.parameter_names:
+            columns.append(n + compiled.parameter_names.index(name))
+        else:
+            raise _error(model, ("trim", "free", i), f"`{name}` is not a state, input or parameter of the model",
+                         _did_you_mean(name, known))  # fmt: skip
+    n_out = len(module.OUTPUT_NAMES)
+    rows += [n + n_out + k for k in range(len(module.INVARIANTS))]
+    equation_names = [f"d({states[r]})/dt" for r in rows[: len(zero)]] + [f"{lvl}:{nm}" for lvl, nm, _ in module.INVARIANTS]
+    if len(columns) != len(rows):
+        extra = f" (with {len(module.INVARIANTS)} constraint rows)" if module.INVARIANTS else ""
+        raise _error(model, ("trim", "free"), f"the trim problem has {len(columns)} free variables for {len(rows)} "
+                     f"equations{extra}; it must be square",
+                     "free as many states, inputs or parameters as derivatives are set to zero")  # fmt: skip
+    p = extended_parameters(compiled, kernel, parameters)
+    x = np.array(compiled.initial_state_at(p[: len(compiled.parameter_names)]) if x is None else x, dtype=float)
+    z = np.concatenate([x, p])
+
+    def residual(z):
+        value, J = evaluate(kernel, t, z[:n], z[n:])
+        return value[rows], J[np.ix_(rows, columns)]
+
+    r, J = residual(z)
+    mu, iteration = 1e-3, 0
+    while np.max(np.abs(r), initial=0.0) > tolerance and iteration < max_iterations:
+        iteration += 1
+        normal = J.T @ J
+        step = np.linalg.lstsq(normal + mu * np.diag(np.diag(normal) + 1e-30), -J.T @ r, rcond=None)[0]
+        trial = z.copy()
+        trial[columns] += step
+        try:
+            r_new, J_new = residual(trial)
+        except ModelError:
+            r_new = None
+        if r_new is not None and np.linalg.norm(r_new) < np.linalg.norm(r):
+            z, r, J, mu = trial, r_new, J_new, max(mu / 3, 1e-12)
+        else:
+            mu *= 4
+            if mu > 1e12:
+                break
+    worst = int(np.argmax(np.abs(r))) if len(r) else 0
+    if len(r) and abs(r[worst]) > tolerance:
+        raise _error(model, ("trim",), f"no trim point found: after {iteration} iterations the largest residual is "
+                     f"{equation_names[worst]} = {r[worst]:.3g} (tolerance {tolerance:g})",
+                     "start nearer an equilibrium (--set), free other variables, or raise `max_iterations`")  # fmt: skip
+    singular = np.linalg.svd(J, compute_uv=False) if len(columns) else np.ones(0)
+    if len(singular) and singular.min() <= 1e-10 * max(singular.max(), 1.0):
+        raise _error(model, ("trim", "free"), "the trim problem is singular at the point found: the free variables "
+                     "do not fix it uniquely (the equilibrium is not isolated)",
+                     "fix one of the free variables that the equations do not determine")  # fmt: skip
+    names = [free[k] for k in range(len(free))]
+    return TrimResult(t, z[:n].copy(), z[n:].copy(), dict(zip(names, map(float, z[columns]))),
+                      dict(zip(equation_names, map(float, r))), iteration)  # fmt: skip
+
+
+def _did_you_mean(name: str, known) -> str:
+    close = difflib.get_close_matches(name, list(known), n=1)
+    return f"did you mean `{close[0]}`?" if close else f"known names: {', '.join(known)}"
