@@ -125,7 +125,7 @@ def test_jacobian_agrees_with_a_central_difference_of_the_compiled_rhs(path):
     rng = np.random.default_rng(7)
     x = np.array(compiled.initial_state) + 0.05 * rng.standard_normal(len(compiled.initial_state))
     p = extended_parameters(compiled, kernel)
-    code, value, J = kernel.evaluate(0.3, x, p, len(x))
+    code, value, J = kernel.evaluate(0.3, x, p)
     assert code == 0
     n = len(x)
 

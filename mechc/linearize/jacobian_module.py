@@ -22,7 +22,11 @@ from ..codegen.module_loader import GENERATED_HEADER, load_cached_module, load_g
 
 @dataclass
 class JacobianKernel:
-    """``evaluate(t, x, p, ncol)`` -> (code, rows, d rows / d (x, p)[:, :ncol]) of one model."""
+    """``evaluate(t, x, p, groups)`` -> (code, rows, d rows / d (x, p)) of one model.
+
+    Columns are the state, then the extended parameters (the model's, then one ``input:<name>``
+    per input); columns of groups not computed (not asked for, or not in this variant) are NaN.
+    """
 
     module: ModuleType
     seconds: dict = field(default_factory=dict)
@@ -37,29 +41,40 @@ class JacobianKernel:
         return tuple(self.module.PARAMETER_NAMES)
 
     @property
+    def groups(self) -> tuple[str, ...]:
+        return tuple(name for name, _, _ in self.module.GROUPS)
+
+    @property
     def n_state(self) -> int:
         return int(self.module.N_STATE)
 
-    def evaluate(self, t: float, x: np.ndarray, p: np.ndarray, ncol: int | None = None):
+    def evaluate(self, t: float, x: np.ndarray, p: np.ndarray, groups=None):
         module = self.module
-        ncol = module.N_STATE + module.N_PARAM if ncol is None else int(ncol)
-        if not 0 <= ncol <= module.N_STATE + module.N_PARAM:
-            raise ValueError(f"ncol must be within 0..{module.N_STATE + module.N_PARAM}")
+        names = self.groups
+        groups = names if groups is None else tuple(groups)
+        unknown = set(groups) - set(names)
+        if unknown:
+            raise ValueError(f"no column group {sorted(unknown)} in this Jacobian kernel; it has {names}")
+        wanted = np.array([name in groups for name in names], dtype=np.int64)
         x = np.ascontiguousarray(x, dtype=np.float64).reshape(-1)
         p = np.ascontiguousarray(p, dtype=np.float64).reshape(-1)
         if x.size != module.N_STATE or p.size != module.N_PARAM:
             raise ValueError(f"x needs {module.N_STATE} values and p {module.N_PARAM}; got {x.size} and {p.size}")
         value = np.empty(module.N_ROW)
-        out = np.zeros((module.N_ROW, max(ncol, 1)))
+        out = np.full((module.N_ROW, module.N_STATE + module.N_PARAM), np.nan)
         started = time.perf_counter()
-        code = int(module.jacobian(float(t), x, p, ncol, value, out))
+        if "first_call" not in self.seconds:
+            from ..codegen.scalar_typing import install
+
+            install()  # scalar arithmetic typed without numpy's ufunc search (compile time)
+        code = int(module.jacobian(float(t), x, p, wanted, value, out))
         self.seconds.setdefault("first_call", time.perf_counter() - started)
-        return code, value, out[:, :ncol]
+        return code, value, out
 
 
-def module_text(eom, digest: str) -> str:
+def module_text(eom, digest: str, n_model_param: int, with_parameters: bool) -> str:
     """The whole module: its layout constants, then the kernel."""
-    from .jacobian_source import jacobian_source, row_expressions
+    from .jacobian_source import column_groups, jacobian_source, row_expressions
 
     _, rows = row_expressions(eom)
     layout = eom.layout
@@ -76,14 +91,20 @@ def module_text(eom, digest: str) -> str:
         f"INPUT_NAMES = {tuple(eom.inputs)!r}",
         f"INVARIANTS = {tuple((row.level, row.name, row.kind) for row in layout.invariants)!r}",
         f"ROW_NAMES = {tuple(rows)!r}",
+        f"GROUPS = {tuple(column_groups(eom, n_model_param, with_parameters))!r}",
     ]
-    return GENERATED_HEADER + "\n".join(constants) + "\n\n" + jacobian_source(eom)
+    source = jacobian_source(eom, n_model_param, with_parameters=with_parameters)
+    return GENERATED_HEADER + "\n".join(constants) + "\n\n" + source
 
 
-def jacobian_kernel(model, *, cache_dir: Path | None = None) -> JacobianKernel:
-    """The Jacobian kernel of the validated ``model``: imported from the cache, or derived and generated."""
+def jacobian_kernel(model, *, cache_dir: Path | None = None, parameters: bool = False) -> JacobianKernel:
+    """The Jacobian kernel of the validated ``model``: imported from the cache, or derived and generated.
+
+    ``parameters``: the variant that also differentiates by the model's parameters (a trim with
+    free parameters); otherwise by the state and the inputs only.
+    """
     digest = content_hash(model)
-    name = module_name_for(model, digest) + "_jacobian"
+    name = module_name_for(model, digest) + ("_jacobian_p" if parameters else "_jacobian")
     seconds = {}
     started = time.perf_counter()
     module = load_cached_module(cache_dir, name)
@@ -93,6 +114,7 @@ def jacobian_kernel(model, *, cache_dir: Path | None = None) -> JacobianKernel:
 
         eom = derive_model(with_input_perturbations(model))
         seconds["derive"] = time.perf_counter() - started
-        module = load_generated_module(module_text(eom, digest), cache_dir=cache_dir, module_name=name)
+        text = module_text(eom, digest, len(model.parameters), parameters)
+        module = load_generated_module(text, cache_dir=cache_dir, module_name=name)
     seconds["load"] = time.perf_counter() - started
     return JacobianKernel(module, seconds)

@@ -1,9 +1,12 @@
 """Source of the Jacobian kernel: ẋ, y and the invariants, and their derivatives by x and p.
 
-``jacobian(t, x, p, ncol, value, out) -> int64`` writes the rows ``(ẋ, outputs, invariant
-residuals)`` at (t, x, p) into ``value`` and their derivatives by the first ``ncol`` of the
-columns ``(x, p)`` into ``out[:, :ncol]``, by forward-mode differentiation of the same
-straight-line code the rhs kernel runs (:mod:`.tangent`); 0, or 5/6 when the solve is singular.
+``jacobian(t, x, p, wanted, value, out) -> int64`` writes the rows ``(ẋ, outputs, invariant
+residuals)`` at (t, x, p) into ``value`` and their derivatives by the columns of each group of
+``GROUPS`` with ``wanted[group] != 0`` into ``out`` (columns: x, then p), by forward-mode
+differentiation of the same straight-line code the rhs kernel runs (:mod:`.tangent`); 0, or
+5/6 when the solve is singular. The groups are the positions, the velocities, the other states,
+the input perturbations and, only in the variant generated for a trim with free parameters,
+the model's parameters (their partials alone cost more to compile than the rest).
 
 The solve ``A v = b`` (M q̈ = f, eq. 4.79, or the KKT system of eq. 4.87) is differentiated
 without differentiating the factorisation: ``A v̇ = ḃ − Ȧ v``, so the factors of A, computed
@@ -67,27 +70,39 @@ def row_expressions(eom) -> tuple[list, list[str]]:
     return rows, names
 
 
-def jacobian_source(eom) -> str:
-    """The helpers and the ``jacobian`` kernel of ``eom``."""
+def column_groups(eom, n_model_param: int, with_parameters: bool) -> list[tuple[str, int, int]]:
+    """(name, first, end) of the column ranges differentiated in loops of their own.
+
+    Seeding one group at a time lets each loop drop statically what that group cannot reach
+    (M(q) along the velocities, everything that depends only on parameters along the state)."""
+    layout, n = eom.layout, len(eom.state)
+    groups = [("positions", 0, layout.nq), ("velocities", layout.nq, layout.nq + layout.nv),
+              ("others", layout.nq + layout.nv, n), ("inputs", n + n_model_param, n + len(eom.parameters))]  # fmt: skip
+    if with_parameters:
+        groups.append(("parameters", n, n + n_model_param))
+    return [(name, lo, hi) for name, lo, hi in groups if hi > lo]
+
+
+def jacobian_source(eom, n_model_param: int, *, with_parameters: bool = False) -> str:
+    """The helpers and the ``jacobian`` kernel of ``eom`` (its first ``n_model_param`` parameters are the model's)."""
     n, n_param = len(eom.state), len(eom.parameters)
-    rename, names, active = {}, {}, {}
+    groups = column_groups(eom, n_model_param, with_parameters)
+    rename, inputs = {}, []
     for i, symbol in enumerate(eom.state):
         rename[symbol] = se.Symbol(f"_x{i}")
-        active[rename[symbol]] = f"_dx{i}"
+        inputs.append(rename[symbol])
     for j, symbol in enumerate(eom.parameters):
         rename[symbol] = se.Symbol(f"_p{j}")
-        active[rename[symbol]] = f"_dp{j}"
+        inputs.append(rename[symbol])
+    seeded = {i for _, lo, hi in groups for i in range(lo, hi)}
     rename[eom.time] = se.Symbol("_t")
-    for symbol in rename.values():
-        names[symbol] = symbol.name
+    names = {symbol: symbol.name for symbol in rename.values()}
     loads = [f"    _x{i} = x[{i}]" for i in range(n)] + [f"    _p{j} = p[{j}]" for j in range(n_param)] + ["    _t = t"]
-    seeds = [f"        _dx{i} = 1.0 if j == {i} else 0.0" for i in range(n)]
-    seeds += [f"        _dp{k} = 1.0 if j == {n + k} else 0.0" for k in range(n_param)]
 
-    program = TangentProgram(names, active)
+    program = TangentProgram(names, [inputs[i] for i in sorted(seeded)])
     solve, recursive = eom.solve, eom.recursive_solve
     primal_solve: list[str] = []
-    tangent_solve: list[str] = []
+    matrix = rhs = unknowns = None
     if solve is not None:
         k = len(solve.unknowns)
         unknowns = [se.Symbol(f"_u{i}") for i in range(k)]
@@ -103,38 +118,54 @@ def jacobian_source(eom) -> str:
             program.assign([(u, basic(e).xreplace(rename)) for u, e in zip(unknowns, recursive.values)])
             for pivot in pivots:
                 program.primal += [f"    if not {pivot.name} > 0.0:", f"        return {SINGULAR_MASS_MATRIX}"]
+            unknowns = None  # assigned inside the program: no solve to differentiate
         else:
             entries = [(i, j) for i in range(k) for j in range(k)]
             matrix = program.outputs([basic(solve.matrix[i][j]).xreplace(rename) for i, j in entries], prefix="_A")
             rhs = program.outputs([basic(e).xreplace(rename) for e in solve.rhs], prefix="_b")
             code = SINGULAR_MASS_MATRIX if solve.positive_definite else SINGULAR_CONSTRAINTS
-            primal_solve += [f"    A = np.empty(({k}, {k}))", f"    b = np.empty({k})", f"    r = np.empty({k})",
-                             f"    pivots = np.empty({k}, dtype=np.int64)"]  # fmt: skip
+            primal_solve += [f"    b = np.empty({k})"]
             primal_solve += [f"    A[{i}, {j}] = {m.name}" for (i, j), m in zip(entries, matrix)]
             primal_solve += [f"    b[{i}] = {e.name}" for i, e in enumerate(rhs)]
             primal_solve += ["    if _lu_factor(A, pivots) != 0:", f"        return {code}", "    _lu_solve(A, pivots, b)"]
             primal_solve += [f"    _u{i} = b[{i}]" for i in range(k)]
-            for i in range(k):
-                terms = "".join(
-                    f" - {program.tangent_of(matrix[i * k + l])} * _u{l}"
-                    for l in range(k) if program.tangent_of(matrix[i * k + l]) != "0.0"
-                )  # fmt: skip
-                tangent_solve.append(f"        r[{i}] = {program.tangent_of(rhs[i])}{terms}")
-            tangent_solve.append("        _lu_solve(A, pivots, r)")
-            tangent_solve += [f"        d_u{i} = r[{i}]" for i in range(k)]
             for u in unknowns:
-                names[u] = u.name
-                program.names[u] = u.name
-                program.active[u] = f"d{u.name}"
-    split_primal, split_tangent = len(program.primal), len(program.tangent)
+                program.input(u)
+    split_primal, split = len(program.primal), program.mark()
     rows, _ = row_expressions(eom)
     results = program.outputs([basic(e).xreplace(rename) for e in rows], prefix="_y")
     primal = program.primal[:split_primal] + primal_solve + program.primal[split_primal:]
-    tangent = [" " * 4 + line for line in program.tangent[:split_tangent]] + tangent_solve
-    tangent += [" " * 4 + line for line in program.tangent[split_tangent:]]
-    body = ["@njit(cache=True, nogil=True, error_model=\"numpy\")", "def jacobian(t, x, p, ncol, value, out):", *loads, *primal]
+    k = len(solve.unknowns) if solve is not None and recursive is None else 0
+    body = [KERNEL_DECORATOR, "def jacobian(t, x, p, wanted, value, out):", *loads]
+    if k:
+        body += [f"    A = np.empty(({k}, {k}))", f"    pivots = np.empty({k}, dtype=np.int64)", f"    r = np.empty({k})"]
+    body += primal
     body += [f"    value[{i}] = {r.name}" for i, r in enumerate(results)]
-    body += ["    for j in range(ncol):", *seeds, *tangent]
-    body += [f"        out[{i}, j] = {program.tangent_of(r)}" for i, r in enumerate(results)]
+    for group, (_, lo, hi) in enumerate(groups):
+        active = {inputs[i]: f"_d{inputs[i].name}" for i in range(lo, hi)}
+        lines = [f"            {active[inputs[i]]} = 1.0 if j == {i} else 0.0" for i in range(lo, hi)]
+        lines += program.tangent_lines(active, 0, split, indent=" " * 12)
+        if unknowns is not None:
+            lines += _solve_tangent(matrix, rhs, unknowns, active)
+        lines += program.tangent_lines(active, split, indent=" " * 12)
+        lines += [f"            out[{i}, j] = {active.get(r, '0.0')}" for i, r in enumerate(results)]
+        body += [f"    if wanted[{group}] != 0:", f"        for j in range({lo}, {hi}):", *lines]
     body.append("    return 0")
     return LU_HELPERS + "\n\n" + "\n".join(body) + "\n"
+
+
+def _solve_tangent(matrix, rhs, unknowns, active) -> list[str]:
+    """A v̇ = ḃ − Ȧ v with the factors of A; nothing when ḃ and Ȧ vanish for this group."""
+    k = len(unknowns)
+    rows = []
+    for i in range(k):
+        terms = [f" - {active[matrix[i * k + l]]} * _u{l}" for l in range(k) if matrix[i * k + l] in active]
+        rows.append((active.get(rhs[i], "0.0"), terms))
+    if all(b == "0.0" and not terms for b, terms in rows):
+        return []
+    lines = [f"            r[{i}] = {b}{''.join(terms)}" for i, (b, terms) in enumerate(rows)]
+    lines.append("            _lu_solve(A, pivots, r)")
+    for i, u in enumerate(unknowns):
+        active[u] = f"d_u{i}"
+        lines.append(f"            d_u{i} = r[{i}]")
+    return lines

@@ -23,14 +23,15 @@ def extended_parameters(compiled, kernel, parameters=None) -> np.ndarray:
     return np.concatenate([p, np.zeros(extra)])
 
 
-def evaluate(kernel, t: float, x: np.ndarray, p: np.ndarray, ncol: int | None = None):
+def evaluate(kernel, t: float, x: np.ndarray, p: np.ndarray, groups=None):
     """(rows, Jacobian) at (t, x, p); a located error when the solve is singular there."""
-    code, value, jacobian = kernel.evaluate(t, x, p, ncol)
+    code, value, jacobian = kernel.evaluate(t, x, p, groups)
     if code != 0:
         what = "the mass matrix is not positive definite" if code == 5 else "the constraints are singular"
         raise ModelError([Diagnostic(f"cannot linearise at this point: {what} (code {code})", None,
                                      hint="choose an operating point where the equations of motion are regular")])  # fmt: skip
-    if not (np.all(np.isfinite(value)) and np.all(np.isfinite(jacobian))):
+    computed = [c for _, lo, hi in kernel.module.GROUPS for c in range(lo, hi) if groups is None or _ in groups]
+    if not (np.all(np.isfinite(value)) and np.all(np.isfinite(jacobian[:, computed]))):
         raise ModelError([Diagnostic("cannot linearise at this point: the equations are not finite there", None,
                                      hint="choose an operating point inside the domain of the model's functions")])  # fmt: skip
     return value, jacobian

@@ -28,17 +28,20 @@ def basic(value):
 
 
 class TangentProgram:
-    """Primal lines (with partials) and tangent lines of programs added in order, sharing one namespace.
+    """Primal lines (with the local partials) of programs added in order, sharing one namespace,
+    and their tangent lines for a chosen set of seeded inputs.
 
-    ``active`` maps each symbol with a non-zero tangent to the local name of its tangent.
-    Every symbol is printed by its own name, so names are unique across the kernel.
+    ``differentiable`` holds every symbol whose tangent may be non-zero (the inputs that can be
+    seeded, then every assignment that depends on one); ``chain`` the tangent recursion as
+    (symbol, [(argument, coefficient source)]), in order. Every symbol is printed by its own
+    name, so names are unique across the kernel.
     """
 
-    def __init__(self, names: dict, active: dict):
+    def __init__(self, names: dict, inputs):
         self.names = dict(names)
-        self.active = dict(active)
+        self.differentiable = set(inputs)
         self.primal: list[str] = []
-        self.tangent: list[str] = []
+        self.chain: list[tuple] = []
         self.printer = PythonPrinter(self.names)
         self._pending: list = []
 
@@ -74,11 +77,16 @@ class TangentProgram:
         self.assign(list(zip(symbols, expressions)), cse=True, prefix=prefix + "c")
         return symbols
 
+    def input(self, symbol) -> None:
+        """Declare ``symbol`` (assigned by code outside the program, e.g. a solve) as differentiable."""
+        self.names.setdefault(symbol, symbol.name)
+        self.differentiable.add(symbol)
+
     def _differentiate(self, program) -> None:
         for symbol, expression in program:
             self.primal.append(f"    {self.names[symbol]} = {self.printer(expression)}")
             terms = []
-            for argument in sorted(expression.free_symbols & set(self.active), key=lambda s: s.name):
+            for argument in sorted(expression.free_symbols & self.differentiable, key=lambda s: s.name):
                 try:
                     partial = derivative(expression, argument)
                 except RuntimeError as error:  # a function without a derivative rule
@@ -86,13 +94,12 @@ class TangentProgram:
                 if partial != 0:
                     terms.append((argument, partial))
             if terms:
-                self.active[symbol] = "d" + self.names[symbol]
+                self.differentiable.add(symbol)
                 self._pending.append((symbol, terms))
         self._flush()
 
     def _flush(self) -> None:
         pending, self._pending = self._pending, []
-        numbered = []
         non_constant = []
         for symbol, terms in pending:
             for argument, partial in terms:
@@ -108,21 +115,44 @@ class TangentProgram:
             self.primal.append(f"    {fresh.name} = {self.printer(expression.xreplace(renaming))}")
         values = iter(reduced)
         for symbol, terms in pending:
-            parts = []
+            coefficients = []
             for argument, partial in terms:
                 if partial.is_Number:
-                    coefficient = self.printer(partial)
-                else:
-                    g = self._fresh("_g")
-                    self.primal.append(f"    {g.name} = {self.printer(next(values).xreplace(renaming))}")
-                    coefficient = g.name
-                parts.append(f"{coefficient} * {self.active[argument]}" if coefficient != "1.0" else self.active[argument])
-            numbered.append(f"    {self.active[symbol]} = " + " + ".join(parts))
-        self.tangent.extend(numbered)
+                    coefficients.append((argument, self.printer(partial), False))
+                    continue
+                value = next(values).xreplace(renaming)
+                if value.is_Symbol:
+                    coefficients.append((argument, self.names[value], True))
+                    continue
+                g = self._fresh("_g")
+                self.primal.append(f"    {g.name} = {self.printer(value)}")
+                coefficients.append((argument, g.name, True))
+            self.chain.append((symbol, coefficients))
 
-    def tangent_of(self, symbol) -> str:
-        """The source of the tangent of ``symbol`` (``0.0`` when it is identically zero)."""
-        return self.active.get(symbol, "0.0")
+    def mark(self) -> int:
+        """The position in the tangent recursion, for ``tangent_lines(..., start, end)``."""
+        return len(self.chain)
+
+    def tangent_lines(self, active: dict, start: int = 0, end: int | None = None, *, value=str,
+                      indent: str = "        ") -> list[str]:  # fmt: skip
+        """Tangent lines of the recursion between two marks, given ``active`` (symbol -> tangent name of
+        each symbol whose tangent is non-zero for this seed set), which is extended in place.
+
+        ``value(name)`` is the source that reads a primal local (the partials) where the lines run."""
+        lines = []
+        for symbol, coefficients in self.chain[start:end]:
+            parts = []
+            for argument, coefficient, is_name in coefficients:
+                if argument not in active:
+                    continue
+                tangent = active[argument]
+                if is_name:
+                    coefficient = value(coefficient)
+                parts.append(tangent if coefficient == "1.0" else f"{coefficient} * {tangent}")
+            if parts:
+                active[symbol] = "d" + self.names[symbol]
+                lines.append(f"{indent}{active[symbol]} = " + " + ".join(parts))
+        return lines
 
 
 def _refuse_underived(partial, symbol) -> None:

@@ -45,9 +45,7 @@ def trim(compiled, *, zero=None, free=None, parameters=None, x=None, t: float = 
     """Solve the trim problem of ``compiled`` (arguments default to its ``trim:`` section, then to every state)."""
     model = compiled.model
     spec = model.spec.trim
-    kernel = kernel or jacobian_kernel(model, cache_dir=cache_dir)
-    module = kernel.module
-    states = tuple(module.STATE_NAMES)
+    states = tuple(compiled.state_names)
     n = len(states)
     zero = list(zero if zero is not None else (spec.zero if spec and spec.zero is not None else states))
     free = list(free if free is not None else (spec.free if spec and spec.free is not None else states))
@@ -59,19 +57,24 @@ def trim(compiled, *, zero=None, free=None, parameters=None, x=None, t: float = 
             raise _error(model, ("trim", "zero", i), f"`{name}` is not a state; `zero` lists states whose derivative vanishes",
                          _did_you_mean(name, states))  # fmt: skip
         rows.append(states.index(name))
-    inputs = tuple(module.INPUT_NAMES)
+    inputs = tuple(model.inputs)
     known = states + inputs + tuple(compiled.parameter_names)
+    for i, name in enumerate(free):
+        if name not in known:
+            raise _error(model, ("trim", "free", i), f"`{name}` is not a state, input or parameter of the model",
+                         _did_you_mean(name, known))  # fmt: skip
+    wants_parameters = any(name in compiled.parameter_names and name not in states + inputs for name in free)
+    if kernel is None or (wants_parameters and "parameters" not in kernel.groups):
+        kernel = jacobian_kernel(model, cache_dir=cache_dir, parameters=wants_parameters)
+    module = kernel.module
     columns = []
     for i, name in enumerate(free):
         if name in states:
             columns.append(states.index(name))
         elif name in inputs:
             columns.append(n + kernel.parameter_names.index(input_parameter(name)))
-        elif name in compiled.parameter_names:
-            columns.append(n + compiled.parameter_names.index(name))
         else:
-            raise _error(model, ("trim", "free", i), f"`{name}` is not a state, input or parameter of the model",
-                         _did_you_mean(name, known))  # fmt: skip
+            columns.append(n + compiled.parameter_names.index(name))
     n_out = len(module.OUTPUT_NAMES)
     rows += [n + n_out + k for k in range(len(module.INVARIANTS))]
     equation_names = [f"d({states[r]})/dt" for r in rows[: len(zero)]] + [f"{lvl}:{nm}" for lvl, nm, _ in module.INVARIANTS]
