@@ -9,7 +9,8 @@ and a header::
 
 ``validate`` files are checked by validation alone; ``derive`` files pass
 validation and are refused by the physical checks of derivation (mass matrix,
-kinetic energy), through ``compile_model``. Every file also exits with code 2,
+kinetic energy), through ``compile_model``; ``trim`` files are refused by ``mechc trim`` and
+``equilibrium`` files by ``mechc linearize --equilibrium``. Every file also exits with code 2,
 without a traceback, from the command line.
 """
 
@@ -73,6 +74,12 @@ def _refuse(path: Path, stage: str) -> None:
 
         validate(load_source(path))  # a derive-stage file must be valid for validation
         compile_model(path)
+    elif stage in ("trim", "equilibrium"):  # refused by `mechc trim` / `mechc linearize --equilibrium`
+        from mechc.linearize import linearize, trim
+        from mechc.pipeline import compile_model
+
+        compiled = compile_model(path)
+        trim(compiled) if stage == "trim" else linearize(compiled, equilibrium=1e-9)
     else:  # pragma: no cover - a typo in a header
         raise AssertionError(f"{path.name}: unknown stage {stage!r}")
 
@@ -106,8 +113,8 @@ def test_bad_model_is_reported_where_its_header_says(path: Path):
 
     from mechc.cli import app
 
-    command = "validate" if expected.stage == "validate" else "check"
-    result = CliRunner().invoke(app, [command, str(path)])
+    command = {"validate": ["validate"], "trim": ["trim"], "equilibrium": ["linearize", "--equilibrium"]}.get(expected.stage, ["check"])
+    result = CliRunner().invoke(app, [command[0], str(path), *command[1:]])
     assert result.exit_code == 2, result.output
     assert "Traceback" not in result.output and f"{path}:{expected.line}:{expected.column}:" in result.output
 

@@ -118,7 +118,7 @@ def test_cartesian_pendulum_is_linearised_in_independent_coordinates():
 @pytest.mark.parametrize("path", MODELS, ids=lambda p: p.stem)
 def test_jacobian_agrees_with_a_central_difference_of_the_compiled_rhs(path):
     from mechc.linearize.jacobian_module import jacobian_kernel
-    from mechc.linearize.linearize import extended_parameters
+    from mechc.linearize.linearisation import extended_parameters
 
     compiled = compile_model(path)
     kernel = jacobian_kernel(compiled.model)

@@ -41,7 +41,7 @@ def trim(
     json_path: Annotated[Path | None, typer.Option("--json", help="Write the point as JSON (for --at FILE).")] = None,
 ) -> None:
     """Find an operating point where the `trim:` section's state derivatives vanish (default: all, every state free)."""
-    from ..linearize.trim import trim as solve
+    from ..linearize.trim_problem import trim as solve
 
     try:
         compiled, parameters, x = _compiled_and_start(file, assignments)
@@ -80,17 +80,19 @@ def linearize(
     json_path: Annotated[Path | None, typer.Option("--json", help="Write A, B, C, D, names, units and modes as JSON.")] = None,
     npz_path: Annotated[Path | None, typer.Option("--npz", help="Write A, B, C, D and the names as .npz.")] = None,
     latex: Annotated[bool, typer.Option("--latex", help="Also print A and B as LaTeX matrices.")] = False,
+    equilibrium: Annotated[bool, typer.Option("--equilibrium", help="Refuse a point that is not an equilibrium "
+                                              "(|xdot| > 1e-9 relative), naming the largest state derivative.")] = False,
 ) -> None:
     """The exact linear model ẋ = A x + B u, y = C x + D u (u: the model's inputs, y: its outputs) and its modes."""
     import numpy as np
 
-    from ..linearize.linearize import linearize as linear_model
+    from ..linearize.linearisation import linearize as linear_model
 
     try:
         compiled, parameters, x = _compiled_and_start(file, assignments)
         t = 0.0
         if at == "trim":
-            from ..linearize.trim import trim as solve
+            from ..linearize.trim_problem import trim as solve
 
             result = solve(compiled, parameters=parameters, x=x)
             x, t = result.x, result.t
@@ -101,7 +103,7 @@ def linearize(
                     f"{k} {v:+.6g}" for k, v in zip(compiled.model.inputs, result.p[n_param:])), err=True)
         elif at != "initial":
             x, t, parameters = _read_point(Path(at), compiled, x, parameters)
-        model = linear_model(compiled, x=x, t=t, parameters=parameters)
+        model = linear_model(compiled, x=x, t=t, parameters=parameters, equilibrium=1e-9 if equilibrium else None)
     except MechcError as error:
         raise fail(error) from None
     typer.echo(format_linear_model(model))

@@ -7,13 +7,13 @@ from __future__ import annotations
 
 
 def linearize(*args, **kwargs):
-    from .linearize import linearize as run
+    from .linearisation import linearize as run
 
     return run(*args, **kwargs)
 
 
 def trim(*args, **kwargs):
-    from .trim import trim as run
+    from .trim_problem import trim as run
 
     return run(*args, **kwargs)
 

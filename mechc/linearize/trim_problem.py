@@ -18,7 +18,7 @@ import numpy as np
 from ..errors import Diagnostic, ModelError
 from .inputs import input_parameter
 from .jacobian_module import jacobian_kernel
-from .linearize import evaluate, extended_parameters
+from .linearisation import evaluate, extended_parameters
 
 
 @dataclass(frozen=True)
@@ -80,8 +80,8 @@ def trim(compiled, *, zero=None, free=None, parameters=None, x=None, t: float = 
     equation_names = [f"d({states[r]})/dt" for r in rows[: len(zero)]] + [f"{lvl}:{nm}" for lvl, nm, _ in module.INVARIANTS]
     if len(columns) != len(rows):
         extra = f" (with {len(module.INVARIANTS)} constraint rows)" if module.INVARIANTS else ""
-        raise _error(model, ("trim", "free"), f"the trim problem has {len(columns)} free variables for {len(rows)} "
-                     f"equations{extra}; it must be square",
+        raise _error(model, ("trim", "free"), f"the trim problem has {_count(len(columns), 'free variable')} for "
+                     f"{_count(len(rows), 'equation')}{extra}; it must be square",
                      "free as many states, inputs or parameters as derivatives are set to zero")  # fmt: skip
     p = extended_parameters(compiled, kernel, parameters)
     x = np.array(compiled.initial_state_at(p[: len(compiled.parameter_names)]) if x is None else x, dtype=float)
@@ -92,6 +92,7 @@ def trim(compiled, *, zero=None, free=None, parameters=None, x=None, t: float = 
         return value[rows], J[np.ix_(rows, columns)]
 
     r, J = residual(z)
+    _refuse_singular_start(model, J, free, equation_names)
     mu, iteration = 1e-3, 0
     while np.max(np.abs(r), initial=0.0) > tolerance and iteration < max_iterations:
         iteration += 1
@@ -122,6 +123,25 @@ def trim(compiled, *, zero=None, free=None, parameters=None, x=None, t: float = 
     names = [free[k] for k in range(len(free))]
     return TrimResult(t, z[:n].copy(), z[n:].copy(), dict(zip(names, map(float, z[columns]))),
                       dict(zip(equation_names, map(float, r))), iteration)  # fmt: skip
+
+
+def _count(k: int, noun: str) -> str:
+    return f"{k} {noun}{'' if k == 1 else 's'}"
+
+
+def _refuse_singular_start(model, J: np.ndarray, free: list, equations: list) -> None:
+    """A free variable that moves no equation (or an equation no free variable moves) at the start."""
+    if not J.size:
+        return
+    scale = max(np.abs(J).max(), 1.0)
+    singular = np.linalg.svd(J, compute_uv=False).min() <= 1e-12 * scale
+    if not singular:
+        return
+    dead = [free[k] for k in range(J.shape[1]) if np.abs(J[:, k]).max() <= 1e-12 * scale]
+    what = (f"`{dead[0]}` changes none of the equations there" if dead
+            else "the free variables do not fix the equations independently")  # fmt: skip
+    raise _error(model, ("trim", "free"), f"the trim problem is singular at the starting point: {what}",
+                 "free variables that the zeroed derivatives depend on, or start elsewhere (--set)")
 
 
 def _did_you_mean(name: str, known) -> str:

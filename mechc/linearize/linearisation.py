@@ -37,11 +37,14 @@ def evaluate(kernel, t: float, x: np.ndarray, p: np.ndarray, groups=None):
     return value, jacobian
 
 
-def linearize(compiled, *, x=None, t: float = 0.0, parameters=None, cache_dir=None, kernel=None) -> LinearModel:
+def linearize(compiled, *, x=None, t: float = 0.0, parameters=None, cache_dir=None, kernel=None,
+              equilibrium: float | None = None) -> LinearModel:  # fmt: skip
     """A, B, C, D of ``compiled`` at state ``x`` (default: the initial state), time ``t`` and ``parameters``.
 
     Inputs u are the model's ``inputs:`` (perturbed additively); outputs y its ``outputs:``.
     A constrained model is linearised in independent states (``independent.py``).
+    ``equilibrium``: a tolerance; the point must then be an equilibrium, |ẋ_i| ≤ tolerance · max(1, |x|),
+    or a located error names the largest state derivative.
     """
     kernel = kernel or jacobian_kernel(compiled.model, cache_dir=cache_dir)
     module = kernel.module
@@ -52,6 +55,8 @@ def linearize(compiled, *, x=None, t: float = 0.0, parameters=None, cache_dir=No
     x = np.array(x, dtype=np.float64).reshape(-1)
     value, J = evaluate(kernel, t, x, p)
     n, n_out = module.N_STATE, len(module.OUTPUT_NAMES)
+    if equilibrium is not None:
+        _require_equilibrium(compiled, value[:n], x, equilibrium)
     input_names = tuple(module.INPUT_NAMES)
     columns = [n + kernel.parameter_names.index(input_parameter(u)) for u in input_names]
     A, B = J[:n, :n], J[:n, columns]
@@ -86,3 +91,19 @@ def _state_unit(state: str, units: dict) -> str | None:
     if state.endswith("_dot") and state[:-4] in units:
         return f"{units[state[:-4]]}/s"
     return None
+
+
+def _require_equilibrium(compiled, rates: np.ndarray, x: np.ndarray, tolerance: float) -> None:
+    """A located error at the initial value of the state whose derivative is largest, unless every |ẋ_i| is small."""
+    worst = int(np.argmax(np.abs(rates)))
+    if abs(rates[worst]) <= tolerance * max(1.0, float(np.abs(x).max(initial=0.0))):
+        return
+    model = compiled.model
+    state = compiled.state_names[worst]
+    coordinate = state[: -len("_dot")] if state.endswith("_dot") and state[: -len("_dot")] in model.coordinates else state
+    span = model.location(("coordinates", coordinate)) if coordinate in model.coordinates else None
+    raise ModelError([Diagnostic(
+        f"the operating point is not an equilibrium: d({state})/dt = {rates[worst]:.6g}, the largest state "
+        f"derivative (tolerance {tolerance:g})", span,
+        hint="find one with `mechc trim` (a `trim:` section) and linearise with `--at trim`, or drop --equilibrium",
+    )])  # fmt: skip
