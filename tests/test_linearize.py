@@ -154,12 +154,36 @@ def test_trim_finds_the_upright_pendulum_and_the_force_that_holds_a_spring():
     assert result.largest_residual < 1e-9
 
 
+def test_trim_frees_a_parameter_and_a_state():
+    """A pendulum held by a torque A at θ: m g l sin θ = A, with A or θ the free variable."""
+    text = """\
+mechc: 1
+name: held_pendulum
+parameters: {m: 2.0, g: 9.81, l: 0.5, A: 1.0}
+coordinates:
+  theta: {initial: 0.3}
+inputs:
+  tau: A
+lagrangian:
+  kinetic: 0.5*m*l**2*theta_dot**2
+  potential: -m*g*l*cos(theta)
+forces:
+  theta: tau
+simulate: {duration: 1.0, dt: 0.01}
+"""
+    compiled = _compiled(text)
+    by_parameter = trim(compiled, zero=["theta_dot"], free=["A"])
+    assert by_parameter.free["A"] == pytest.approx(2.0 * 9.81 * 0.5 * math.sin(0.3), rel=1e-12)
+    by_angle = trim(compiled, zero=["theta_dot"], free=["theta"])
+    assert by_angle.free["theta"] == pytest.approx(math.asin(1.0 / (2.0 * 9.81 * 0.5)), rel=1e-12)
+
+
 def test_trim_refuses_a_non_square_problem_with_its_location():
     text = MSD.replace("outputs:", "trim:\n  zero: [x_dot]\n  free: [F, c]\noutputs:")
     with pytest.raises(ModelError) as raised:
         trim(_compiled(text))
     (d,) = raised.value.diagnostics
-    assert "2 free variables for 1 equations" in d.message and d.span.line == 18
+    assert "2 free variables for 1 equation;" in d.message and d.span.line == 18
 
 
 def test_jacobian_module_leaves_the_model_module_and_its_key_alone(tmp_path):
