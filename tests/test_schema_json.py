@@ -31,7 +31,7 @@ def test_schema_is_json_with_the_model_fields():
         "mechc", "name", "description", "parameters", "coordinates", "definitions",
         "lagrangian", "forces", "inputs", "outputs", "simulate",
         "formulation", "hamiltonian", "port_hamiltonian", "controller", "constraints",
-        "bodies", "gravity", "points", "loads",
+        "bodies", "gravity", "points", "loads", "trim",
     }  # fmt: skip
     assert schema["properties"]["mechc"]["const"] == 1
 
