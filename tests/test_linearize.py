@@ -214,3 +214,21 @@ def test_linearize_command_writes_json_and_npz(tmp_path):
     assert np.load(tmp_path / "l.npz")["B"].tolist() == [[0.0], [1.0]]
     bad = CliRunner().invoke(app, ["trim", str(path)])  # default: every state free, all derivatives zero
     assert bad.exit_code == 0, bad.output
+
+
+def test_mode_recording_moves_the_bodies_along_each_mode_shape(tmp_path):
+    from mechc.linearize.mode_recording import mode_trajectory, write_mode_recording
+
+    compiled = compile_model("models/double_pendulum_bodies.yaml")
+    model = linearize(compiled, x=np.zeros(4))
+    trajectory, legend = mode_trajectory(compiled, model, amplitude=0.1)
+    assert len(legend) == 2 and "mode 1" in legend[0]
+    slow = model.modes()[0]
+    first = trajectory.times <= 2 * 2 * math.pi / slow.natural_frequency + 1e-12
+    angles = trajectory.states[first][:, :2]
+    assert np.abs(angles).max() == pytest.approx(0.1, rel=1e-3)  # the largest position entry is the amplitude
+    ratio = angles[np.argmax(np.abs(angles[:, 0])), 1] / angles[np.argmax(np.abs(angles[:, 0])), 0]
+    shape = slow.shape[:2] / slow.shape[0]
+    assert ratio == pytest.approx(float(np.real(shape[1])), rel=1e-6)  # θ2/θ1 of the in-phase mode
+    path = write_mode_recording(compiled, model, tmp_path / "modes.rrd")
+    assert path.stat().st_size > 10_000

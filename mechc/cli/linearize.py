@@ -80,6 +80,8 @@ def linearize(
     json_path: Annotated[Path | None, typer.Option("--json", help="Write A, B, C, D, names, units and modes as JSON.")] = None,
     npz_path: Annotated[Path | None, typer.Option("--npz", help="Write A, B, C, D and the names as .npz.")] = None,
     latex: Annotated[bool, typer.Option("--latex", help="Also print A and B as LaTeX matrices.")] = False,
+    modes_rrd: Annotated[Path | None, typer.Option("--modes-rrd", help="Write a rerun recording animating each "
+                                                   "mode shape (with the model's bodies, if any).")] = None,
     equilibrium: Annotated[bool, typer.Option("--equilibrium", help="Refuse a point that is not an equilibrium "
                                               "(|xdot| > 1e-9 relative), naming the largest state derivative.")] = False,
 ) -> None:
@@ -113,6 +115,14 @@ def linearize(
         _write_text(json_path, model.to_json())
     if npz_path is not None:
         model.save(npz_path if npz_path.suffix == ".npz" else npz_path.with_suffix(".npz"))
+    if modes_rrd is not None:
+        from ..linearize.mode_recording import write_mode_recording
+
+        try:
+            write_mode_recording(compiled, model, modes_rrd)
+        except MechcError as error:
+            raise fail(error) from None
+        typer.echo(f"wrote {modes_rrd}")
 
 
 def _read_point(path: Path, compiled, x, parameters):

@@ -34,6 +34,7 @@ class LinearModel:
     inputs: dict  # input values at the point
     model: str = ""
     reduced_from: tuple[str, ...] = field(default=())  # all states, when constrained
+    basis: np.ndarray | None = None  # δx (every state) = basis @ δx (these states), when constrained
 
     def modes(self):
         return modes_of(self.A)

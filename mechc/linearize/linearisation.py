@@ -62,12 +62,12 @@ def linearize(compiled, *, x=None, t: float = 0.0, parameters=None, cache_dir=No
     A, B = J[:n, :n], J[:n, columns]
     C, D = J[n : n + n_out, :n], J[n : n + n_out, columns]
     state_names = tuple(module.STATE_NAMES)
-    reduced_from = ()
+    reduced_from, basis = (), None
     if module.INVARIANTS:
         independent, T = tangent_basis(J[n + n_out :, :n])
         A, B = (A @ T)[independent], B[independent]
         C = C @ T
-        reduced_from, state_names = state_names, tuple(state_names[i] for i in independent)
+        reduced_from, state_names, basis = state_names, tuple(state_names[i] for i in independent), T
     units = compiled.units
     model_units = getattr(compiled.model, "output_units", {}) or {}
     observed = np.empty(len(compiled.observed_names))
@@ -80,7 +80,7 @@ def linearize(compiled, *, x=None, t: float = 0.0, parameters=None, cache_dir=No
         t=float(t), x=dict(zip(module.STATE_NAMES, map(float, x))),
         parameters=dict(zip(compiled.parameter_names, map(float, p[:n_model_param]))),
         inputs={u: float(observed[compiled.observed_names.index(u)]) for u in input_names},
-        model=compiled.name, reduced_from=reduced_from,
+        model=compiled.name, reduced_from=reduced_from, basis=basis,
     )  # fmt: skip
 
 

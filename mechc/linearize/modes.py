@@ -1,6 +1,7 @@
 """Modes of ẋ = A x: eigenvalues λ, natural frequencies ω_n = |λ|, damping ratios ζ = −Re λ / |λ|,
 time constants τ = −1/Re λ (of decaying modes), and mode shapes (eigenvectors scaled to a largest
-entry of 1, that entry real and positive), one mode per conjugate pair."""
+entry of 1, that entry real and positive), one mode per conjugate pair. A real or imaginary part
+below 1e-12 max(|λ|, 1) is rounding and counts as 0."""
 
 from __future__ import annotations
 
@@ -48,11 +49,13 @@ def modes_of(A: np.ndarray) -> list[Mode]:
             continue
         if abs(value.imag) <= 1e-12 * scale:
             value = complex(value.real, 0.0)
+        if abs(value.real) <= 1e-12 * scale:  # rounding of a conservative (undamped) mode
+            value = complex(0.0, value.imag)
         vector = vectors[:, k]
         largest = vector[np.argmax(np.abs(vector))]
         shape = vector / largest if largest != 0 else vector
         magnitude = abs(value)
-        zeta = -value.real / magnitude if magnitude > 0 else float("nan")
+        zeta = (0.0 - value.real) / magnitude if magnitude > 0 else float("nan")
         tau = -1.0 / value.real if value.real != 0 else float("inf")
         modes.append(Mode(complex(value), magnitude, zeta, tau, shape))
     modes.sort(key=lambda m: (m.natural_frequency, m.eigenvalue.real))
