@@ -232,3 +232,17 @@ def test_mode_recording_moves_the_bodies_along_each_mode_shape(tmp_path):
     assert ratio == pytest.approx(float(np.real(shape[1])), rel=1e-6)  # θ2/θ1 of the in-phase mode
     path = write_mode_recording(compiled, model, tmp_path / "modes.rrd")
     assert path.stat().st_size > 10_000
+
+
+def test_latex_gives_a_and_b_as_formulas_for_one_coordinate():
+    import sympy
+
+    from mechc.linearize.symbolic import latex_of, symbolic_matrices
+
+    model = load_model("models/damped_pendulum.yaml")
+    A, B, state, names = symbolic_matrices(model)
+    g, l, m, c, theta = sympy.symbols("g l m c theta")
+    assert sympy.simplify(A - sympy.Matrix([[0, 1], [-g * sympy.cos(theta) / l, -c / (m * l**2)]])) == sympy.zeros(2, 2)
+    assert sympy.simplify(B - sympy.Matrix([0, 1 / (m * l**2)])) == sympy.zeros(2, 1) and names == ["tau"]
+    assert "\\cos" in latex_of(model)
+    assert latex_of(load_model("models/double_pendulum.yaml")) is None  # two coordinates: numbers at the point instead

@@ -79,7 +79,8 @@ def linearize(
     assignments: Annotated[list[str], _SET] = [],  # noqa: B006
     json_path: Annotated[Path | None, typer.Option("--json", help="Write A, B, C, D, names, units and modes as JSON.")] = None,
     npz_path: Annotated[Path | None, typer.Option("--npz", help="Write A, B, C, D and the names as .npz.")] = None,
-    latex: Annotated[bool, typer.Option("--latex", help="Also print A and B as LaTeX matrices.")] = False,
+    latex: Annotated[bool, typer.Option("--latex", help="Also print A and B as LaTeX: as formulas of the state "
+                                        "and parameters for a small unconstrained model, else at the point.")] = False,
     modes_rrd: Annotated[Path | None, typer.Option("--modes-rrd", help="Write a rerun recording animating each "
                                                    "mode shape (with the model's bodies, if any).")] = None,
     equilibrium: Annotated[bool, typer.Option("--equilibrium", help="Refuse a point that is not an equilibrium "
@@ -110,7 +111,13 @@ def linearize(
         raise fail(error) from None
     typer.echo(format_linear_model(model))
     if latex:
-        typer.echo(latex_matrices(model))
+        from ..linearize.symbolic import latex_of
+
+        try:
+            formulas = latex_of(compiled.model)
+        except MechcError as error:
+            raise fail(error) from None
+        typer.echo(formulas if formulas is not None else "% (too large for formulas: A and B at the point)\n" + latex_matrices(model))
     if json_path is not None:
         _write_text(json_path, model.to_json())
     if npz_path is not None:
