@@ -30,7 +30,7 @@ def evaluate(kernel, t: float, x: np.ndarray, p: np.ndarray, groups=None):
         what = "the mass matrix is not positive definite" if code == 5 else "the constraints are singular"
         raise ModelError([Diagnostic(f"cannot linearise at this point: {what} (code {code})", None,
                                      hint="choose an operating point where the equations of motion are regular")])  # fmt: skip
-    computed = [c for _, lo, hi in kernel.module.GROUPS for c in range(lo, hi) if groups is None or _ in groups]
+    computed = [c for name, lo, hi in kernel.module.GROUPS for c in range(lo, hi) if groups is None or name in groups]
     if not (np.all(np.isfinite(value)) and np.all(np.isfinite(jacobian[:, computed]))):
         raise ModelError([Diagnostic("cannot linearise at this point: the equations are not finite there", None,
                                      hint="choose an operating point inside the domain of the model's functions")])  # fmt: skip
