@@ -25,7 +25,7 @@ def symbolic_matrices(model):
         return None
     if solve is not None and (len(solve.unknowns) > LARGEST_SYMBOLIC_SOLVE or eom.constraints is not None):
         return None
-    rates = sympy.Matrix([sympy.sympify(r._sympy_()) if hasattr(r, "_sympy_") else sympy.Integer(r) for r in eom.rates])
+    rates = sympy.Matrix([r._sympy_() if hasattr(r, "_sympy_") else sympy.Integer(int(r)) for r in eom.rates])
     if solve is not None:
         k = len(solve.unknowns)
         matrix = sympy.Matrix(k, k, lambda i, j: solve.matrix[i][j]._sympy_() if hasattr(solve.matrix[i][j], "_sympy_") else solve.matrix[i][j])
