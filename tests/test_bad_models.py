@@ -10,7 +10,8 @@ and a header::
 ``validate`` files are checked by validation alone; ``derive`` files pass
 validation and are refused by the physical checks of derivation (mass matrix,
 kinetic energy), through ``compile_model``; ``check`` files compile and are refused
-by reading their ``checks:`` against the compiled columns (``mechc check``). Every file also exits with code 2,
+by reading their ``checks:`` against the compiled columns (``mechc check``); ``trim`` files are refused
+by ``mechc trim`` and ``equilibrium`` files by ``mechc linearize --equilibrium``. Every file also exits with code 2,
 without a traceback, from the command line.
 """
 
@@ -79,6 +80,12 @@ def _refuse(path: Path, stage: str) -> None:
         from mechc.regression.read import read_checks
 
         read_checks(compile_model(path))
+    elif stage in ("trim", "equilibrium"):  # refused by `mechc trim` / `mechc linearize --equilibrium`
+        from mechc.linearize import linearize, trim
+        from mechc.pipeline import compile_model
+
+        compiled = compile_model(path)
+        trim(compiled) if stage == "trim" else linearize(compiled, equilibrium=1e-9)
     else:  # pragma: no cover - a typo in a header
         raise AssertionError(f"{path.name}: unknown stage {stage!r}")
 
@@ -112,8 +119,8 @@ def test_bad_model_is_reported_where_its_header_says(path: Path):
 
     from mechc.cli import app
 
-    command = "validate" if expected.stage == "validate" else "check"
-    result = CliRunner().invoke(app, [command, str(path)])
+    command = {"validate": ["validate"], "trim": ["trim"], "equilibrium": ["linearize", "--equilibrium"]}.get(expected.stage, ["check"])
+    result = CliRunner().invoke(app, [command[0], str(path), *command[1:]])
     assert result.exit_code == 2, result.output
     assert "Traceback" not in result.output and f"{path}:{expected.line}:{expected.column}:" in result.output
 

@@ -375,6 +375,10 @@ class ModelSpec(_Spec):
         description="A Newton-Euler vehicle in body-fixed velocities nu (notes 3.77-3.84), instead of `coordinates` "
         "and an energy: states x, y, z, attitude and u, v, w, p, q, r.",
     )
+    trim: "TrimSpec | None" = Field(
+        None, description="An operating point for `mechc trim` / `mechc linearize --at trim`: which state "
+        "derivatives vanish, which states, inputs and parameters are free."
+    )
 
     _empty_sections = field_validator(
         "parameters", "coordinates", "definitions", "forces", "inputs", "outputs", mode="before"
@@ -386,5 +390,6 @@ from .checks_spec import ChecksSpec  # noqa: E402  (the checks section, see chec
 from .table_spec import TableSpec  # noqa: E402  (the tables section, see table_spec.py)
 from .navigation_spec import NavigationSpec  # noqa: E402  (the navigation section, see navigation_spec.py)
 from .vehicle_spec import VehicleSpec  # noqa: E402  (the vehicle section, see vehicle_spec.py)
+from .trim_spec import TrimSpec  # noqa: E402  (the operating point, see trim_spec.py)
 
 ModelSpec.model_rebuild()

@@ -52,6 +52,8 @@ RUNTIME_FIELDS: tuple[tuple[str, ...], ...] = (
     ("checks",),
     # Which runs `mechc sweep` makes and what it reports: read after compilation only.
     ("sweep",),
+    # The operating point of `mechc trim` / `linearize`: read after compilation only.
+    ("trim",),
 )
 
 DEFAULT_VALUE_FIELDS: tuple[tuple[str, ...], ...] = (
