@@ -107,6 +107,33 @@ vehicle:
 outputs:
   heading: {expression: psi*180/pi, unit: deg}
   roll: {expression: phi*180/pi, unit: deg}
+checks:
+  # Figures of ../shared/reference/naval-vessel-4dof.md (accurate column, DOP853 rtol 1e-10), to the digits shown.
+  expect:
+    - name: steady_surge_speed            # X_u|u| u|u| + X_thrust = 0: u = sqrt(1e5/1960) = 7.1429 m/s (exact)
+      quantity: u
+      reduction: final
+      equals: sqrt(-X_thrust/X_uau)
+      atol: 1.0e-3
+    - name: largest_heading               # reference: 20.010 deg (the autopilot's overshoot)
+      quantity: heading
+      reduction: max
+      between: [20.0095, 20.0105]
+    - name: settles_on_the_desired_heading   # at rest (v = p = r = phi = 0) N_h = 0: psi -> psi_d = 20 deg
+      quantity: heading
+      reduction: final
+      equals: psi_d*180/pi
+      atol: 1.0e-2
+    - name: largest_roll                  # reference: 0.455 deg
+      quantity: roll
+      reduction: max_abs
+      between: [0.4545, 0.4555]
+    - name: largest_yaw_moment            # reference: 3.49e5 N m
+      quantity: N_autopilot
+      reduction: max_abs
+      between: [3.485e5, 3.495e5]
+  power_residual_below: 1.0e-9        # dE/dt - (power of the non-conservative forces): round-off (tests/test_vehicles.py)
+  golden: {dt: 2.0, rtol: 1.0e-6, atol: 1.0e-9}
 simulate:
   duration: 600.0
   dt: 0.05

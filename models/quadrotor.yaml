@@ -56,6 +56,49 @@ vehicle:
 outputs:
   altitude: {expression: -z, unit: m}
   heading: {expression: psi*180/pi, unit: deg}
+checks:
+  # Level flight: z_ddot = -k_z (z - z_ref) - c_z z_dot and I_zz psi_ddot = -k_yaw (psi - psi_ref) - c_yaw r are
+  # second-order loops with omega_n = 2 and 4 rad/s, zeta = 0.7 both: step overshoot exp(-pi zeta/sqrt(1 - zeta^2))
+  # = 4.60 %, i.e. exp(-pi c/sqrt(4 k I - c^2)).
+  expect:
+    - name: hovers_before_the_turn        # T_i = m g/4 exactly balances the weight
+      quantity: where(t < t_turn, abs(T_1 - m*g/4) + abs(T_2 - m*g/4) + abs(T_3 - m*g/4) + abs(T_4 - m*g/4), 0)
+      reduction: max
+      below: 1.0e-12
+    - name: holds_altitude_before_the_climb
+      quantity: where(t < t_climb, altitude + z_hover, 0)
+      reduction: max_abs
+      below: 1.0e-9
+    - name: heading_overshoot             # 30 deg (1 + 0.0460) = 31.380 deg; rows 10 ms apart: within 3e-4 deg
+      quantity: heading
+      reduction: max
+      equals: psi_step*180/pi*(1 + exp(-pi*c_yaw/sqrt(4*k_yaw*I_zz - c_yaw**2)))
+      atol: 5.0e-4
+    - name: altitude_overshoot            # 1 m + 1 m (1 + 0.0460) = 2.0460 m; rows 10 ms apart: within 3e-6 m
+      quantity: altitude
+      reduction: max
+      equals: -z_hover - z_step*(1 + exp(-pi*c_z/sqrt(4*k_z - c_z**2)))
+      atol: 5.0e-6
+    - name: heading_settles               # exp(-zeta omega_n 14 s) ~ 1e-17: at 30 deg
+      quantity: heading
+      reduction: final
+      equals: psi_step*180/pi
+      atol: 1.0e-3
+    - name: altitude_settles              # exp(-zeta omega_n 10 s) = 7e-7: at 2 m
+      quantity: altitude
+      reduction: final
+      equals: -z_hover - z_step
+      atol: 1.0e-3
+    - name: stays_level                   # a symmetric quadrotor turns and climbs without tilting
+      quantity: abs(phi) + abs(theta)
+      reduction: max
+      below: 1.0e-9
+    - name: unit_quaternion
+      quantity: quaternion_norm
+      reduction: drift
+      below: 1.0e-9
+  power_residual_below: 1.0e-9        # dE/dt - (power of the non-conservative forces): round-off (tests/test_vehicles.py)
+  golden: {dt: 0.05, rtol: 1.0e-6, atol: 1.0e-9}
 simulate:
   duration: 15.0
   dt: 0.01

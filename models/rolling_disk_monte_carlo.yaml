@@ -38,6 +38,28 @@ constraints:
     nonholonomic: y_dot - r*theta_dot*sin(psi)
 outputs:
   distance: sqrt(x**2 + y**2)
+checks:
+  expect:
+    - name: heading_eq_4_125              # J_z psi_ddot = tau3, J_z = m r^2/4: psi = 0.5 t + tau3_0 t^2/(2 J_z)
+      quantity: psi
+      equals: 0.5*t + tau3_0*t**2/(2*(m*r**2/4))
+      rtol: 1.0e-8
+      atol: 1.0e-9
+    - name: rolling_eq_4_126              # (J_y + m r^2) theta_ddot = tau4_0 cos(omega t), J_y = m r^2/2
+      quantity: theta
+      equals: t + tau4_0/((m*r**2/2 + m*r**2)*omega**2)*(1 - cos(omega*t))
+      rtol: 1.0e-8
+      atol: 1.0e-9
+    - name: rolls_without_slipping_x
+      quantity: roll_x_velocity_residual
+      reduction: max_abs
+      below: 1.0e-8
+    - name: rolls_without_slipping_y
+      quantity: roll_y_velocity_residual
+      reduction: max_abs
+      below: 1.0e-8
+  power_residual_below: 1.0e-9        # dE/dt - (power of the non-conservative forces): round-off (tests/test_vehicles.py)
+  golden: {dt: 0.05, rtol: 1.0e-6, atol: 1.0e-8}
 simulate:
   duration: 10.0
   dt: 0.01

@@ -71,6 +71,37 @@ vehicle:
 outputs:
   roll: {expression: phi*180/pi, unit: deg}
   heading: {expression: psi*180/pi, unit: deg}
+checks:
+  expect:
+    - name: drag_balances_thrust          # d_u u + d_uu u^2 = X_T: u = (-d_u + sqrt(d_u^2 + 4 d_uu X_T))/(2 d_uu) = 2.3166 m/s
+      quantity: u
+      reduction: final
+      equals: (-d_u + sqrt(d_u**2 + 4*d_uu*X_T))/(2*d_uu)
+      rtol: 1.0e-9
+    - name: rights_itself                 # W = B, BG above B: the heel of 0.1 rad dies out (roll decay rate d_p/(2 (I_xx + A_p)))
+      quantity: phi
+      reduction: final
+      equals: 0
+      atol: 1.0e-8
+    - name: starts_heeled
+      quantity: phi
+      reduction: initial
+      equals: 0.1
+      rtol: 0
+      atol: 1.0e-14
+    # (I_xx + A_p) phi_ddot + d_p p + d_pp p|p| = -m g BG sin(phi): an underdamped roll. The linear damping alone,
+    # zeta = d_p/(2 sqrt((I_xx + A_p) m g BG)) = 0.1457, swings it back to -0.1 exp(-pi zeta/sqrt(1 - zeta^2))
+    # = -0.06295 rad; the quadratic damping only takes more energy away: the first swing ends inside that.
+    - name: rolls_back_through_upright
+      quantity: phi
+      reduction: min
+      between: [-0.06295, 0.0]
+    - name: unit_quaternion
+      quantity: quaternion_norm
+      reduction: drift
+      below: 1.0e-9
+  power_residual_below: 1.0e-9        # dE/dt - (power of the non-conservative forces): round-off (tests/test_vehicles.py)
+  golden: {dt: 0.2, rtol: 1.0e-6, atol: 1.0e-9}
 simulate:
   duration: 60.0
   dt: 0.05
