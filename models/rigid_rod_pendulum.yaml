@@ -23,9 +23,6 @@ bodies:
 gravity: [0, -g, 0]
 points:
   tip: {body: rod, position: [l, 0, 0]}
-simulate:
-  duration: 10.0
-  dt: 0.01
 checks:
   expect:
     - name: energy_conserved
@@ -41,3 +38,6 @@ checks:
       quantity: tip_x**2 + tip_y**2 + tip_z**2
       equals: l**2
   golden: {dt: 0.05, rtol: 1.0e-6, atol: 1.0e-8}
+simulate:
+  duration: 10.0
+  dt: 0.01
