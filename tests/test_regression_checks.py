@@ -207,10 +207,18 @@ def test_the_tube_allows_a_shift_in_time_near_a_steep_edge_only_within_time_tole
     assert np.max(excess(reference, exact)) == 0 and np.max(excess(reference + 1e-15, exact)) > 0
 
 
+def _plugin_entry_point_installed() -> bool:
+    from importlib.metadata import entry_points
+
+    return any(e.value == "mechc.regression.pytest_plugin" for e in entry_points(group="pytest11"))
+
+
 def _pytest(*args: str, cwd: Path) -> subprocess.CompletedProcess:
     environment = {**os.environ, "PYTHONPATH": str(ROOT)}
-    command = [sys.executable, "-m", "pytest", "-p", "mechc.regression.pytest_plugin", "-p", "no:cacheprovider",
-               "-q", "-rA", *args]  # fmt: skip
+    # Installed (`pip install -e .`), pytest loads the plugin by its pytest11 entry point; naming it
+    # again with -p would register it twice. Not installed (a bare checkout), the test names it.
+    load = [] if _plugin_entry_point_installed() else ["-p", "mechc.regression.pytest_plugin"]
+    command = [sys.executable, "-m", "pytest", *load, "-p", "no:cacheprovider", "-q", "-rA", *args]
     return subprocess.run(command, capture_output=True, text=True, env=environment, timeout=600, cwd=cwd)
 
 
