@@ -64,6 +64,7 @@ TESTED_MODELS = {
     "naval_vessel_4dof_blocks": "test_vehicles",
     "underwater_vehicle_6dof": "test_vehicles",
     "quadrotor": "test_vehicles",
+    "aircraft_navion": "test_aircraft",
 }
 
 

@@ -60,7 +60,7 @@ class VehicleSystem:
 
 def build_vehicle_system(model, dynamics) -> VehicleSystem:
     """Symbols for t, η, ν and the parameters; definitions and inputs inlined; mass properties built."""
-    from .build import _resolve_named
+    from .build import _resolve_named, table_stops
 
     section = dynamics.section
     time = se.Symbol("t")
@@ -92,7 +92,8 @@ def build_vehicle_system(model, dynamics) -> VehicleSystem:
         speed_squared = u_r**2 + v_r**2 + w_r**2
         symbols.update(u_r=u_r, v_r=v_r, w_r=w_r, V_T=se.sqrt(speed_squared), alpha=se.atan2(w_r, u_r),
                        beta=se.atan2(v_r, se.sqrt(u_r**2 + w_r**2)), qbar=density * speed_squared / 2)  # fmt: skip
-    inputs = _resolve_named({**model.definitions, **model.inputs}, symbols)
+    # Tables are names like definitions (an aircraft's coefficients over alpha): resolved with them.
+    inputs = _resolve_named({**getattr(model, "tables", {}), **model.definitions, **model.inputs}, symbols)
 
     def build(expression):
         return to_symengine(expression, symbols)
@@ -113,7 +114,8 @@ def build_vehicle_system(model, dynamics) -> VehicleSystem:
         parameter_names=parameter_names, mass=m, centre_of_mass=r, inertia_b=inertia, angles=tuple(angles),
         section=section, build=build, inputs={n: inputs[n] for n in model.inputs},
         outputs={n: build(e) for n, e in model.outputs.items()},
-        stop_conditions=tuple(StopExpression(s.name, build(s.expression), s.direction) for s in model.stop_conditions),
+        stop_conditions=tuple(StopExpression(s.name, build(s.expression), s.direction) for s in model.stop_conditions)
+        + table_stops(model, symbols),
         dynamics=dynamics, symbols=symbols,
     )  # fmt: skip
 
