@@ -72,6 +72,10 @@ class JacobianKernel:
         return code, value, out
 
 
+# Bumped when the generated text changes for the same model (2: the _sign helper), so a cached module is rebuilt.
+JACOBIAN_FORMAT = 2
+
+
 def module_text(eom, digest: str, n_model_param: int, with_parameters: bool) -> str:
     """The whole module: its layout constants, then the kernel."""
     from .jacobian_source import column_groups, jacobian_source, row_expressions
@@ -80,6 +84,7 @@ def module_text(eom, digest: str, n_model_param: int, with_parameters: bool) -> 
     layout = eom.layout
     constants = [
         f"CONTENT_HASH = {digest!r}",
+        f"JACOBIAN_FORMAT = {JACOBIAN_FORMAT}",
         f"N_STATE = {len(eom.state)}",
         f"N_PARAM = {len(eom.parameters)}",
         f"N_ROW = {len(rows)}",
@@ -108,7 +113,8 @@ def jacobian_kernel(model, *, cache_dir: Path | None = None, parameters: bool = 
     seconds = {}
     started = time.perf_counter()
     module = load_cached_module(cache_dir, name)
-    if module is None or getattr(module, "CONTENT_HASH", None) != digest:
+    if (module is None or getattr(module, "CONTENT_HASH", None) != digest
+            or getattr(module, "JACOBIAN_FORMAT", None) != JACOBIAN_FORMAT):  # fmt: skip
         from ..pipeline import derive_model
         from .inputs import with_input_perturbations
 

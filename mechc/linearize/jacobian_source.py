@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import symengine as se
 
-from ..codegen.solve_helpers import KERNEL_DECORATOR, SINGULAR_CONSTRAINTS, SINGULAR_MASS_MATRIX
+from ..codegen.solve_helpers import KERNEL_DECORATOR, SIGN, SINGULAR_CONSTRAINTS, SINGULAR_MASS_MATRIX
 from .tangent import TangentProgram, basic
 
 LU_HELPERS = f'''
@@ -151,7 +151,8 @@ def jacobian_source(eom, n_model_param: int, *, with_parameters: bool = False) -
         lines += [f"            out[{i}, j] = {active.get(r, '0.0')}" for i, r in enumerate(results)]
         body += [f"    if wanted[{group}] != 0:", f"        for j in range({lo}, {hi}):", *lines]
     body.append("    return 0")
-    return LU_HELPERS + "\n\n" + "\n".join(body) + "\n"
+    # `sign` in the equations (a vehicle's quadratic damping |v| v) prints as the model module's _sign
+    return LU_HELPERS + SIGN + "\n\n" + "\n".join(body) + "\n"
 
 
 def _solve_tangent(matrix, rhs, unknowns, active) -> list[str]:
