@@ -103,3 +103,4 @@ checks:
       quantity: theta
       reduction: drift
       below: 1.0e-8
+  golden: {dt: 0.5, rtol: 1.0e-6, atol: 1.0e-8}
