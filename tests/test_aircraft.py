@@ -95,3 +95,19 @@ def test_a_run_started_at_the_trim_stays_there(aircraft):
     assert np.max(np.abs(altitude - 1000.0)) < 1e-5  # 120 s: four phugoid periods
     assert np.max(np.abs(airspeed - airspeed[0])) < 1e-6
     assert airspeed[0] == pytest.approx(53.645, rel=1e-3)  # 176 ft/s
+
+
+def test_a_vehicle_table_with_outside_error_stops_the_run_where_alpha_leaves_its_grid(tmp_path):
+    """Full nose-up elevator pitches the aircraft past the CL table's 20 deg: the run stops there."""
+    from mechc.pipeline import compile_model
+
+    from .conftest import MODELS
+
+    text = (MODELS / "aircraft_navion.yaml").read_text()
+    text = text.replace("outside: clamp", "outside: error", 1)  # the CL table
+    text = text.replace("value: 0.001111904613", "value: -0.3")  # delta_e: trailing edge up
+    path = tmp_path / "aircraft_navion.yaml"
+    path.write_text(text)
+    run = compile_model(path).simulate(duration=20.0)
+    assert run.outcome is Outcome.stop_condition and run.outcome_detail.endswith("`CL_alpha_table_outside`")
+    assert run.column("angle_of_attack")[-1] == pytest.approx(20.0, abs=0.05)
