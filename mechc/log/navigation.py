@@ -2,7 +2,8 @@
 
 The world frame of such a model is North-East-Down at the origin; each tracked body's origin
 (``body_poses``) is turned into WGS-84 latitude, longitude, height and ECEF coordinates by
-``kinematics.geodetic.geodetic_columns`` (eqs. 2.113–2.114), after the run, in numpy:
+``kinematics.geodetic.geodetic_columns`` (eqs. 2.113–2.114), after the run, in numpy (a ``vehicle:`` is
+the one tracked body ``vehicle``, at its states x, y, z, ``log/vehicle_pose.py``):
 
     b.latitude b.longitude (°)  b.height (m)  b.ecef_x b.ecef_y b.ecef_z (m)
 
@@ -28,8 +29,16 @@ def navigation_of(compiled: Any):
 def navigation_columns(compiled: Any, run: Any, poses: np.ndarray | None = None) -> dict[str, np.ndarray]:
     """``<body>.latitude`` … for each tracked body (empty without a navigation origin)."""
     navigation = navigation_of(compiled)
-    names = tuple(getattr(compiled.module, "BODY_NAMES", ())) if navigation is not None else ()
-    if not names or len(run.times) == 0:
+    if navigation is None or len(run.times) == 0:
+        return {}
+    from .vehicle_pose import VEHICLE_BODY, vehicle_poses
+
+    vehicle = vehicle_poses(compiled, run)
+    if vehicle is not None:  # a `vehicle:` is the one tracked body, its η gives the NED position
+        poses, names = vehicle[:, None, :], (VEHICLE_BODY,)
+    else:
+        names = tuple(getattr(compiled.module, "BODY_NAMES", ()))
+    if not names:
         return {}
     if poses is None:
         from .rerun_bodies import body_poses

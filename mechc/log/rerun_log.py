@@ -75,6 +75,10 @@ def write_rrd(
     if model is not None and spatial is not False:
         scene = body_scene(model, trajectory, owner_colours(trajectory.state_names, trajectory.observed_names,
                                                             facts, groups))  # fmt: skip
+        if scene is None:  # a `vehicle:` drawn as a body in NED (log/rerun_vehicle.py)
+            from .rerun_vehicle import vehicle_scene
+
+            scene = vehicle_scene(model, trajectory)
     rec = rr.RecordingStream(
         application_id, recording_id=recording_id if recording_id is not None else uuid.uuid4()
     )

@@ -1,5 +1,8 @@
 """Cross-reference pass of ``navigation``: a NED world needs bodies, tracked bodies that exist, gravity down.
 
+A ``vehicle:`` is already in NED (its states x, y, z): it is the one tracked body, named ``vehicle``, and
+``navigation: bodies:`` is refused with it.
+
 With a geodetic origin the world frame of ``bodies`` is North-East-Down (notes §2.17): z points down, so
 gravity, when given, must point along +z (``[0, 0, g]``); a gravity with an upward z component is the
 z-up habit of other models and is refused where it is written. Tracked bodies default to every body on a
@@ -35,6 +38,14 @@ def read_navigation(reader: ExpressionReader, mechanism) -> Navigation | None:
     numbers = [origin.get(k, 0.0) for k in ("latitude", "longitude", "height")]
     if not all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in numbers):
         return None  # pydantic reports it
+    if isinstance(source.data.get("vehicle"), dict):  # the vehicle is the tracked body, its η is NED
+        if data.get("bodies") is not None:
+            reader.diagnostics.append(Diagnostic(
+                "`navigation: bodies:` names bodies of `bodies:`, and a `vehicle:` model has none",
+                source.key_span(("navigation", "bodies")),
+                "remove `bodies:` from `navigation`; the vehicle itself is tracked (`vehicle.latitude` ...)"))
+            return None
+        return Navigation(float(numbers[0]), float(numbers[1]), float(numbers[2]), ("vehicle",))
     bodies_data = source.data.get("bodies")
     if not isinstance(bodies_data, dict) or not bodies_data:
         reader.diagnostics.append(Diagnostic("`navigation` places the world frame of `bodies`, and there are none",
