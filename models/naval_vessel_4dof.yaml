@@ -134,6 +134,9 @@ checks:
       between: [3.485e5, 3.495e5]
   power_residual_below: 1.0e-9        # dE/dt - (power of the non-conservative forces): round-off (tests/test_vehicles.py)
   golden: {dt: 2.0, rtol: 1.0e-6, atol: 1.0e-9}
+navigation:
+  # The Kattegat, open water east of Anholt (Denmark): a plausible trial area for this Danish vessel.
+  origin: {latitude: 56.7, longitude: 11.9, height: 0.0}
 simulate:
   duration: 600.0
   dt: 0.05

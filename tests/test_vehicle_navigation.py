@@ -137,3 +137,34 @@ def test_navigation_bodies_with_a_vehicle_are_refused_where_written():
         validate(load_source_text(text, file="tumbler.yaml"))
     (diagnostic,) = e.value.diagnostics
     assert diagnostic.span.line == 10 and "the vehicle itself is tracked" in diagnostic.hint
+
+
+def test_the_naval_vessel_sails_north_north_east_in_the_kattegat_rolled_and_yawed(compiled_models, tmp_path,
+                                                                                    monkeypatch):
+    """4-DOF (Euler φ, ψ; θ = 0, z = 0): the pose is R_z(ψ) R_x(φ), the track heads for ψ_d = 20° east of north."""
+    pytest.importorskip("rerun")
+    from rerun.chunk import RrdReader
+
+    monkeypatch.delenv("RERUN", raising=False)
+    compiled = compiled_models("naval_vessel_4dof")
+    run = compiled.simulate(duration=200.0)
+    columns = table_columns(run, model=compiled)
+    o = compiled.model.navigation
+    assert (o.latitude, o.longitude) == (56.7, 11.9)
+    x, y = run.column("x"), run.column("y")
+    lat, lon, h = pm.ned2geodetic(x, y, np.zeros_like(x), o.latitude, o.longitude, o.height)
+    np.testing.assert_allclose(columns["vehicle.latitude"], lat, rtol=0, atol=DEGREES)
+    np.testing.assert_allclose(columns["vehicle.longitude"], lon, rtol=0, atol=DEGREES)
+    np.testing.assert_allclose(columns["vehicle.height"], h, rtol=0, atol=METRES)
+    # The last 50 s on the settled heading: the track's bearing on the map is ψ_d = 20° (to 0.5°).
+    late = run.times >= 150.0
+    north = np.radians(np.ptp(columns["vehicle.latitude"][late])) * 6.36e6  # metres per radian here (~N + h)
+    east = np.radians(np.ptp(columns["vehicle.longitude"][late])) * 6.39e6 * np.cos(np.radians(o.latitude))
+    assert np.degrees(np.arctan2(east, north)) == pytest.approx(20.0, abs=0.5)
+    reader = RrdReader(write_rrd(run, tmp_path / "vessel.rrd", model=compiled))
+    poses = read_entity(reader, "/world/vehicle", static=False).sort_by("step")
+    quaternions = np.array([row[0] for row in poses["Transform3D:quaternion"].to_pylist()])
+    phi, psi = run.column("phi"), run.column("psi")
+    assert np.abs(phi).max() > np.radians(0.4)  # it heels in the turn
+    for k in range(0, len(quaternions), 97):
+        np.testing.assert_allclose(_rotation_of_xyzw(quaternions[k]), _rotation_zyx(phi[k], 0.0, psi[k]), atol=1e-6)
