@@ -127,7 +127,8 @@ def test_a_vehicle_without_navigation_is_still_drawn_in_ned(tmp_path, monkeypatc
     run = compiled.simulate(duration=1.0)
     assert not any(k.startswith("vehicle.") for k in table_columns(run, model=compiled))
     reader = RrdReader(write_rrd(run, tmp_path / "plain.rrd", model=compiled))
-    assert list(np.ravel(read_entity(reader, "/world", static=True)["ViewCoordinates:xyz"].to_pylist()[-1])) == [5, 3, 2]
+    coordinates = read_entity(reader, "/world", static=True)["ViewCoordinates:xyz"].to_pylist()[-1]
+    assert list(np.ravel(coordinates)) == [5, 3, 2]
     assert len(read_entity(reader, "/world/vehicle", static=False)) > 0
 
 
@@ -141,7 +142,7 @@ def test_navigation_bodies_with_a_vehicle_are_refused_where_written():
 
 def test_the_naval_vessel_sails_north_north_east_in_the_kattegat_rolled_and_yawed(compiled_models, tmp_path,
                                                                                     monkeypatch):
-    """4-DOF (Euler φ, ψ; θ = 0, z = 0): the pose is R_z(ψ) R_x(φ), the track heads for ψ_d = 20° east of north."""
+    """4-DOF (Euler φ, ψ; θ = 0, z = 0): the pose is R_z(ψ) R_x(φ); the track heads ψ_d = 20° east of north."""
     pytest.importorskip("rerun")
     from rerun.chunk import RrdReader
 

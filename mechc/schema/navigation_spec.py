@@ -16,10 +16,10 @@ class GeodeticOriginSpec(_Spec):
 
 
 class NavigationSpec(_Spec):
-    """The world frame of `bodies` is North-East-Down at `origin` (notes sec. 2.17): x north, y east, z down."""
+    """The world frame of `bodies` (or a `vehicle`'s) is North-East-Down at `origin` (notes sec. 2.17)."""
 
     origin: GeodeticOriginSpec = Field(description="The geodetic origin {latitude, longitude, height} of the NED frame.")
     bodies: list[str] | None = Field(
         None, description="The bodies whose origins get latitude, longitude, height and ECEF outputs and a track on "
-        "the map (default: every body on a free joint)."
+        "the map (default: every body on a free joint). Not with `vehicle:`: the vehicle itself is tracked."
     )
