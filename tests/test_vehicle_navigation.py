@@ -26,14 +26,16 @@ pm = pytest.importorskip("pymap3d")
 DEGREES = 1e-9
 METRES = 1e-6
 
-# A tumbling, coasting ellipsoid: semi-axes (3, 2, 1) m, m = 5 kg -> I = m (b² + c², a² + c², a² + b²) / 5.
+# A tumbling, coasting ellipsoid: semi-axes (3, 2, 1) m, m = 5 kg -> I_C = m (b² + c², a² + c², a² + b²) / 5
+# = diag(5, 10, 13), its centre 0.2 m ahead of B: I_B = I_C + m (rᵀr 𝟙 − r rᵀ) = diag(5, 10.2, 13.2) (eq. 3.42).
 TUMBLER = """\
 mechc: 1
 name: tumbler
 parameters: {m: 5.0}
 vehicle:
   mass: m
-  inertia: [5.0, 10.0, 13.0]
+  centre_of_mass: [0.2, 0, 0]
+  inertia: [5.0, 10.2, 13.2]
   initial: {x: 10.0, y: -4.0, z: -50.0, u: 30.0, v: 20.0, w: -5.0, p: 0.3, q: 1.1, r: 0.4, psi: 0.5}
 navigation:
   origin: {latitude: 63.4305, longitude: 10.3951, height: 12.0}
@@ -100,7 +102,10 @@ def test_the_recording_draws_the_vehicle_at_its_pose_in_ned_and_its_track_on_a_m
         np.testing.assert_allclose(_rotation_of_xyzw(quaternions[k]), _rotation_zyx(phi[k], theta[k], psi[k]),
                                    atol=1e-6)  # fmt: skip
     shape = read_entity(reader, "/world/vehicle/shape", static=True)
-    np.testing.assert_allclose(np.ravel(shape["Ellipsoids3D:half_sizes"].to_pylist()[-1]), [3.0, 2.0, 1.0], rtol=1e-6)
+    half = np.ravel(shape["Ellipsoids3D:half_sizes"].to_pylist()[-1])
+    Q = _rotation_of_xyzw(np.ravel(shape["Ellipsoids3D:quaternions"].to_pylist()[-1]))
+    np.testing.assert_allclose(Q @ np.diag(half**2) @ Q.T, np.diag([9.0, 4.0, 1.0]), atol=1e-5)  # axes 3, 2, 1 m
+    np.testing.assert_allclose(np.ravel(shape["Ellipsoids3D:centers"].to_pylist()[-1]), [0.2, 0, 0], atol=1e-7)
     path = read_entity(reader, "/world/paths/vehicle", static=True)["LineStrips3D:strips"].to_pylist()[-1][0]
     np.testing.assert_allclose(np.array(path), ned, rtol=1e-7, atol=1e-5)
     columns = table_columns(run, model=compiled)
@@ -115,6 +120,17 @@ def test_the_recording_draws_the_vehicle_at_its_pose_in_ned_and_its_track_on_a_m
         if "ViewBlueprint:class_identifier" in table.column_names:
             names.update(str(v[0]) for v in table["ViewBlueprint:class_identifier"].to_pylist() if v)
     assert "Map" in names and "3D" in names, names
+
+
+def test_the_ellipsoid_of_a_rotated_inertia_lies_along_its_principal_axes():
+    from mechc.log.rerun_vehicle import inertia_ellipsoid
+
+    c, s = np.cos(0.7), np.sin(0.7)
+    R = np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]]) @ np.array([[1, 0, 0], [0, c, s], [0, -s, c]])
+    inertia = R @ np.diag([5.0, 10.0, 13.0]) @ R.T  # products of inertia: the ellipsoid (3, 2, 1) turned by R
+    half, axes = inertia_ellipsoid(5.0, inertia)
+    assert np.linalg.det(axes) == pytest.approx(1.0)
+    np.testing.assert_allclose(axes @ np.diag(half**2) @ axes.T, R @ np.diag([9.0, 4.0, 1.0]) @ R.T, atol=1e-12)
 
 
 def test_a_vehicle_without_navigation_is_still_drawn_in_ned(tmp_path, monkeypatch):
@@ -137,7 +153,7 @@ def test_navigation_bodies_with_a_vehicle_are_refused_where_written():
     with pytest.raises(ModelError, match="a `vehicle:` model has none") as e:
         validate(load_source_text(text, file="tumbler.yaml"))
     (diagnostic,) = e.value.diagnostics
-    assert diagnostic.span.line == 10 and "the vehicle itself is tracked" in diagnostic.hint
+    assert diagnostic.span.line == 11 and "the vehicle itself is tracked" in diagnostic.hint
 
 
 def test_the_naval_vessel_sails_north_north_east_in_the_kattegat_rolled_and_yawed(compiled_models, tmp_path,

@@ -3,10 +3,11 @@
 Entities (``world`` has ``ViewCoordinates.FRD``: x north, y east, z down, as a NED world of ``bodies:``)::
 
     world/vehicle           Transform3D per stored row: translation (x, y, z), rotation R_b^n of the attitude
-    world/vehicle/shape     the ellipsoid of its inertia (static, body axes, at the centre of mass)
+    world/vehicle/shape     the ellipsoid of its inertia (static, body axes, at the centre of mass, along the
+                            principal axes of I_C; I_B of ``inertia_about: reference_point`` is moved, eq. 3.42)
     world/paths/vehicle     the whole path of B as one line strip
 
-The ellipsoid is the uniform solid ellipsoid of the same mass and principal moments about B:
+The ellipsoid is the uniform solid ellipsoid of the same mass and principal moments about G (along them):
 a_i² = 5 (I_j + I_k − I_i) / (2 m); a semi-axis the moments leave ≤ 0 (a 4-DOF vessel gives no I_yy)
 is drawn at ``THIN`` of the largest, so the shape stays visible.
 """
@@ -24,9 +25,18 @@ THIN = 0.15  # a degenerate semi-axis, relative to the largest
 COLOUR = (38, 110, 210)
 
 
-def ellipsoid_semi_axes(mass: float, inertia: np.ndarray) -> np.ndarray:
-    """Semi-axes of the solid ellipsoid with mass ``mass`` and diagonal moments ``inertia`` (module docstring)."""
-    moments = np.diag(np.asarray(inertia, dtype=np.float64))
+def inertia_ellipsoid(mass: float, inertia_c: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(semi-axes, R): the solid ellipsoid of ``mass`` with the inertia ``inertia_c`` about its centre, its
+    axes along the principal axes (the columns of R, a proper rotation from body axes)."""
+    moments, axes = np.linalg.eigh(0.5 * (inertia_c + inertia_c.T))
+    if np.linalg.det(axes) < 0:
+        axes[:, 2] = -axes[:, 2]
+    return ellipsoid_semi_axes(mass, moments), axes
+
+
+def ellipsoid_semi_axes(mass: float, moments) -> np.ndarray:
+    """Semi-axes of the solid ellipsoid with mass ``mass`` and principal moments ``moments`` (module docstring)."""
+    moments = np.asarray(moments, dtype=np.float64)
     squares = np.array([moments[1] + moments[2] - moments[0], moments[0] + moments[2] - moments[1],
                         moments[0] + moments[1] - moments[2]]) * 5.0 / (2.0 * mass)  # fmt: skip
     axes = np.sqrt(np.clip(squares, 0.0, None))
@@ -40,6 +50,7 @@ class VehicleScene:
     times: np.ndarray
     semi_axes: np.ndarray
     centre: np.ndarray  # r_G/B in body axes
+    principal: np.ndarray  # columns: the principal axes in body axes
     names: tuple[str, ...] = (VEHICLE_BODY,)
 
     def colour(self, name: str) -> tuple[int, int, int]:
@@ -54,16 +65,18 @@ class VehicleScene:
         import rerun as rr
 
         rec.log("world", rr.ViewCoordinates.FRD, static=True)
+        from ..kinematics.rotation import quaternion_from_matrix
+
+        principal = quaternion_from_matrix(self.principal).reshape(4)  # (x, y, z, w)
         rec.log("world/vehicle/shape", rr.Ellipsoids3D(centers=[self.centre], half_sizes=[self.semi_axes],
-                                                       colors=[COLOUR], fill_mode="solid"), static=True)  # fmt: skip
+                                                       quaternions=[principal], colors=[COLOUR],
+                                                       fill_mode="solid"), static=True)  # fmt: skip
         path = self.poses[:, :3]
         radius = 0.01 * float(self.semi_axes.max())
         rec.log("world/paths/vehicle", rr.LineStrips3D([path], radii=radius, colors=[COLOUR]), static=True)
         nanoseconds = np.round(self.times * 1e9).astype(np.int64).astype("timedelta64[ns]")
         times = [rr.TimeColumn("sim_time", duration=nanoseconds),
                  rr.TimeColumn("step", sequence=np.arange(len(self.times), dtype=np.int64))]  # fmt: skip
-        from ..kinematics.rotation import quaternion_from_matrix
-
         quaternions = quaternion_from_matrix(self.poses[:, 3:].reshape(-1, 3, 3)).reshape(-1, 4)  # (x, y, z, w)
         rec.send_columns("world/vehicle", indexes=times,
                          columns=rr.Transform3D.columns(translation=path, quaternion=quaternions))
@@ -82,5 +95,10 @@ def vehicle_scene(compiled: Any, run: Any) -> VehicleScene | None:
     centre = [_evaluate(e, values) for e in section.centre_of_mass]
     if mass is None or not mass > 0 or None in centre or any(None in row for row in inertia):
         return None
-    return VehicleScene(vehicle_poses(compiled, run), np.asarray(run.times, dtype=np.float64),
-                        ellipsoid_semi_axes(mass, np.array(inertia)), np.array(centre))  # fmt: skip
+    inertia_c = np.array(inertia, dtype=np.float64)
+    if section.inertia_about == "reference_point":  # I_C = I_B + m (r rᵀ − rᵀr 𝟙) (eq. 3.42)
+        r = np.array(centre)
+        inertia_c = inertia_c + mass * (np.outer(r, r) - (r @ r) * np.eye(3))
+    semi_axes, principal = inertia_ellipsoid(mass, inertia_c)
+    return VehicleScene(vehicle_poses(compiled, run), np.asarray(run.times, dtype=np.float64), semi_axes,
+                        np.array(centre), principal)  # fmt: skip
