@@ -183,5 +183,10 @@ def test_the_naval_vessel_sails_north_north_east_in_the_kattegat_rolled_and_yawe
     quaternions = np.array([row[0] for row in poses["Transform3D:quaternion"].to_pylist()])
     phi, psi = run.column("phi"), run.column("psi")
     assert np.abs(phi).max() > np.radians(0.4)  # it heels in the turn
+    shape = read_entity(reader, "/world/vehicle/shape", static=True)
+    half = np.ravel(shape["Ellipsoids3D:half_sizes"].to_pylist()[-1])
+    Q = _rotation_of_xyzw(np.ravel(shape["Ellipsoids3D:quaternions"].to_pylist()[-1]))
+    longest = Q[:, np.argmax(half)]
+    assert abs(longest[0]) > 0.99 and 2 * half.max() == pytest.approx(48.66, abs=0.01)  # along x: the ship is 51.5 m
     for k in range(0, len(quaternions), 97):
         np.testing.assert_allclose(_rotation_of_xyzw(quaternions[k]), _rotation_zyx(phi[k], 0.0, psi[k]), atol=1e-6)

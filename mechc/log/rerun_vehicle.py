@@ -9,7 +9,9 @@ Entities (``world`` has ``ViewCoordinates.FRD``: x north, y east, z down, as a N
 
 The ellipsoid is the uniform solid ellipsoid of the same mass and principal moments about G (along them):
 a_i² = 5 (I_j + I_k − I_i) / (2 m); a semi-axis the moments leave ≤ 0 (a 4-DOF vessel gives no I_yy)
-is drawn at ``THIN`` of the largest, so the shape stays visible.
+is drawn at ``THIN`` of the largest, so the shape stays visible. A vehicle that does not pitch (4-DOF,
+3-DOF) has no I_yy: it is drawn as slender, I_yy = I_zz about G (Blanke and Christensen's vessel
+becomes 48.6 m x 7.4 m x 7.4 m; the ship is 51.5 m long, 8.6 m wide).
 """
 
 from __future__ import annotations
@@ -99,6 +101,9 @@ def vehicle_scene(compiled: Any, run: Any) -> VehicleScene | None:
     if section.inertia_about == "reference_point":  # I_C = I_B + m (r rᵀ − rᵀr 𝟙) (eq. 3.42)
         r = np.array(centre)
         inertia_c = inertia_c + mass * (np.outer(r, r) - (r @ r) * np.eye(3))
+    if "q" not in section.dof:  # a vehicle that does not pitch leaves I_yy unused: drawn slender, I_yy = I_zz
+        inertia_c[1, :] = inertia_c[:, 1] = 0.0
+        inertia_c[1, 1] = inertia_c[2, 2]
     semi_axes, principal = inertia_ellipsoid(mass, inertia_c)
     return VehicleScene(vehicle_poses(compiled, run), np.asarray(run.times, dtype=np.float64), semi_axes,
                         np.array(centre), principal)  # fmt: skip
