@@ -74,7 +74,7 @@ def cross_reference(source: SourceDocument, diagnostics: list[Diagnostic]) -> Re
     checks.named("definitions", references.definitions)
     checks.named("inputs", references.inputs)
     reader.after_read = checks.check
-    references.tables = read_tables(reader, names, signals, _tables_used(references, names["tables"]))
+    references.tables = read_tables(reader, names, signals, _names_used(references, names["tables"]))
     references.energies = _read_energies(reader, signals)
     if "potential" in references.energies:
         _refuse_rates_in_potential(reader, references, rates)
@@ -85,8 +85,8 @@ def cross_reference(source: SourceDocument, diagnostics: list[Diagnostic]) -> Re
     _check_simulation(source, simulate, diagnostics)
     check_sweep_section(source, diagnostics)
     sections = read_hamiltonian_sections(reader, names, signals, references.initial_values.values)
-    references.constraints = read_constraints(reader, names, signals, rate_use=_rates_used(references, rates))
-    carriers = rates | {name for name, used in _rates_used(references, rates).items() if used}
+    references.constraints = read_constraints(reader, names, signals, rate_use=_names_used(references, rates))
+    carriers = rates | {name for name, used in _names_used(references, rates).items() if used}
     references.mechanism = read_mechanism(reader, names, signals, carriers)
     references.navigation = read_navigation(reader, references.mechanism)
     if references.mechanism is not None and not diagnostics:
@@ -226,23 +226,12 @@ def _named_expressions(
     return {name: parsed[name] for name in topological_order(uses)}
 
 
-def _rates_used(references: References, rates: set[str]) -> dict[str, set[str]]:
-    """For each definition and input, the rates it depends on, directly or through others."""
+def _names_used(references: References, names: set[str]) -> dict[str, set[str]]:
+    """For each definition and input, which of ``names`` (rates, tables) it uses, directly or through others."""
     depends: dict[str, set[str]] = {}
     for named in (references.definitions, references.inputs):
         for name, expression in named.items():  # dependency order: what it uses is done
-            depends[name] = set(expression.names & rates)
-            for used in expression.names - {name}:
-                depends[name] |= depends.get(used, set())
-    return depends
-
-
-def _tables_used(references: References, tables: set[str]) -> dict[str, set[str]]:
-    """For each definition and input, the tables it uses, directly or through others."""
-    depends: dict[str, set[str]] = {}
-    for named in (references.definitions, references.inputs):
-        for name, expression in named.items():  # dependency order: what it uses is done
-            depends[name] = set(expression.names & tables)
+            depends[name] = set(expression.names & names)
             for used in expression.names - {name}:
                 depends[name] |= depends.get(used, set())
     return depends
@@ -250,7 +239,7 @@ def _tables_used(references: References, tables: set[str]) -> dict[str, set[str]
 
 def _refuse_rates_in_potential(reader: ExpressionReader, references: References, rates: set[str]) -> None:
     """V(t, q): a rate used directly, or through a definition or input, is refused."""
-    rate_use = _rates_used(references, rates)
+    rate_use = _names_used(references, rates)
     potential = references.energies["potential"]
     loc = ("lagrangian", "potential")
     hint = "V may depend only on `t` and the coordinates; put terms with rates in `kinetic`, or write `L`"
