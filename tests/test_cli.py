@@ -160,6 +160,7 @@ LIGHT_VALIDATE_MODELS = [
     "double_pendulum_ida_pbc",  # controller on a Lagrangian plant
     "pendulum_cartesian",  # constraints
     "planar_manipulator",  # bodies
+    "aircraft_navion",  # vehicle: with a trim: section, whose names validation checks
 ]
 
 

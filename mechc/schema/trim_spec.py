@@ -1,7 +1,8 @@
 """The ``trim:`` section: an operating point where chosen state derivatives vanish (``mechc trim``).
 
-Names are checked against the compiled model when trimming (``mechc.linearize.trim``), with
-their locations in the file; validation checks the structure only.
+Validation checks its names against the state vector, inputs and parameters and that the problem
+is square (``trim_names.py``, before any derivation); the solve (``mechc.linearize.trim``) refuses
+what only numbers show (a singular problem, no convergence), located here too.
 """
 
 from __future__ import annotations

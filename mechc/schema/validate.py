@@ -15,6 +15,7 @@ from .cross_reference import References, cross_reference
 from .model import FORMAT_VERSION, CoordinateSpec, ModelSpec, OutputSpec, ParameterSpec
 from .names import rate_name
 from .pydantic_errors import diagnostics_from_validation_error
+from .trim_names import trim_diagnostics
 from .valid_model import Coordinate, Parameter, SimulationSettings, ValidModel
 
 
@@ -31,7 +32,10 @@ def validate(source: SourceDocument) -> ValidModel:
     if diagnostics or spec is None:
         raise ModelError(_in_file_order(diagnostics))
     assert references.dynamics is not None, "a model without problems has a dynamics spec"
-    return _valid_model(spec, source, references)
+    model = _valid_model(spec, source, references)
+    if problems := trim_diagnostics(model):  # names of the state vector: known once the rest is valid
+        raise ModelError(_in_file_order(problems))
+    return model
 
 
 def _require_known_version(source: SourceDocument) -> None:

@@ -1,6 +1,5 @@
-# expect: 24:21: `thta` is not a state
+# expect: 23:21: `thta` is not a state
 # hint: did you mean `theta`?
-# stage: trim
 mechc: 1
 name: driven_pendulum
 parameters:

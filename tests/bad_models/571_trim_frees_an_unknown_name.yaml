@@ -1,6 +1,5 @@
-# expect: 25:10: `tau_0` is not a state, input or parameter
+# expect: 24:10: `tau_0` is not a state, input or parameter
 # hint: did you mean `tau`?
-# stage: trim
 mechc: 1
 name: driven_pendulum
 parameters:

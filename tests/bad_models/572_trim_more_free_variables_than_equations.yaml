@@ -1,5 +1,5 @@
 # expect: 24:3: 2 free variables for 1 equation; it must be square
-# stage: trim
+# hint: remove 1 of `theta`, `tau` from `free`, or add 1 state to `zero`
 mechc: 1
 name: driven_pendulum
 parameters:

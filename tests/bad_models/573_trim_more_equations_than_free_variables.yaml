@@ -1,5 +1,5 @@
 # expect: 24:3: 1 free variable for 2 equations; it must be square
-# stage: trim
+# hint: free 1 more of `theta`, `theta_dot`
 mechc: 1
 name: driven_pendulum
 parameters:
