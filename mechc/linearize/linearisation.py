@@ -64,8 +64,9 @@ def linearize(compiled, *, x=None, t: float = 0.0, parameters=None, cache_dir=No
     C, D = J[n : n + n_out, :n], J[n : n + n_out, columns]
     state_names = tuple(module.STATE_NAMES)
     reduced_from, basis = (), None
-    if module.INVARIANTS and attitude_error.applies(compiled, module):  # 3 attitude errors for a quaternion
-        reduced, T, P, T_dot = attitude_error.attitude_error_basis(state_names, x, value[:n])
+    if attitude_error.applies(compiled, module):  # 3 attitude errors for each quaternion
+        reduced, T, P, T_dot = attitude_error.attitude_error_basis(state_names, x, value[:n],
+                                                                   attitude_error.quaternion_blocks(module))
         A, B, C = P @ (A @ T - T_dot), P @ B, C @ T
         reduced_from, state_names, basis = state_names, reduced, T
     elif module.INVARIANTS:
@@ -93,7 +94,7 @@ def _state_unit(state: str, units: dict) -> str | None:
     """A coordinate's unit, or unit/s for its rate ``q_dot``."""
     if state in units:
         return units[state]
-    if state in attitude_error.ERROR_NAMES:
+    if attitude_error.is_error_state(state):
         return "rad"
     if state.endswith("_dot") and state[:-4] in units:
         return f"{units[state[:-4]]}/s"
