@@ -163,6 +163,31 @@ def test_a_dask_cluster_of_two_processes_gives_the_local_table(compiled_models):
     assert remote.drop_columns(["wall_time"]).equals(local.drop_columns(["wall_time"]))
 
 
+def test_dask_keeps_the_trajectories_and_the_recording_of_a_local_sweep(tmp_path):
+    """--trajectories and --out-rrd with --dask local: the runs come back from the workers with their chunk and the
+    client writes the dataset and the recording; the kept runs are the local sweep's, number for number."""
+    pytest.importorskip("distributed")
+    import pyarrow.dataset as ds
+
+    def sweep(name, *extra):
+        out, folder, rrd = tmp_path / f"{name}.parquet", tmp_path / f"{name}_runs", tmp_path / f"{name}.rrd"
+        result = CliRunner().invoke(app, ["sweep", str(MODELS / "pendulum.yaml"), "--grid", "l=linspace:0.5,2,6",
+                                          "--draw", "theta=uniform:0.1,0.5", "--runs", "2", "--seed", "3",
+                                          "--duration", "0.5", "--out", str(out), "--trajectories", str(folder),
+                                          "--out-rrd", str(rrd), "--rrd-runs", "1,4,11", "-q", *extra])  # fmt: skip
+        assert result.exit_code == 0, result.output
+        runs = ds.dataset(folder, partitioning="hive").to_table().sort_by([("run", "ascending"), ("t", "ascending")])
+        assert rrd.stat().st_size > 0
+        return _table(out), runs
+
+    local_table, local_runs = sweep("local")
+    dask_table, dask_runs = sweep("dask", "--dask", "local")
+    assert dask_table.num_rows == 12 and sorted(set(dask_runs.column("run").to_pylist())) == list(range(12))
+    assert dask_table.drop_columns(["wall_time"]).equals(local_table.drop_columns(["wall_time"]))
+    assert dask_runs.equals(local_runs)
+    assert not [p for p in tmp_path.rglob("*") if p.name.endswith(".tmp")]
+
+
 def test_bad_options_are_refused_with_exit_2_before_anything_runs(tmp_path):
     out = tmp_path / "rows.parquet"
     for options, message in ((["--grid", "l=linspace:0.5,2"], "`linspace` takes [start, stop, n]"),

@@ -193,16 +193,14 @@ def _execute(session, timer, out_console, out, trajectories, out_rrd, rrd_runs, 
         if dask is not None:
             from ..sweep.distributed import client_for, run_on_dask
 
-            if dataset is not None or out_rrd is not None:
-                from ..errors import SimulationError
-
-                raise SimulationError("--trajectories and --out-rrd keep runs in this process: run them without --dask")
             client = client_for(dask)
+            keeping = dataset is not None or bool(chosen_rrd)
             try:
                 with progress:
                     table, interrupted = run_on_dask(client, compiled, plan, summaries=session.summaries,
                                                      options={**session.options, "threads": threads},
-                                                     progress=progress.update)  # fmt: skip
+                                                     progress=progress.update, keep=keep if keeping else None,
+                                                     keep_runs=wants)  # fmt: skip
                 if interrupted:
                     print("Interrupted: writing the rows of every finished chunk.", file=sys.stderr)
             finally:
