@@ -179,6 +179,13 @@ def test_free_body_jacobian_agrees_with_a_central_difference_in_the_error_coordi
 
 
 def test_heavy_top_is_linearised_in_its_attitude_error():
+    from typer.testing import CliRunner
+
+    from mechc.cli import app
+
+    result = CliRunner().invoke(app, ["linearize", str(MODELS / "heavy_top.yaml")])
+    assert result.exit_code == 0, result.output
+    assert "quaternions as attitude errors: in the independent states top_attitude_error_x" in result.output
     compiled = compile_model(MODELS / "heavy_top.yaml")
     x0 = np.array(compiled.initial_state)
     lin = linearize(compiled, x=x0)

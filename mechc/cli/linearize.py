@@ -170,7 +170,10 @@ def format_linear_model(model) -> str:
     units = [f"{n} [{u}]" if u else n for n, u in zip(model.state_names, model.state_units)]
     lines = [f"linear model of {model.model} at t = {model.t:g}: " + ", ".join(f"{k} = {v:.6g}" for k, v in model.x.items())]
     if model.reduced_from:
-        lines.append(f"constrained: in the independent states {', '.join(model.state_names)}")
+        from ..linearize.attitude_error import is_error_state
+
+        what = "quaternions as attitude errors" if any(map(is_error_state, model.state_names)) else "constrained"
+        lines.append(f"{what}: in the independent states {', '.join(model.state_names)}")
     lines.append("states: " + ", ".join(units))
     lines += block("A", model.A, model.state_names, model.state_names)
     lines += block("B", model.B, model.state_names, model.input_names)
