@@ -10,7 +10,8 @@ and a header::
 ``validate`` files are checked by validation alone; ``derive`` files pass
 validation and are refused by the physical checks of derivation (mass matrix,
 kinetic energy), through ``compile_model``; ``check`` files compile and are refused
-by reading their ``checks:`` against the compiled columns (``mechc check``); ``trim`` files are refused
+by reading their ``checks:`` against the compiled columns (``mechc check``), ``sweep`` files by
+reading their ``sweep.summaries`` against them (``mechc sweep``); ``trim`` files are refused
 by ``mechc trim`` and ``equilibrium`` files by ``mechc linearize --equilibrium``. Every file also exits with code 2,
 without a traceback, from the command line.
 """
@@ -80,6 +81,13 @@ def _refuse(path: Path, stage: str) -> None:
         from mechc.regression.read import read_checks
 
         read_checks(compile_model(path))
+    elif stage == "sweep":  # the model's `sweep.summaries`, read against the compiled columns by `mechc sweep`
+        from mechc.pipeline import compile_model
+        from mechc.sweep.api import _model_summaries
+        from mechc.sweep.summaries import summary_function
+
+        compiled = compile_model(path)
+        summary_function(compiled, _model_summaries(compiled))
     elif stage in ("trim", "equilibrium"):  # refused by `mechc trim` / `mechc linearize --equilibrium`
         from mechc.linearize import linearize, trim
         from mechc.pipeline import compile_model
@@ -119,7 +127,8 @@ def test_bad_model_is_reported_where_its_header_says(path: Path):
 
     from mechc.cli import app
 
-    command = {"validate": ["validate"], "trim": ["trim"], "equilibrium": ["linearize", "--equilibrium"]}.get(expected.stage, ["check"])
+    command = {"validate": ["validate"], "trim": ["trim"], "equilibrium": ["linearize", "--equilibrium"],
+               "sweep": ["sweep"]}.get(expected.stage, ["check"])
     result = CliRunner().invoke(app, [command[0], str(path), *command[1:]])
     assert result.exit_code == 2, result.output
     assert "Traceback" not in result.output and f"{path}:{expected.line}:{expected.column}:" in result.output

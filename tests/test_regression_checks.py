@@ -330,3 +330,56 @@ def test_reference_sections_are_only_those_the_model_sets():
     assert changed_sections(recorded, sections) == []
     edited = dict(sections, lagrangian="0" * 16)
     assert changed_sections(recorded, edited) == ["lagrangian"]
+
+
+_BODY_CHECKS = """\
+    - name: ball_ground_track          # no force across gravity: |(x, y)| = |v0_xy| t = sqrt(30^2 + 20^2) t
+      quantity: sqrt(ball.x**2 + ball.y**2)
+      equals: sqrt(30**2 + 20**2)*t
+      rtol: 1.0e-9
+      atol: 1.0e-9
+    - name: ball_falls_as_g_t2_over_2  # z + 40 t = -1.5 + g t^2 / 2, the body origin against its closed form
+      quantity: ball.z + 40*t
+      equals: -1.5 + g*t**2/{half}
+      rtol: 1.0e-9
+      atol: 1.0e-9
+    - name: ball_apex                  # the highest point of the body, a reduction of a body expression
+      quantity: -ball.z
+      reduction: max
+      equals: 1.5 + 40**2/(2*g)
+      atol: 2.0e-4
+    - name: ball_spin_is_its_body_rate
+      quantity: ball.wz - ball.body_wz + ball.wx**2 + ball.wy**2
+      equals: 0
+      atol: 1.0e-9
+"""
+
+
+def test_body_columns_inside_check_expressions_follow_the_projectiles_closed_form(tmp_path):
+    """A ball thrown in NED (z down) from r0 = (0, 0, -1.5) m at v0 = (30, 20, -40) m/s: its body
+    origin is r0 + v0 t + g t²/2 e_z (notes sec. 2.17), read through the body columns `ball.*`."""
+    from mechc.regression import check_model
+
+    anchor = "    - name: energy_conserved              # E = m |v0|^2/2"
+    path = _copy(tmp_path, "projectile_ned", anchor, _BODY_CHECKS.format(half=2) + anchor)
+    report = check_model(path)
+    assert report.error is None, report.error
+    results = {r.name: r for r in report.results}
+    for name in ("ball_ground_track", "ball_falls_as_g_t2_over_2", "ball_apex", "ball_spin_is_its_body_rate"):
+        assert results[name].passed, results[name].message
+    assert results["ball_apex"].value == pytest.approx(1.5 + 40**2 / (2 * 9.81), abs=2e-4)
+    # The wrong closed form (g t² instead of g t²/2) fails that check, by g t²/2 at the landing (329 m).
+    broken = check_model(_copy(tmp_path, "projectile_ned", anchor, _BODY_CHECKS.format(half=1) + anchor))
+    failed = {r.name: r for r in broken.results if not r.passed}
+    assert set(failed) == {"ball_falls_as_g_t2_over_2"}, [r.message for r in failed.values()]
+    assert "breaks the bound" in failed["ball_falls_as_g_t2_over_2"].message
+
+
+def test_an_unknown_body_column_inside_a_check_expression_is_located_and_lists_the_columns(tmp_path):
+    anchor = "    - name: energy_conserved              # E = m |v0|^2/2"
+    check = "    - {name: low, quantity: 2*ball.zz, reduction: max, below: 0}\n"
+    path = _copy(tmp_path, "projectile_ned", anchor, check + anchor)
+    result = _check(str(path))
+    assert result.exit_code == 2
+    assert f"{path}:" in result.output and "unknown column `ball.zz`" in result.output
+    assert "did you mean `ball.z`?" in result.output and "for each body (`ball`): `.x`, `.y`, `.z`" in result.output

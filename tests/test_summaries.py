@@ -135,3 +135,31 @@ def test_a_body_column_is_read_by_name_and_a_wrong_one_gets_a_hint():
     assert not diagnostics and summary.quantity.expression is None and summary.quantity.text == "rod.x"
     _, diagnostics = _read("  - {name: a, quantity: rod.xx, reduction: max}\n", columns)
     assert diagnostics[0].message == "unknown column `rod.xx`" and "did you mean `rod.x`?" in diagnostics[0].hint
+
+
+def test_body_columns_are_names_inside_expressions_and_a_wrong_one_lists_the_columns():
+    """A rod of length 2 turning at ω = 3 about z from the pivot: its tip is at 2 (cos ωt, sin ωt)."""
+    times = np.linspace(0.0, 2.0, 201)
+    columns = {"t": times, "theta": 3.0 * times, "rod.x": 2.0 * np.cos(3.0 * times), "rod.y": 2.0 * np.sin(3.0 * times)}
+    run = RunData(times, columns, {"l": 2.0})
+    (summary,), diagnostics = _read("  - {name: a, quantity: 'rod.x**2 + rod.y**2 - l**2', reduction: max_abs}\n",
+                                    tuple(columns), ("l",))  # fmt: skip
+    assert not diagnostics, [d.message for d in diagnostics]
+    assert summary.quantity.expression.names == {"rod.x", "rod.y", "l"}
+    assert summary.evaluate(run) == pytest.approx(0.0, abs=1e-14)
+    (summary,), _ = _read("  - {name: a, quantity: 'rod.y - l*sin(theta)'}\n", tuple(columns), ("l",))
+    assert np.max(np.abs(summary.evaluate(run))) == pytest.approx(0.0, abs=1e-15)
+    _, diagnostics = _read("  - {name: a, quantity: 'rod.y - l*sin(thta)', reduction: max}\n", tuple(columns), ("l",))
+    assert diagnostics[0].message == "unknown name `thta`" and (diagnostics[0].span.line, diagnostics[0].span.column) == (2, 40)
+    assert "did you mean `theta`?" in diagnostics[0].hint and "the columns are: `theta`; for each body (`rod`): `.x`, `.y`" in diagnostics[0].hint
+    _, diagnostics = _read("  - {name: a, quantity: '2*rod.z', reduction: max}\n", tuple(columns), ("l",))
+    assert diagnostics[0].message == "unknown column `rod.z`" and diagnostics[0].span.column == 28
+    assert "for each body (`rod`)" in diagnostics[0].hint
+
+
+def test_model_expressions_still_refuse_attribute_access():
+    from mechc.expr import ExpressionError, parse_expression
+
+    with pytest.raises(ExpressionError, match="attribute access `rod.x` is not allowed"):
+        parse_expression("1 + rod.x", names={"rod", "x"})
+    assert parse_expression("1 + rod.x", names={"rod.x"}).names == {"rod.x"}

@@ -186,3 +186,24 @@ def test_state_only_summaries_skip_the_observed_quantities_and_give_the_same_val
         np.testing.assert_array_equal(kept[k].states, alone.states)
         assert result.summaries[k, 0] == float(np.max(np.abs(alone.column("theta2"))))
         assert result.summaries[k, 1] == float(np.max(l2 * np.sin(alone.column("theta1"))))
+
+
+def test_sweep_summaries_read_body_columns_and_the_lambda_aliases(compiled_models):
+    """The rod pendulum released at rest at θ0 = 0.3: at the bottom ω_z = θ̇ is the largest, with
+    I_pivot θ̇² / 2 = m g (l/2)(1 − cos θ0), I_pivot = m l²/3: max |rod.wz| = sqrt(3 g (1 − cos θ0) / l)
+    (rows 10 ms apart: within ½ ω² (5 ms)² = 2e-4 of it). The rolling cylinder's no-slip force is
+    λ = −m g sin α / 2 (notes eq. 4.107) at every row, whatever α."""
+    rod = compiled_models("rigid_rod_pendulum")
+    table = rod.sweep(parameters={"l": [0.5, 0.9]}, duration=2.0, summaries=[
+        {"name": "spin", "quantity": "rod.wz", "reduction": "max_abs"},
+        {"name": "spin_is_rate", "quantity": "rod.wz - theta_dot", "reduction": "max_abs"}])  # fmt: skip
+    for k, l in enumerate((0.5, 0.9)):
+        assert table.column("spin")[k].as_py() == pytest.approx(math.sqrt(3 * 9.81 * (1 - math.cos(0.3)) / l), rel=3e-4)
+        assert table.column("spin_is_rate")[k].as_py() == pytest.approx(0.0, abs=1e-12)
+    cylinder = compiled_models("cylinder_on_slope_dependent")
+    summaries = [{"name": "force", "quantity": "lambda_no_slip / (m*g*sin(alpha))", "reduction": "mean"}]
+    from mechc.sweep.summaries import summary_function
+
+    assert summary_function(cylinder, summaries)[2] is True  # λ is observed: those runs keep their observed columns
+    table = cylinder.sweep(parameters={"alpha": [0.2, 0.4]}, summaries=summaries)
+    np.testing.assert_allclose(table.column("force").to_numpy(), -0.5, rtol=1e-6)

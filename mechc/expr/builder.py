@@ -89,6 +89,8 @@ class TreeBuilder:
             return Unary(symbol, self._value(node.operand, depth + 1), **where)
         if isinstance(node, ast.Call):
             return self._call(node, depth, where)
+        if isinstance(node, ast.Attribute) and isinstance(node.value, ast.Name):
+            return self._dotted(node, where)
         generic = (f"`{type(node).__name__}` is not allowed in expressions", None)
         message, hint = refusals.NODES.get(type(node), generic)
         self._fail(node, message.replace("{source}", self._source(node)), hint)
@@ -149,7 +151,21 @@ class TreeBuilder:
             example = "where(x > 0, x, 0)" if name == CONDITIONAL else f"{name}(x)"
             self._fail(node, f"`{name}` is a function; call it with arguments", f"e.g. `{example}`")
         known = set(self._variables.declared) | {TIME} | set(CONSTANTS) | set(FUNCTIONS)
-        self._fail(node, f"unknown name `{name}`", refusals.did_you_mean(name, known))
+        offset, length = self._positions.node_span(node)
+        raise ExpressionError(f"unknown name `{name}`", offset, length, refusals.did_you_mean(name, known), name=name)
+
+    def _dotted(self, node: ast.Attribute, where: dict[str, int]) -> Name:
+        """``body.x``: one name when it is declared (the body columns a summary reads), else refused."""
+        self._require_ascii(node)
+        name = f"{node.value.id}.{node.attr}"  # type: ignore[attr-defined]
+        if name in self._variables:
+            self.used.add(name)
+            return Name(name, **where)
+        dotted = [n for n in self._variables.declared if "." in n]
+        if not dotted:  # no column of this kind here: model expressions have no attributes
+            self._fail(node, f"attribute access `{self._source(node)}` is not allowed")
+        raise ExpressionError(f"unknown column `{name}`", where["offset"], where["length"],
+                              refusals.did_you_mean(name, dotted), name=name)  # fmt: skip
 
     def _require_ascii(self, node: ast.AST) -> None:
         # Python reads identifiers in NFKC form, so check the text, not node.id.

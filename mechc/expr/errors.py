@@ -13,8 +13,10 @@ class ExpressionError(MechcError, ValueError):
     offending text in the model file (``SourceDocument.text_span``).
     """
 
-    def __init__(self, message: str, offset: int = 0, length: int = 1, hint: str | None = None):
+    def __init__(self, message: str, offset: int = 0, length: int = 1, hint: str | None = None, *,
+                 name: str | None = None):  # fmt: skip
         self.message = message
+        self.name = name  # the unknown name, when that is what is wrong
         self.offset = max(0, offset)
         self.length = max(0, length)
         self.hint = hint

@@ -15,6 +15,8 @@ from ..errors import Diagnostic, ModelError
 from ..schema.checks_spec import DEFAULT_POWER_RESIDUAL
 from ..schema.expressions import ExpressionReader
 from ..summaries import SummaryContext, read_summary
+from ..summaries.columns import columns_hint
+from ..summaries.columns import run_columns as run_columns
 from .bounds import BOUND_KEYS, EQUALS_ATOL, EQUALS_RTOL, Above, Below, Between, Equals
 from .check import Check
 from .defaults import FINITE_CHECK, POWER_CHECK
@@ -40,20 +42,6 @@ class ModelChecks:
     golden: GoldenSettings | None
     power_bound: float
     line: int  # where the defaults are reported: the `checks:` key, else the model's `name`
-
-
-def run_columns(compiled: Any) -> tuple[str, ...]:
-    """Every column a check may name: ``t``, the state, the observed quantities, ``lambda_<c>``, body columns."""
-    from ..log.body_columns import body_column_names
-    from ..schema.dynamics import constraints_of
-
-    names = ("t",) + tuple(compiled.state_names) + tuple(compiled.observed_names)
-    constraints = tuple(c.name for c in constraints_of(compiled.model.dynamics))
-    names += tuple(f"lambda_{c}" for c in constraints if c in compiled.observed_names)
-    rates = any(name.endswith("_dot") for name in compiled.state_names)
-    for body in getattr(compiled.module, "BODY_NAMES", ()):
-        names += body_column_names(body, rates=rates)
-    return names
 
 
 def read_checks(compiled: Any) -> ModelChecks:
@@ -171,7 +159,7 @@ def _golden(reader: ExpressionReader, data: dict, context: SummaryContext, compi
     signals = tuple(spec.signals) if spec.signals is not None else tuple(compiled.state_names)
     for index, signal in enumerate(signals if spec.signals is not None else ()):
         if signal not in context.columns or signal == "t":
-            hint = did_you_mean(signal, context.columns) or f"the columns are: {', '.join(context.columns[1:])}"
+            hint = did_you_mean(signal, context.columns) or columns_hint(context.columns)
             reader.diagnostics.append(Diagnostic(f"unknown column `{signal}` in the golden signals",
                                                  reader.source.span(loc + ("signals", index)), hint))  # fmt: skip
     dt = float(spec.dt) if spec.dt is not None else float(compiled.settings.dt)

@@ -117,18 +117,12 @@ def _simulate(compiled: Any, options: RunOptions, report: ModelReport):
 
 
 def _extra_columns(compiled: Any, run: Any, checks: Any) -> dict:
-    """``lambda_<c>`` aliases of the multipliers, and the body columns when a check or signal names one."""
-    from ..schema.dynamics import constraints_of
+    """``lambda_<c>`` aliases of the multipliers, and the body columns when a check or signal reads one."""
+    from ..summaries.columns import columns_read, extra_columns
 
-    extra = {f"lambda_{c.name}": run.column(c.name) for c in constraints_of(compiled.model.dynamics)
-             if c.name in run.observed_names}  # fmt: skip
-    wanted = [c.summary.quantity.text for c in checks.checks if c.summary.quantity is not None]
-    wanted += list(checks.golden.signals) if checks.golden is not None else []
-    if any("." in name for name in wanted):
-        from ..log.body_columns import body_columns
-
-        extra.update(body_columns(compiled, run))
-    return extra
+    wanted = columns_read(c.summary.quantity for c in checks.checks)
+    wanted |= set(checks.golden.signals) if checks.golden is not None else set()
+    return extra_columns(compiled, run, wanted)
 
 
 def _golden(path, compiled, data, run, settings, options, report, golden) -> list[CheckResult]:

@@ -27,16 +27,23 @@ class ExpressionReader:
         self.after_read: Callable[[tuple, Expression], None] | None = None
 
     def read(
-        self, loc: tuple, value: Any, names: Collection[str], *, allow_comparisons: bool = False
+        self, loc: tuple, value: Any, names: Collection[str], *, allow_comparisons: bool = False,
+        unknown_hint: Callable[[str], str] | None = None,
     ) -> Expression | None:
-        """The parsed expression at ``loc``, or ``None`` (and a diagnostic) if it is refused."""
+        """The parsed expression at ``loc``, or ``None`` (and a diagnostic) if it is refused.
+
+        ``unknown_hint(name)`` adds to the hint of an unknown name (e.g. the columns there are).
+        """
         if not is_expression_value(value):
             return None
         try:
             expression = parse_expression(value, names=names, allow_comparisons=allow_comparisons)
         except ExpressionError as error:
             span = self.source.text_span(loc, error.offset, error.length)
-            self.diagnostics.append(Diagnostic(error.message, span, error.hint))
+            hint = error.hint
+            if error.name is not None and unknown_hint is not None:
+                hint = " ".join(filter(None, [hint, unknown_hint(error.name)]))
+            self.diagnostics.append(Diagnostic(error.message, span, hint))
             return None
         if self.after_read is not None:
             self.after_read(loc, expression)

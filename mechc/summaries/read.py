@@ -12,7 +12,6 @@ given in :class:`SummaryContext`, with *did you mean* hints.
 
 from __future__ import annotations
 
-import re
 from dataclasses import dataclass
 from typing import Any, Collection
 
@@ -20,11 +19,11 @@ from ..errors import Diagnostic
 from ..expr.refusals import did_you_mean
 from ..schema.expressions import ExpressionReader
 from ..schema.names import NAME_PATTERN
+from .columns import columns_hint
 from .reductions import REDUCTIONS, reduction_forms
 from .summary import Quantity, Summary
 
 SUMMARY_KEYS = ("name", "quantity", "reduction")
-_DOTTED = re.compile(r"[A-Za-z][A-Za-z0-9_]*\.[A-Za-z][A-Za-z0-9_]*")
 
 
 @dataclass(frozen=True)
@@ -37,7 +36,12 @@ class SummaryContext:
 
     @property
     def expression_names(self) -> set[str]:
-        return {c for c in self.columns if c != "t" and "." not in c} | set(self.parameters)
+        """What an expression may name besides ``t``: every column (body columns ``link1.x`` too) and parameter."""
+        return {c for c in self.columns if c != "t"} | set(self.parameters)
+
+    def unknown_hint(self, name: str) -> str:
+        """What to add to the hint of an unknown name: the columns there are."""
+        return columns_hint(self.columns)
 
 
 def read_summary(reader: ExpressionReader, loc: tuple, item: Any, context: SummaryContext, *,
@@ -77,16 +81,14 @@ def read_summary(reader: ExpressionReader, loc: tuple, item: Any, context: Summa
 
 
 def read_quantity(reader: ExpressionReader, loc: tuple, value: Any, context: SummaryContext) -> Quantity | None:
-    """A column name as it is (also a body column ``link1.x``), otherwise an expression of columns, ``t`` and parameters."""
+    """A column name as it is, otherwise an expression of columns (body columns ``link1.x`` too), ``t`` and parameters.
+
+    An unknown name gets a hint listing the columns there are.
+    """
     text = value.strip() if isinstance(value, str) else value
     if isinstance(text, str) and text in context.columns:
         return Quantity(text)
-    if isinstance(text, str) and _DOTTED.fullmatch(text):  # meant as a body column: the parser would say "attribute"
-        hint = did_you_mean(text, context.columns) or "body columns are `<body>.x`, `.y`, `.z`, `.qw`, ..., `.phi`, " \
-            "`.theta`, `.psi`, `.wx`, `.wy`, `.wz` of the model's bodies"
-        reader.diagnostics.append(Diagnostic(f"unknown column `{text}`", reader.source.span(loc), hint))
-        return None
-    expression = reader.read(loc, value, context.expression_names)
+    expression = reader.read(loc, value, context.expression_names, unknown_hint=context.unknown_hint)
     if expression is None:
         if not isinstance(value, (str, int, float)) or isinstance(value, bool):
             reader.diagnostics.append(Diagnostic("a quantity is a column name or an expression",

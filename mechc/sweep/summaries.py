@@ -3,8 +3,9 @@
 In a sweep (its ``summaries:`` list, or ``model.sweep(summaries=[...])``), each item is
 ``{name, quantity, reduction}`` as in ``checks:``; a sweep's summary needs a reduction
 (one number per run). They are read after compilation, when the run's columns are
-known (``t``, the state, the observed quantities), with located errors in the file they
-stand in, before anything runs.
+known (every column of a run: ``t``, the state, the observed quantities, the ``lambda_``
+aliases and the body columns, ``mechc.summaries.columns``), with located errors in the
+file they stand in, before anything runs.
 
 A :class:`SummarySource` keeps the text the summaries stand in and their place in it, so
 that a Dask worker reads exactly the same summaries from it (the reductions are
@@ -46,6 +47,7 @@ def from_items(items: list) -> SummarySource:
 def read_sweep_summaries(compiled: Any, source: Any, loc: tuple) -> tuple:
     from ..schema.expressions import ExpressionReader
     from ..summaries import SummaryContext, read_summary
+    from ..summaries.columns import run_columns
 
     items = _at(source.data, loc)
     diagnostics: list[Diagnostic] = []
@@ -53,7 +55,7 @@ def read_sweep_summaries(compiled: Any, source: Any, loc: tuple) -> tuple:
         raise ModelError(Diagnostic("`summaries` is a list of {name, quantity, reduction}", source.span(loc),
                                     "write e.g. `summaries: [{name: E_drift, quantity: E, reduction: drift}]`"))  # fmt: skip
     reader = ExpressionReader(source, diagnostics)
-    columns = ("t",) + tuple(compiled.state_names) + tuple(compiled.observed_names)
+    columns = run_columns(compiled)
     context = SummaryContext(columns, tuple(compiled.parameter_names), tuple(compiled.event_names))
     summaries, seen = [], set()
     for index, item in enumerate(items):
@@ -93,25 +95,25 @@ def summary_function(compiled: Any, summaries: Any) -> tuple[tuple[str, ...], Ca
         functions = dict(summaries)
         return tuple(functions), lambda run: {name: float(f(run)) for name, f in functions.items()}, True
     source = summaries if isinstance(summaries, SummarySource) else from_items(list(summaries))
+    from ..summaries.columns import columns_read, extra_columns, lambda_aliases
+
     read = source.read(compiled)
     stop_names = tuple(compiled.event_names)
+    reads = columns_read(summary.quantity for summary in read)
 
     def summarize(run) -> dict[str, float]:
         from ..summaries import RunData
 
-        data = RunData.from_trajectory(run, stop_names)
+        data = RunData.from_trajectory(run, stop_names, extra=extra_columns(compiled, run, reads))
         values = {}
         for summary in read:
             value = summary.evaluate(data)
             values[summary.name] = float(value) if value is not None else math.nan
         return values
 
+    aliases = lambda_aliases(compiled)  # lambda_<c> reads the observed force of constraint c
     observed = set(compiled.observed_names)
-    reads = set()
-    for summary in read:
-        if summary.quantity is not None:
-            reads |= {summary.quantity.text} if summary.quantity.expression is None else set(summary.quantity.expression.names)
-    return tuple(summary.name for summary in read), summarize, bool(reads & observed)
+    return tuple(summary.name for summary in read), summarize, bool({aliases.get(n, n) for n in reads} & observed)
 
 
 def _reserved(compiled: Any) -> set[str]:
