@@ -282,9 +282,12 @@ def test_the_readme_checks_example_is_the_shipped_models_and_the_golden_size_is_
     assert "mechc check models/ --junit" in re.search(r"<!-- test-command -->\s*```bash\n(.*?)```", readme, re.S)[1]
 
 
-def test_a_model_generates_the_same_module_whatever_was_compiled_before(tmp_path):
+@pytest.mark.parametrize("before, model", [(["free_rigid_body", "pendulum_cartesian"], "spherical_pendulum"),
+                                           (["naval_vessel_4dof"], "quadrotor")])  # vehicles: Newton-Euler
+def test_a_model_generates_the_same_module_whatever_was_compiled_before(tmp_path, before, model):
     # symengine orders terms by hash; dummies' hashes came from a process-wide counter, so the
-    # module (and the last bits of every run) depended on the models compiled before it.
+    # module (and the last bits of every run) depended on the models compiled before it: which
+    # also made a cold `mechc check -j 2` print other rows than -j 1 (its workers compile other models first).
     script = """
 import pathlib, sys
 from mechc.codegen import generate
@@ -296,11 +299,11 @@ for k, name in enumerate(sys.argv[2:]):
 """
     environment = {**os.environ, "PYTHONPATH": str(ROOT)}
     texts = []
-    for seed, names in (("1", ["spherical_pendulum"]), ("2", ["free_rigid_body", "pendulum_cartesian", "spherical_pendulum"])):
+    for seed, names in (("1", [model]), ("2", [*before, model])):
         out = tmp_path / seed
         subprocess.run([sys.executable, "-c", script, str(out), *names], check=True, cwd=ROOT, timeout=900,
                        env={**environment, "PYTHONHASHSEED": seed})  # fmt: skip
-        (module,) = (out / str(len(names) - 1)).glob("mechc_spherical_pendulum_*.py")
+        (module,) = (out / str(len(names) - 1)).glob(f"mechc_{model}_*.py")
         texts.append(module.read_text())
     assert texts[0] == texts[1]
 

@@ -30,6 +30,7 @@ from ..kinematics.vehicle_matrices import (
     added_mass_coriolis, euler_kinematics, is_skew_symmetric, restrict, rigid_body_coriolis, rigid_body_mass,
 )  # fmt: skip
 from ..schema.vehicle_section import EULER, QUATERNION, VELOCITIES
+from ..system.internal_symbols import internal_symbol
 from ..system.rigid_bodies import euler_singularity_stops
 from ..system.vehicle_system import VehicleSystem
 from .equations_of_motion import EnergyBalance, EquationsOfMotion, LinearSolve
@@ -73,7 +74,8 @@ def derive_newton_euler(system: VehicleSystem, *, location=None) -> EquationsOfM
     rhs = tuple(tau6[i] + damping6[i] - g6[i] - sum((C[a][b] * nu[b] for b in range(n)), ZERO)
                 for a, i in enumerate(axes))  # fmt: skip
 
-    accelerations = tuple(se.Dummy(f"{name}_dot") for name in system.velocity_names)
+    # Internal symbols, not dummies: a dummy's hash depends on the dummies made before it (internal_symbols.py).
+    accelerations = tuple(internal_symbol("newton_euler", f"{name}_dot") for name in system.velocity_names)
     symmetric = all(se.expand(M[i][j] - M[j][i]) == 0 for i in range(n) for j in range(i + 1, n))
     solve = LinearSolve(unknowns=accelerations, unknown_names=tuple(f"{v}_dot" for v in system.velocity_names),
                         matrix=tuple(tuple(row) for row in M), rhs=rhs, positive_definite=symmetric,
