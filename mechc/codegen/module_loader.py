@@ -94,9 +94,16 @@ def read_module(path: Path) -> CachedFile:
 
 def write_module(source: str, *, cache_dir: Path, module_name: str) -> Path:
     """Write ``source`` sealed as ``<cache dir>/<module_name>.py`` atomically, unless already there."""
-    path = module_path(cache_directory(cache_dir), module_name)
+    from .file_lock import exclusive
+
+    directory = cache_directory(cache_dir)
+    with exclusive(directory, module_name):  # another process writing the same module: wait, then find it there
+        return _write(source, module_path(directory, module_name), module_name)
+
+
+def _write(source: str, path: Path, module_name: str) -> Path:
     text = sealed(source)
-    if read_module(path).text == text:
+    if read_module(path).text == text:  # numba stamps its cache with the file's mtime: never rewrite it
         return path
     try:
         fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{module_name}.", suffix=".tmp")  # mode 0600

@@ -126,11 +126,24 @@ def _compiled_entry(name: str, arguments: tuple):
             saved = numba.config.LOOP_VECTORIZE
             numba.config.LOOP_VECTORIZE = 0
             try:
-                driver.compile(types)
+                with _compile_lock(name):  # numba's compile loads from its cache first: what another process wrote
+                    driver.compile(types)
             finally:
                 numba.config.LOOP_VECTORIZE = saved
         _ENTRIES[name] = driver.overloads[types].entry_point
     return _ENTRIES[name]
+
+
+def _compile_lock(name: str):
+    """The lock of driver ``name`` (``codegen/file_lock.py``) while it compiles or loads.
+
+    A process that needs a driver another one is compiling waits, and its ``compile`` then
+    finds the machine code in numba's cache (numba writes an entry whole, by rename).
+    """
+    from ..codegen.cache_dir import cache_directory
+    from ..codegen.file_lock import exclusive
+
+    return exclusive(cache_directory(), f"{driver_module().__name__}.{name}")
 
 
 def is_driver_cached(name: str) -> bool:
