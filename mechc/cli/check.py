@@ -96,55 +96,54 @@ def _run_all(files: list[Path], options, jobs: int | None):
             if finish(index, check_model(path, options)):
                 break
         return in_order()
+    return _run_parallel(files, options, workers, done, finish)
+
+
+def _run_parallel(files: list[Path], options, workers: int, done: dict, finish) -> list:
+    """The models in ``workers`` forked processes, handed out by ``regression.schedule`` (drivers first).
+
+    The workers are forked at once, before numba or the model pipeline is imported here, so
+    each loads what its models need in parallel with the other. No thread of ours runs at the
+    fork. The workers ignore Ctrl-C between models.
+    """
     import multiprocessing
     import signal
-    from concurrent.futures import ProcessPoolExecutor
+    from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 
-    # The first model of each integrator runs here, before the fork: the workers inherit what
-    # it loaded or compiled (numba, symengine, that integrator's driver: about 3 s of a warm
-    # `mechc check`, 5-20 s per integrator on an empty cache), which each worker would otherwise
-    # pay again. No thread of ours runs at the fork. The workers ignore Ctrl-C between models.
-    first = _first_of_each_integrator(files, options)
-    for index in first:
-        if finish(index, check_model(files[index], options)):
-            return in_order()
-    rest = [k for k in range(len(files)) if k not in first]
-    if not rest:
-        return in_order()
-    pool = ProcessPoolExecutor(min(workers, len(rest)), mp_context=multiprocessing.get_context("fork"),
-                               initializer=_worker_start)  # fmt: skip
+    from ..regression.runner import ModelReport
+    from ..regression.schedule import Dispatcher, jobs
+
+    dispatcher = Dispatcher(jobs(files, options.integrator))
+    pool = ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("fork"), initializer=_worker_start)
+    running: dict = {}
     try:
-        futures = {k: pool.submit(_check_in_worker, files[k], options) for k in rest}
-        for index, future in futures.items():
-            if finish(index, future.result()):
-                raise KeyboardInterrupt
+        while dispatcher or running:
+            while dispatcher and len(running) < workers:  # one model per free worker, chosen when it comes free
+                job = dispatcher.next()
+                running[pool.submit(_check_in_worker, files[job.index], options)] = job
+            finished, _ = wait(running, return_when=FIRST_COMPLETED)
+            for future in sorted(finished, key=lambda f: running[f].index):
+                job = running.pop(future)
+                report = future.result()
+                dispatcher.finished(job, report.error is None)
+                if finish(job.index, report):
+                    raise KeyboardInterrupt
     except KeyboardInterrupt:
         # Stop the runs under way (each keeps its rows and reports `interrupted`); drop the rest.
         for process in list(getattr(pool, "_processes", {}).values()):
             if process.is_alive():
                 os.kill(process.pid, signal.SIGINT)
         pool.shutdown(wait=True, cancel_futures=True)
-        if not any(r.interrupted for r in done.values()):
-            missing = next(k for k in range(len(files)) if k not in done)
-            done[missing] = ModelReport(str(files[missing]), interrupted=True)
-        return [done[k] for k in sorted(done) if k <= min(k for k in done if done[k].interrupted)]
+        for future, job in running.items():
+            if future.done() and not future.cancelled() and future.exception() is None:
+                done.setdefault(job.index, future.result())
+        # The reports in file order up to the first model that was interrupted or did not finish.
+        cut = next(k for k in range(len(files) + 1) if k == len(files) or k not in done or done[k].interrupted)
+        if cut < len(files) and cut not in done:
+            done[cut] = ModelReport(str(files[cut]), interrupted=True)
+        return [done[k] for k in range(min(cut + 1, len(files)))]
     pool.shutdown()
-    return in_order()
-
-
-def _first_of_each_integrator(files: list[Path], options) -> list[int]:
-    """Indices of the first model of ``files`` using each integrator (validation only; invalid ones skipped)."""
-    from ..errors import MechcError
-    from ..pipeline import load_model
-
-    first: dict[str, int] = {}
-    for index, path in enumerate(files):
-        try:
-            name = options.integrator or load_model(path).simulation.integrator
-        except MechcError:
-            continue
-        first.setdefault(str(name), index)
-    return sorted(first.values()) or [0]
+    return [done[k] for k in sorted(done)]
 
 
 def _worker_start() -> None:

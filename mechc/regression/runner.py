@@ -50,7 +50,7 @@ class ModelReport:
 def check_model(path: str | Path, options: RunOptions = RunOptions()) -> ModelReport:
     """Check the model at ``path`` with ``options`` (see the module docstring)."""
     report = ModelReport(str(path))
-    started = time.perf_counter()
+    started, cpu = time.perf_counter(), time.process_time()
     try:
         _check(Path(path), options, report, started)
     except MechcError as error:
@@ -58,6 +58,7 @@ def check_model(path: str | Path, options: RunOptions = RunOptions()) -> ModelRe
     except KeyboardInterrupt:
         report.interrupted = True
     report.seconds["total"] = time.perf_counter() - started
+    report.seconds["cpu"] = time.process_time() - cpu  # this process's CPU time (a worker runs one model at a time)
     return report
 
 

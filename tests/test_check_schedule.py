@@ -1,0 +1,137 @@
+"""`mechc check -j N`: the order the workers get the models in, the per-driver compile lock, and
+results that do not depend on -j."""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+from xml.etree import ElementTree as ET
+
+from mechc.regression.schedule import Dispatcher, Job, estimate, order
+
+from .conftest import MODELS, ROOT
+
+
+def _text(integrator: str | None, size: int = 0, bodies: int = 0) -> str:
+    body = "".join(f"  b{k}: {{mass: 1}}\n" for k in range(bodies))
+    simulate = f"simulate:\n  integrator: {integrator}\n" if integrator else "simulate:\n  duration: 1.0\n"
+    return f"mechc: 1\nname: m\ndescription: '{'a' * size}'\n" + (f"bodies:\n{body}" if bodies else "") + simulate
+
+
+def test_the_estimate_reads_the_integrator_and_grows_with_the_text_and_the_bodies():
+    from mechc.schema.integrators import DEFAULT
+
+    assert estimate(_text(None))[0] == DEFAULT and estimate(_text("rk4"))[0] == "rk4"
+    assert estimate(_text("rk4"))[1] == estimate(_text("rk4") + "# a long comment costs nothing\n")[1]
+    assert estimate(_text("rk4", 100))[1] > estimate(_text("rk4"))[1]
+    assert estimate(_text("rk4", bodies=2))[1] > 2 * estimate(_text("rk4", bodies=0))[1]
+    assert estimate("mechc: [unclosed\n") == (None, 0.0)
+
+
+def test_drivers_first_the_most_used_first_each_by_its_cheapest_model_then_longest_first():
+    found = [Job(0, "dopri5", 5.0), Job(1, "rk4", 9.0), Job(2, "dopri5", 1.0), Job(3, "dopri5", 7.0),
+             Job(4, "rk4", 2.0), Job(5, None, 0.0), Job(6, "stormer_verlet", 3.0)]  # fmt: skip
+    assert [j.index for j in order(found)] == [2, 4, 6, 1, 3, 0, 5]
+
+
+def test_a_free_worker_gets_a_model_whose_driver_is_ready_or_unclaimed_before_one_that_would_wait():
+    found = [Job(0, "dopri5", 1.0), Job(1, "dopri5", 8.0), Job(2, "dopri5", 7.0), Job(3, "rk4", 2.0), Job(4, "rk4", 6.0)]
+    dispatcher = Dispatcher(found)
+    first, second = dispatcher.next(), dispatcher.next()
+    assert (first.index, second.index) == (0, 3)  # each compiles one driver
+    dispatcher.finished(second, ran=True)  # rk4 is ready, dopri5 still compiling: rk4's other model, not dopri5's longest
+    assert dispatcher.next().index == 4
+    assert dispatcher.next().index == 1  # nothing else left: it compiles its kernels, then waits on the lock
+    dispatcher.finished(first, ran=False)  # model 0 was invalid: dopri5 is not known to be compiled
+    assert dispatcher.next().index == 2 and not dispatcher
+
+
+_PROBE = ("import fcntl, sys\ntry:\n    fcntl.flock(open(sys.argv[1], 'a'), fcntl.LOCK_EX | fcntl.LOCK_NB)\n"
+          "except BlockingIOError:\n    sys.exit(3)\n")  # another process holds the lock: exit 3
+
+
+def _held(lock: Path) -> bool:
+    """Whether another process holds ``lock`` (tried from a new process, without waiting)."""
+    return subprocess.run([sys.executable, "-c", _PROBE, str(lock)]).returncode == 3
+
+
+def test_the_driver_compile_lock_is_held_across_processes():
+    from mechc.simulate import driver_module
+
+    with driver_module._compile_lock("rk4_driver"):
+        (lock,) = (Path(os.environ["MECHC_CACHE_DIR"]) / "locks").glob("mechc_drivers_*.rk4_driver.lock")
+        assert _held(lock)
+    assert not _held(lock)  # released
+
+
+def test_a_generated_module_is_checked_and_written_under_its_lock(tmp_path, monkeypatch):
+    """Two processes that both found no module would both write it, the second replacing the first's
+    file, whose mtime numba stamps its cache entries with (a cold `mechc check -j 2` compiled the
+    drivers again): the look and the write happen under the module's lock."""
+    from mechc.codegen import module_loader
+
+    held, real = [], module_loader._write
+
+    def write(source, path, name):
+        held.append(_held(tmp_path / "locks" / "mechc_race.lock"))
+        return real(source, path, name)
+
+    monkeypatch.setattr(module_loader, "_write", write)
+    source = module_loader.GENERATED_HEADER + "X = 1\n"
+    path = module_loader.write_module(source, cache_dir=tmp_path, module_name="mechc_race")
+    before = os.stat(path)
+    module_loader.write_module(source, cache_dir=tmp_path, module_name="mechc_race")
+    after = os.stat(path)
+    assert held == [True, True] and (after.st_ino, after.st_mtime_ns) == (before.st_ino, before.st_mtime_ns)
+    assert not _held(tmp_path / "locks" / "mechc_race.lock")
+
+
+def _check(directory: Path, jobs: str, out: Path) -> tuple[int, list[str]]:
+    environment = {**os.environ, "PYTHONPATH": str(ROOT)}
+    run = subprocess.run([sys.executable, "-m", "mechc", "check", "-j", jobs, str(directory),
+                          "--json", str(out / f"j{jobs}.json"), "--junit", str(out / f"j{jobs}.xml")],
+                         capture_output=True, text=True, env=environment, timeout=900)  # fmt: skip
+    lines = run.stdout.splitlines()
+    assert lines[-1].startswith(tuple("0123456789")) and " checks of " in lines[-1], run.stdout + run.stderr
+    return run.returncode, lines[:-1]  # the last line holds the elapsed time
+
+
+def _without_times(data):
+    if isinstance(data, dict):
+        return {k: _without_times(v) for k, v in data.items() if k not in ("seconds", "time", "timestamp")}
+    if isinstance(data, list):
+        return [_without_times(v) for v in data]
+    return data
+
+
+def test_the_lines_json_and_junit_are_the_same_whatever_j_although_the_workers_take_other_orders(tmp_path):
+    models = tmp_path / "models"
+    models.mkdir()
+    # Five integrators, a failing model and an invalid one: -j 2 runs them drivers first, then longest first.
+    for name in ("pendulum", "mass_spring_2dof", "pendulum_hamiltonian", "mass_spring_2dof_hamiltonian",
+                 "double_pendulum_bodies", "energy_shaping_underactuated", "rigid_rod_pendulum"):  # fmt: skip
+        (models / f"{name}.yaml").write_text((MODELS / f"{name}.yaml").read_text())
+    wrong = "  expect:\n    - {name: wrong_on_purpose, quantity: E, reduction: final, below: -1.0e+6}\n"
+    (models / "pendulum.yaml").write_text((MODELS / "pendulum.yaml").read_text().replace("  expect:\n", wrong, 1))
+    (models / "aaa_invalid.yaml").write_text("mechc: 1\nname: bad\nparameters: {m: 1}\ncoordinates: {x: {initial: 0}}\n"
+                                             "lagrangian: {kinetic: 0.5*m*x_dot**2, potential: k*x**2}\n")  # fmt: skip
+    for name in ("pendulum", "mass_spring_2dof", "pendulum_hamiltonian", "mass_spring_2dof_hamiltonian",
+                 "double_pendulum_bodies", "energy_shaping_underactuated", "rigid_rod_pendulum"):  # fmt: skip
+        golden = MODELS / "golden" / f"{name}.parquet"
+        if golden.exists():
+            (models / "golden").mkdir(exist_ok=True)
+            (models / "golden" / golden.name).write_bytes(golden.read_bytes())
+    (code1, lines1), (code2, lines2) = _check(models, "1", tmp_path), _check(models, "2", tmp_path)
+    assert code1 == code2 == 2  # the invalid model
+    assert lines1 == lines2 and len(lines1) > 60
+    assert lines1[0] == f"{models / 'aaa_invalid.yaml'}: INVALID (see above)"
+    assert sum(": FAILED: " in line for line in lines1) == 1 and "wrong_on_purpose" in next(l for l in lines1 if "FAILED" in l)
+    j1, j2 = (json.loads((tmp_path / f"j{j}.json").read_text()) for j in "12")
+    assert _without_times(j1) == _without_times(j2)
+    x1, x2 = (ET.parse(tmp_path / f"j{j}.xml").getroot() for j in "12")
+    strip = lambda root: [(e.tag, {k: v for k, v in e.attrib.items() if k not in ("time", "timestamp")}, e.text)
+                          for e in root.iter()]  # fmt: skip
+    assert strip(x1) == strip(x2)
