@@ -282,9 +282,12 @@ def test_the_readme_checks_example_is_the_shipped_models_and_the_golden_size_is_
     assert "mechc check models/ --junit" in re.search(r"<!-- test-command -->\s*```bash\n(.*?)```", readme, re.S)[1]
 
 
-def test_a_model_generates_the_same_module_whatever_was_compiled_before(tmp_path):
+@pytest.mark.parametrize("before, model", [(["free_rigid_body", "pendulum_cartesian"], "spherical_pendulum"),
+                                           (["naval_vessel_4dof"], "quadrotor")])  # vehicles: Newton-Euler
+def test_a_model_generates_the_same_module_whatever_was_compiled_before(tmp_path, before, model):
     # symengine orders terms by hash; dummies' hashes came from a process-wide counter, so the
-    # module (and the last bits of every run) depended on the models compiled before it.
+    # module (and the last bits of every run) depended on the models compiled before it: which
+    # also made a cold `mechc check -j 2` print other rows than -j 1 (its workers compile other models first).
     script = """
 import pathlib, sys
 from mechc.codegen import generate
@@ -296,11 +299,11 @@ for k, name in enumerate(sys.argv[2:]):
 """
     environment = {**os.environ, "PYTHONPATH": str(ROOT)}
     texts = []
-    for seed, names in (("1", ["spherical_pendulum"]), ("2", ["free_rigid_body", "pendulum_cartesian", "spherical_pendulum"])):
+    for seed, names in (("1", [model]), ("2", [*before, model])):
         out = tmp_path / seed
         subprocess.run([sys.executable, "-c", script, str(out), *names], check=True, cwd=ROOT, timeout=900,
                        env={**environment, "PYTHONHASHSEED": seed})  # fmt: skip
-        (module,) = (out / str(len(names) - 1)).glob("mechc_spherical_pendulum_*.py")
+        (module,) = (out / str(len(names) - 1)).glob(f"mechc_{model}_*.py")
         texts.append(module.read_text())
     assert texts[0] == texts[1]
 
@@ -330,3 +333,56 @@ def test_reference_sections_are_only_those_the_model_sets():
     assert changed_sections(recorded, sections) == []
     edited = dict(sections, lagrangian="0" * 16)
     assert changed_sections(recorded, edited) == ["lagrangian"]
+
+
+_BODY_CHECKS = """\
+    - name: ball_ground_track          # no force across gravity: |(x, y)| = |v0_xy| t = sqrt(30^2 + 20^2) t
+      quantity: sqrt(ball.x**2 + ball.y**2)
+      equals: sqrt(30**2 + 20**2)*t
+      rtol: 1.0e-9
+      atol: 1.0e-9
+    - name: ball_falls_as_g_t2_over_2  # z + 40 t = -1.5 + g t^2 / 2, the body origin against its closed form
+      quantity: ball.z + 40*t
+      equals: -1.5 + g*t**2/{half}
+      rtol: 1.0e-9
+      atol: 1.0e-9
+    - name: ball_apex                  # the highest point of the body, a reduction of a body expression
+      quantity: -ball.z
+      reduction: max
+      equals: 1.5 + 40**2/(2*g)
+      atol: 2.0e-4
+    - name: ball_spin_is_its_body_rate
+      quantity: ball.wz - ball.body_wz + ball.wx**2 + ball.wy**2
+      equals: 0
+      atol: 1.0e-9
+"""
+
+
+def test_body_columns_inside_check_expressions_follow_the_projectiles_closed_form(tmp_path):
+    """A ball thrown in NED (z down) from r0 = (0, 0, -1.5) m at v0 = (30, 20, -40) m/s: its body
+    origin is r0 + v0 t + g t²/2 e_z (notes sec. 2.17), read through the body columns `ball.*`."""
+    from mechc.regression import check_model
+
+    anchor = "    - name: energy_conserved              # E = m |v0|^2/2"
+    path = _copy(tmp_path, "projectile_ned", anchor, _BODY_CHECKS.format(half=2) + anchor)
+    report = check_model(path)
+    assert report.error is None, report.error
+    results = {r.name: r for r in report.results}
+    for name in ("ball_ground_track", "ball_falls_as_g_t2_over_2", "ball_apex", "ball_spin_is_its_body_rate"):
+        assert results[name].passed, results[name].message
+    assert results["ball_apex"].value == pytest.approx(1.5 + 40**2 / (2 * 9.81), abs=2e-4)
+    # The wrong closed form (g t² instead of g t²/2) fails that check, by g t²/2 at the landing (329 m).
+    broken = check_model(_copy(tmp_path, "projectile_ned", anchor, _BODY_CHECKS.format(half=1) + anchor))
+    failed = {r.name: r for r in broken.results if not r.passed}
+    assert set(failed) == {"ball_falls_as_g_t2_over_2"}, [r.message for r in failed.values()]
+    assert "breaks the bound" in failed["ball_falls_as_g_t2_over_2"].message
+
+
+def test_an_unknown_body_column_inside_a_check_expression_is_located_and_lists_the_columns(tmp_path):
+    anchor = "    - name: energy_conserved              # E = m |v0|^2/2"
+    check = "    - {name: low, quantity: 2*ball.zz, reduction: max, below: 0}\n"
+    path = _copy(tmp_path, "projectile_ned", anchor, check + anchor)
+    result = _check(str(path))
+    assert result.exit_code == 2
+    assert f"{path}:" in result.output and "unknown column `ball.zz`" in result.output
+    assert "did you mean `ball.z`?" in result.output and "for each body (`ball`): `.x`, `.y`, `.z`" in result.output

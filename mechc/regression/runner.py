@@ -50,7 +50,7 @@ class ModelReport:
 def check_model(path: str | Path, options: RunOptions = RunOptions()) -> ModelReport:
     """Check the model at ``path`` with ``options`` (see the module docstring)."""
     report = ModelReport(str(path))
-    started = time.perf_counter()
+    started, cpu = time.perf_counter(), time.process_time()
     try:
         _check(Path(path), options, report, started)
     except MechcError as error:
@@ -58,6 +58,7 @@ def check_model(path: str | Path, options: RunOptions = RunOptions()) -> ModelRe
     except KeyboardInterrupt:
         report.interrupted = True
     report.seconds["total"] = time.perf_counter() - started
+    report.seconds["cpu"] = time.process_time() - cpu  # this process's CPU time (a worker runs one model at a time)
     return report
 
 
@@ -117,18 +118,12 @@ def _simulate(compiled: Any, options: RunOptions, report: ModelReport):
 
 
 def _extra_columns(compiled: Any, run: Any, checks: Any) -> dict:
-    """``lambda_<c>`` aliases of the multipliers, and the body columns when a check or signal names one."""
-    from ..schema.dynamics import constraints_of
+    """``lambda_<c>`` aliases of the multipliers, and the body columns when a check or signal reads one."""
+    from ..summaries.columns import columns_read, extra_columns
 
-    extra = {f"lambda_{c.name}": run.column(c.name) for c in constraints_of(compiled.model.dynamics)
-             if c.name in run.observed_names}  # fmt: skip
-    wanted = [c.summary.quantity.text for c in checks.checks if c.summary.quantity is not None]
-    wanted += list(checks.golden.signals) if checks.golden is not None else []
-    if any("." in name for name in wanted):
-        from ..log.body_columns import body_columns
-
-        extra.update(body_columns(compiled, run))
-    return extra
+    wanted = columns_read(c.summary.quantity for c in checks.checks)
+    wanted |= set(checks.golden.signals) if checks.golden is not None else set()
+    return extra_columns(compiled, run, wanted)
 
 
 def _golden(path, compiled, data, run, settings, options, report, golden) -> list[CheckResult]:
