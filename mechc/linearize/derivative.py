@@ -12,6 +12,8 @@ from __future__ import annotations
 
 import symengine as se
 
+from ..system.internal_symbols import internal_symbol
+
 _BOOLEAN = type(se.true).__mro__[2]  # symengine.Boolean: relations, and, or, not, true, false
 _NON_SMOOTH = {"Abs", "sign", "Piecewise", "Max", "Min", "floor", "ceiling"}
 
@@ -23,7 +25,7 @@ def derivative(expression, argument):
     found = _outermost_non_smooth(expression)
     if not found:
         return expression.diff(argument)
-    stand_ins = {node: se.Dummy("w") for node in found}
+    stand_ins = {node: internal_symbol("derivative", f"w{i}") for i, node in enumerate(found)}
     reduced = expression.xreplace(stand_ins)
     result = reduced.diff(argument)
     for node, w in stand_ins.items():
