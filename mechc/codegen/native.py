@@ -1,10 +1,20 @@
-"""A generated module's kernels as machine code: numba cfuncs, compiled on first use, cached on disk.
+"""A generated module's kernels as machine code, compiled on first use, cached on disk.
 
-``ModelKernels(module).native("rhs")`` compiles the module's plain function ``rhs`` with
-``numba.cfunc`` in the calling convention of :mod:`mechc.codegen.kernel_abi` (numba keeps
-the machine code beside the module, so a later process only loads it); that object is
-what the integrator drivers take. Only the kernels a run needs are compiled: a model's
-``structure`` costs nothing until an integrator asks for it.
+``ModelKernels(module).native("rhs")`` compiles the module's plain function ``rhs`` in the
+calling convention of :mod:`mechc.codegen.kernel_abi`, in one of two ways, chosen from the
+kernel's source alone:
+
+* a straight-line kernel (the subset of :mod:`mechc.codegen.llvm_kernel`: float arithmetic,
+  ``math`` calls, loads and stores, early returns; every shipped model's ``rhs`` and
+  ``observe``) is translated to LLVM IR and compiled by numba's code generator without
+  numba's type inference (:mod:`mechc.codegen.object_cache`; its object code is kept
+  beside the module): about 30x less compile time, the same machine code semantics;
+* any other kernel (loops, array helpers, tables: ``project``) is a ``numba.cfunc`` (numba
+  keeps its machine code beside the module).
+
+Both are numba first-class functions the integrator drivers take, with ``.ctypes`` and
+``cache_hits`` (1 when loaded from the disk cache). Only the kernels a run needs are
+compiled: a model's ``structure`` costs nothing until an integrator asks for it.
 
 For Python (checks at the initial state, tests) the kernels are also callable with numpy
 arrays, e.g. ``kernels.rhs(t, x, p, dx)``; every array is checked against the model's
@@ -13,14 +23,17 @@ sizes first, since the machine code trusts the buffers it is given.
 
 from __future__ import annotations
 
+import ast
 import ctypes
 import threading
 import time
+from pathlib import Path
 from types import ModuleType
 
 import numpy as np
 
-from .kernel_abi import KERNEL_NAMES, signature_of
+from .kernel_abi import KERNEL_NAMES, OBSERVE_KERNEL, signature_of
+from .llvm_kernel import Unsupported, check, translate
 
 _COMPILE_LOCK = threading.Lock()
 _POINTER = ctypes.POINTER(ctypes.c_double)
@@ -39,6 +52,7 @@ class ModelKernels:
         self.n_observed = int(module.N_OBSERVED)
         self._native: dict[str, object] = {}
         self.compile_seconds: dict[str, float] = {}
+        self.numba_reasons: dict[str, str] = {}  # kernel -> why it is a numba cfunc (outside the subset)
 
     def has(self, name: str) -> bool:
         """Whether the model defines kernel ``name`` (a model without constraints has no ``project``)."""
@@ -59,16 +73,57 @@ class ModelKernels:
             with _COMPILE_LOCK:
                 compiled = self._native.get(name)
                 if compiled is None:
-                    from numba import cfunc
-
-                    from .scalar_typing import install
-
-                    install()
                     started = time.perf_counter()
-                    compiled = cfunc(signature_of(name), cache=True, error_model="numpy")(getattr(self.module, name))
+                    compiled = self._straight_line(name)
+                    if compiled is None:
+                        from numba import cfunc
+
+                        from .scalar_typing import install
+
+                        install()
+                        compiled = cfunc(signature_of(name), cache=True, error_model="numpy")(getattr(self.module, name))
                     self.compile_seconds[name] = time.perf_counter() - started
                     self._native[name] = compiled
         return compiled
+
+    def is_straight_line(self, name: str) -> bool:
+        """Whether kernel ``name`` is compiled through LLVM IR (in the subset of ``llvm_kernel``), not by numba."""
+        return self._straight_line_source(name) is not None
+
+    def _straight_line_source(self, name: str):
+        """(the kernel's syntax tree, helpers) when it is in the subset; None (reason kept) otherwise."""
+        source = _module_text(self.module)
+        if source is None:
+            self.numba_reasons[name] = "the module's source is not known"
+            return None
+        function = _function(source, name)
+        if function is None:
+            self.numba_reasons[name] = f"no top-level plain `def {name}` in the module"
+            return None
+        helpers = {}
+        sign = _function(source, "_sign", decorated=True)
+        if sign is not None:
+            helpers["_sign"] = sign
+        try:
+            check(function, helpers=helpers)
+        except Unsupported as reason:
+            self.numba_reasons[name] = str(reason)
+            return None
+        return function, helpers
+
+    def _straight_line(self, name: str):
+        """The kernel compiled from LLVM IR (or loaded from its cached object code), or None outside the subset."""
+        found = self._straight_line_source(name)
+        digest = getattr(self.module, "__mechc_sha256__", None)
+        module_file = getattr(self.module, "__file__", None)
+        if found is None or digest is None or module_file is None:
+            return None
+        from .object_cache import entry_key, entry_path, native_kernel
+
+        function, helpers = found
+        pointers = 4 if name == OBSERVE_KERNEL else 3
+        return native_kernel(entry_path(Path(module_file), name), entry_key(digest, name), signature_of(name), pointers,
+                             lambda symbol: translate(function, symbol, helpers=helpers))  # fmt: skip
 
     def call(self, name: str, t: float, x: np.ndarray, p: np.ndarray, *outputs: np.ndarray) -> int:
         """Call kernel ``name`` from Python: ``x`` may be updated in place (``project``), ``outputs`` are written.
@@ -128,6 +183,47 @@ class ModelKernels:
         S[:, :] = out[: n * n].reshape(n, n)
         f[:] = out[n * n :]
         return code
+
+
+def _module_text(module: ModuleType) -> str | None:
+    """The verified text the module was imported from (``module_loader``), or None."""
+    loader, path = getattr(module, "__loader__", None), getattr(module, "__file__", None)
+    if loader is None or path is None or getattr(module, "__mechc_sha256__", None) is None:
+        return None
+    try:
+        return loader.get_data(path).decode("utf-8")
+    except (OSError, AttributeError, UnicodeDecodeError):
+        return None
+
+
+def _function(source: str, name: str, *, decorated: bool = False) -> ast.FunctionDef | None:
+    """The top-level ``def name`` of a generated module, parsed alone (a module is megabytes, a kernel less).
+
+    A generated module's top-level definitions start in column 0 and end before the next line
+    that does; ``decorated`` allows the ``@njit(...)`` line above it.
+    """
+    start = source.find(f"\ndef {name}(")
+    if start < 0:
+        return None
+    end = start + 1
+    while True:
+        end = source.find("\n", end)
+        if end < 0 or (end + 1 < len(source) and source[end + 1] not in " \t\n#"):
+            break
+        end += 1
+    text = source[start + 1 : end if end >= 0 else len(source)]
+    try:
+        tree = ast.parse(text)
+    except SyntaxError:
+        return None
+    if len(tree.body) != 1 or not isinstance(tree.body[0], ast.FunctionDef) or tree.body[0].name != name:
+        return None
+    function = tree.body[0]
+    if not decorated:
+        preceding = source[: start].rstrip("\n").rsplit("\n", 1)[-1]
+        if preceding.startswith("@"):
+            return None
+    return function
 
 
 def _input(a) -> np.ndarray:
