@@ -12,6 +12,9 @@ not in the total) and, for the two kernels numba compiles for every run, numba's
 passes: *typing* (type inference), *lowering* (numba IR to LLVM IR, with LLVM's function
 passes), *LLVM* (module optimisation and machine code) and *other* (bytecode analysis,
 rewrites). *ops* is the kernel's arithmetic operations and calls in the generated source.
+*IR translate* (the kernel's syntax tree checked and written as LLVM IR, ``codegen/llvm_kernel.py``)
+and *IR LLVM* (numba's JIT codegen optimising and emitting it) are what a run pays now
+(``codegen/native.py``); the numba rows are the cfunc path it replaced, for comparison.
 """
 
 from __future__ import annotations
@@ -86,12 +89,33 @@ for name in ("rhs", "observe"):
     row[f"{name} typing"] = pass_time("type_inference")
     row[f"{name} lowering"] = pass_time("native_lowering")
     row[f"{name} other"] = front - row[f"{name} typing"] - row[f"{name} lowering"]
+
+# What a run does now (codegen/native.py): the straight-line kernel's AST -> LLVM IR -> numba's JIT codegen.
+import llvmlite.binding as ll
+from numba.core.registry import cpu_target
+from mechc.codegen.llvm_kernel import check, translate
+from mechc.codegen.native import _function, _module_text
+text = _module_text(compiled.module)
+for name in ("rhs", "observe"):
+    started = time.process_time()
+    function = _function(text, name)
+    check(function)
+    ir = translate(function, f"profile_{name}")
+    row[f"{name} IR translate"] = time.process_time() - started
+    with global_compiler_lock:
+        started = time.process_time()
+        library = cpu_target.target_context.codegen().create_library(f"profile_{name}")
+        library.add_llvm_module(ll.parse_assembly(ir))
+        library.finalize()
+        library.get_pointer_to_function(f"profile_{name}")
+        row[f"{name} IR LLVM"] = time.process_time() - started
 print(json.dumps(row))
 """
 
 STAGES = ["load", "system", "derive", "budget", "source rhs", "source observe", "source mass_matrix",
           "source body_poses"]  # fmt: skip
 KERNEL_PARTS = ["ops", "typing", "lowering", "LLVM", "other"]
+IR_PARTS = ["IR translate", "IR LLVM"]
 
 
 def profile(n: int) -> dict:
@@ -115,9 +139,14 @@ def table(rows: list[dict]) -> str:
             key = f"{part} {kernel}" if part == "ops" else f"{kernel} {part}"
             form = "{:>11d}" if part == "ops" else "{:>11.3f}"
             lines.append(f"{'numba ' + key if part != 'ops' else key:<26}" + "".join(form.format(r[key]) for r in rows))
-    totals = [sum(r[s] for s in STAGES) + sum(r[f"{k} {p}"] for k in ("rhs", "observe") for p in KERNEL_PARTS[1:])
-              for r in rows]  # fmt: skip
-    lines.append(f"{'total':<26}" + "".join(f"{t:>11.3f}" for t in totals))
+    for kernel in ("rhs", "observe"):
+        for part in IR_PARTS:
+            lines.append(f"{kernel + ' ' + part:<26}" + "".join(f"{r[f'{kernel} {part}']:>11.3f}" for r in rows))
+    stages = [sum(r[s] for s in STAGES) for r in rows]
+    numba = [sum(r[f"{k} {p}"] for k in ("rhs", "observe") for p in KERNEL_PARTS[1:]) for r in rows]
+    ir = [sum(r[f"{k} {p}"] for k in ("rhs", "observe") for p in IR_PARTS) for r in rows]
+    lines.append(f"{'total, kernels by IR':<26}" + "".join(f"{s + k:>11.3f}" for s, k in zip(stages, ir)))
+    lines.append(f"{'total, kernels by numba':<26}" + "".join(f"{s + k:>11.3f}" for s, k in zip(stages, numba)))
     return "\n".join(lines)
 
 

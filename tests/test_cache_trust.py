@@ -42,7 +42,7 @@ print(json.dumps({
     "rows": len(run.times),
     "outcome": run.outcome.name,
     "theta_end": float(run.column("theta")[-1]),
-    "cache_hits": compiled.kernels.native("rhs").cache_hits,  # the model's machine code from numba's cache
+    "cache_hits": compiled.kernels.native("rhs").cache_hits,  # the model's machine code from the cache
     "driver_cache_hits": sum(driver.stats.cache_hits.values()),
 }))
 """
@@ -287,8 +287,9 @@ class _Planted:
 
 
 def _numba_files(cache, suffix):
-    files = sorted((cache / "__pycache__").glob(f"mechc_pendulum_*.rhs-*{suffix}"))
-    assert files, f"no {suffix} file of the rhs kernel"
+    """numba's files of the rk4 driver (the model's straight-line kernels are not numba's: object_cache.py)."""
+    files = sorted((cache / "__pycache__").glob(f"mechc_drivers_*.rk4_driver-*{suffix}"))
+    assert files, f"no {suffix} file of the rk4 driver"
     return files
 
 
@@ -311,9 +312,9 @@ def test_a_planted_numba_file_is_never_loaded(warm_cache, tmp_path, suffix, how)
     assert not marker.exists(), "numba unpickled a planted file"
     assert "removed numba's cached file" in stderr and how in stderr
     assert result["rows"] == 6 and result["theta_end"] == warm_cache[1]["theta_end"]
-    assert result["cache_hits"] == 0, "recompiled"
+    assert result["driver_cache_hits"] == 0, "recompiled"
     again, _ = _probe(cache)
-    assert again["cache_hits"] == 1
+    assert again["driver_cache_hits"] == 1
 
 
 def test_the_planted_pickle_of_the_tests_would_run_if_trusted(warm_cache, tmp_path):
@@ -333,7 +334,7 @@ def test_group_writable_numba_files_in_a_private_directory_are_kept(warm_cache, 
     for index in _numba_files(cache, ".nbi"):
         os.chmod(index, 0o664)
     result, stderr = _probe(cache)
-    assert result["cache_hits"] == 1 and "removed" not in stderr
+    assert result["driver_cache_hits"] == 1 and "removed" not in stderr
 
 
 def test_a_planted_pycache_link_is_replaced_by_a_private_directory(warm_cache, tmp_path):
@@ -344,7 +345,7 @@ def test_a_planted_pycache_link_is_replaced_by_a_private_directory(warm_cache, t
     result, _ = _probe(cache)
     pycache = cache / "__pycache__"
     assert not pycache.is_symlink() and stat.S_IMODE(os.stat(pycache).st_mode) == 0o700
-    assert result["cache_hits"] == 0 and result["rows"] == 6
+    assert result["driver_cache_hits"] == 0 and result["rows"] == 6
 
 
 @needs_root
@@ -356,14 +357,14 @@ def test_numba_files_under_numba_cache_dir_are_checked_too(tmp_path):
     cache = tmp_path / "cache"
     _probe(cache, **settings)
     assert not list((cache / "__pycache__").glob("*.nbi"))
-    indexes = sorted(numba_dir.rglob("mechc_pendulum_*.rhs-*.nbi"))
+    indexes = sorted(numba_dir.rglob("mechc_drivers_*.rk4_driver-*.nbi"))
     assert indexes
     warm, _ = _probe(cache, **settings)
-    assert warm["cache_hits"] == 1
+    assert warm["driver_cache_hits"] == 1
     marker = tmp_path / "pickle_ran"
     for planted in indexes:
         planted.write_bytes(pickle.dumps(_Planted(str(marker))))
         os.chown(planted, OTHER_UID, OTHER_UID)
     result, stderr = _probe(cache, **settings)
     assert not marker.exists() and "removed numba's cached file" in stderr
-    assert result["cache_hits"] == 0 and result["rows"] == 6
+    assert result["driver_cache_hits"] == 0 and result["rows"] == 6

@@ -172,7 +172,7 @@ def test_help_and_validate_import_no_heavy_library(argv):
         "import sys\n"
         "from mechc.cli import app\n"
         f"try:\n    app({argv!r})\nexcept SystemExit:\n    pass\n"
-        "heavy = [m for m in ('numba', 'sympy', 'symengine', 'rerun', 'scipy') if m in sys.modules]\n"
+        "heavy = [m for m in ('numba', 'llvmlite', 'sympy', 'symengine', 'rerun', 'scipy') if m in sys.modules]\n"
         "print('HEAVY', heavy)\n"
     )
     output = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, cwd=ROOT).stdout

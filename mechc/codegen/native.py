@@ -53,6 +53,7 @@ class ModelKernels:
         self._native: dict[str, object] = {}
         self.compile_seconds: dict[str, float] = {}
         self.numba_reasons: dict[str, str] = {}  # kernel -> why it is a numba cfunc (outside the subset)
+        self._decided: dict[str, object] = {}
 
     def has(self, name: str) -> bool:
         """Whether the model defines kernel ``name`` (a model without constraints has no ``project``)."""
@@ -92,6 +93,11 @@ class ModelKernels:
 
     def _straight_line_source(self, name: str):
         """(the kernel's syntax tree, helpers) when it is in the subset; None (reason kept) otherwise."""
+        if name not in self._decided:
+            self._decided[name] = self._decide(name)
+        return self._decided[name]
+
+    def _decide(self, name: str):
         source = _module_text(self.module)
         if source is None:
             self.numba_reasons[name] = "the module's source is not known"

@@ -1,7 +1,8 @@
 """Compile ahead of a run what it will need, and say what that cost: the model's kernels and one driver.
 
 A run needs the model's ``rhs`` and ``observe`` kernels (and ``events``, ``project`` and
-the structure kernels when it uses them), compiled by numba once per model, and one
+the structure kernels when it uses them), compiled once per model (straight-line kernels
+through LLVM IR, the others by numba: ``codegen/native.py``), and one
 integrator driver, compiled once for every model. Both are cached on disk, so each is
 paid once; :func:`prepare` does it before the run, so that a caller (the CLI) can show
 what is being compiled and the time of the run stays the time of the run.
@@ -50,7 +51,8 @@ def prepare(compiled, integrator, *, projection: bool = False, report: Callable[
     for name in kernels_for(compiled, integrator, projection=projection):
         if kernels.is_cached(name):
             continue
-        report(f"numba: the model's kernel `{name}` (compiled once per model, then cached)")
+        how = "LLVM" if kernels.is_straight_line(name) else "numba"
+        report(f"{how}: the model's kernel `{name}` (compiled once per model, then cached)")
         started = time.perf_counter()
         native = kernels.native(name)
         done.append(Prepared(f"kernel `{name}`", time.perf_counter() - started, native.cache_hits > 0, True))
@@ -76,7 +78,7 @@ def summary(prepared: list[Prepared], cache_dir) -> str:
     model = [p for p in compiled if p.per_model]
     if model:
         listed = ", ".join(f"{p.what.removeprefix('kernel ')} {p.seconds:.2f} s" for p in model)
-        parts.append(f"numba compiled the model's kernels {listed} (once per model)")
+        parts.append(f"compiled the model's kernels {listed} (once per model)")
     drivers = [p for p in compiled if not p.per_model]
     if drivers:
         parts.append(", ".join(f"{p.what} {p.seconds:.2f} s" for p in drivers) + " (once for every model)")
