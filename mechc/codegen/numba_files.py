@@ -41,7 +41,7 @@ def remove_untrusted_numba_files(module_file: Path, module_name: str) -> list[st
 
     The in-tree ``__pycache__`` (inside the trusted cache directory) is replaced when it
     is not a directory of the current user that only they can write to, and made private
-    (0700) once its files are checked. Another directory (``$NUMBA_CACHE_DIR``, numba's
+    (0700) once its files are checked (all of them, when it was not private yet). Another directory (``$NUMBA_CACHE_DIR``, numba's
     user-wide cache) must be trusted, or ``CacheError``.
     """
     removed = _prepare_in_tree_directory(module_file.parent / "__pycache__")
@@ -56,9 +56,12 @@ def remove_untrusted_numba_files(module_file: Path, module_name: str) -> list[st
                                   "you can write to")  # fmt: skip
         )
     folder = os.lstat(directory)  # as it was: a group that could enter could write its group-writable files
+    # The in-tree directory is made private below: every file in it is judged now, by the mode it had,
+    # not only this module's (another module's file, checked later, would pass in a private directory).
+    every_file = in_tree and bool(folder.st_mode & 0o077)
     with os.scandir(directory) as entries:
         for entry in entries:
-            if not entry.name.startswith(module_name + "."):
+            if not every_file and not entry.name.startswith(module_name + "."):
                 continue
             reason = file_problem(entry.stat(follow_symlinks=False), folder)
             if reason is not None:
