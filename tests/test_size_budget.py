@@ -91,7 +91,8 @@ def test_derived_equations_beyond_the_budget_are_refused_before_code_generation(
         compile_model(path, cache_dir=tmp_path / "cache")
     (diagnostic,) = raised.value.diagnostics
     assert diagnostic.message.startswith("while deriving: the derived equations have more than 2,000 operations")
-    assert "the mass matrix" in diagnostic.message
+    # the parts the kernels evaluate: a tree's expanded M and f are not built for them (system/deferred.py)
+    assert "the articulated-body recursion" in diagnostic.message and "the mass matrix" not in diagnostic.message
     assert diagnostic.span.line_text.startswith("bodies:")
     assert not (tmp_path / "cache").exists() or not list((tmp_path / "cache").glob("**/*.py"))
 

@@ -277,7 +277,7 @@ def _unrolled_saddle_solve(n: int, m: int) -> list[str]:
 
 def _mass_matrix(eom: EquationsOfMotion, writer: _KernelWriter) -> str:
     """``mass_matrix(t, x, p, out)``: M = ∂²T/∂q̇² (symmetric; not the KKT matrix of a constrained solve)."""
-    n = len(eom.mass_matrix) if eom.mass_matrix is not None else 0
+    n = eom.mass_size
     pairs = [(i, j) for i in range(n) for j in range(i + 1)]
     recursive = eom.recursive_solve
     if recursive is not None and recursive.mass_entries:  # M by the composite-rigid-body recursion
@@ -313,15 +313,18 @@ def _observe(eom: EquationsOfMotion, writer: _KernelWriter) -> str:
     known = {}
     if eom.uses_unknowns_after_solve:
         known = {symbol: f"rates[{n + i}]" for i, symbol in enumerate(eom.solve.unknowns)}
-    kinetic, energy, hamiltonian, lines, loaded = eom.kinetic, eom.energy, eom.hamiltonian, [], set()
+    lines, loaded = [], set()
+    tree = eom.tree_energy if balance.gradient is None else None
+    if tree is None:  # (a tree's expanded T and H are the statement, not read here: system/deferred.py)
+        kinetic, energy, hamiltonian = eom.kinetic, eom.energy, eom.hamiltonian
     if balance.gradient is None:  # ∂H/∂x·ẋ = d/dε H(t, x + ε ẋ) at ε = 0, with ẋ = rates[:n]
         directions = tuple(internal_symbol("observe_xdot", str(i)) for i in range(n))
         known = {**known, **{d: f"rates[{i}]" for i, d in enumerate(directions)}}
-        rest = eom.hamiltonian
-        tree = eom.tree_energy
         if tree is not None:  # a tree of bodies: T_bodies and its rate by the recursion's named steps
             lines, kinetic, energy, hamiltonian, rate = _tree_energy_lines(eom, writer, tree, directions, known, loaded)
             rest = tree.hamiltonian_rest
+        else:
+            rest = eom.hamiltonian
         epsilon = internal_symbol("observe_epsilon")
         shifted = _basic(rest).xreplace({x: x + epsilon * d for x, d in zip(eom.state, directions)})
         along = [shifted.diff(epsilon).xreplace({epsilon: se.Integer(0)})]

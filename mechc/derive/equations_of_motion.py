@@ -22,11 +22,12 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
+from ..system.deferred import BuildsDeferred, Deferred, stored
 from .state_layout import StateLayout
 
 
 @dataclass(frozen=True)
-class LinearSolve:
+class LinearSolve(BuildsDeferred):
     """``A v = b`` for the unknowns ``v``, solved in the kernel.
 
     ``positive_definite``: A is symmetric positive definite (a mass matrix), solved by
@@ -113,7 +114,7 @@ class TreeEnergy:
 
 
 @dataclass(frozen=True)
-class EquationsOfMotion:
+class EquationsOfMotion(BuildsDeferred):
     """``A v = b`` (optional), then ``ẋ = rates(t, x, p, v)``; plus energies and observed quantities.
 
     ``observed_extra`` holds further logged quantities that may use the unknowns
@@ -164,6 +165,14 @@ class EquationsOfMotion:
             object.__setattr__(self, "layout", StateLayout(positions=(), others=tuple(self.state)))
         if tuple(self.layout.state) != tuple(self.state):
             raise ValueError("the layout's (positions, velocities, others) must be the state, in its order")
+
+    @property
+    def mass_size(self) -> int:
+        """n of the n×n mass matrix (0 without one), read without building a deferred M."""
+        mass = stored(self, "mass_matrix")
+        if type(mass) is Deferred and not mass.built:
+            return len(self.layout.velocities)  # deferred only by derive_lagrange, where M is n×n in q̇
+        return len(self.mass_matrix) if self.mass_matrix is not None else 0
 
     @property
     def energy(self) -> Any:

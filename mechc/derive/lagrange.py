@@ -11,10 +11,13 @@ derivative d/dε p(q + ε q̇, q̇) at ε = 0 instead of n² partial derivatives
 
 from __future__ import annotations
 
+from functools import partial
+
 import symengine as se
 
 from ..errors import Diagnostic, ModelError
 from ..system import MechanicalSystem
+from ..system.deferred import Deferred, pending, same, stored
 from .equations_of_motion import EnergyBalance, EquationsOfMotion, LinearSolve, TreeEnergy
 from .state_layout import StateLayout
 from ..system.internal_symbols import internal_symbol
@@ -24,8 +27,11 @@ def derive_lagrange(system: MechanicalSystem, *, location=None) -> EquationsOfMo
     """Derive M q̈ = f with p = ∂L/∂q̇ (4.142), H = pᵀq̇ − L (4.141) and the power balance (4.161)."""
     if system.attitudes:
         return _derive_with_attitudes(system, location=location)
-    q, qd, t, L = system.coordinates, system.rates, system.time, system.lagrangian
+    q, qd, t = system.coordinates, system.rates, system.time
     n = len(q)
+    if _statement_deferred(system):
+        return _derive_tree(system)
+    L = system.lagrangian
     if system.momenta is not None:  # from bodies: p = Σ Jᵀ M_body v and M = Σ Jᵀ M_body J
         momenta, mass = list(system.momenta), [list(row) for row in system.mass_matrix]
     else:
@@ -91,6 +97,73 @@ def derive_lagrange(system: MechanicalSystem, *, location=None) -> EquationsOfMo
         mass_matrix=tuple(tuple(row) for row in mass),
         layout=StateLayout(positions=tuple(q), velocities=tuple(qd)),
     )
+
+
+def _statement_deferred(system: MechanicalSystem) -> bool:
+    """A tree of bodies whose expanded T, H, M and f nothing has built, and in which nothing moves with t."""
+    return pending(system, "mass_matrix") and not system.tree.depends_on_time
+
+
+def _derive_tree(system: MechanicalSystem) -> EquationsOfMotion:
+    """``derive_lagrange`` for a tree of bodies, its statement still deferred (``system/deferred.py``).
+
+    The same equations, field for field: M = ∂²T/∂q̇² and f = Q′ − h of M q̈ = f (M q̈ + h = Q′ by
+    d'Alembert), T and H as the system holds them, built when read; the kernels take q̈ from the
+    articulated-body recursion and T, H from the tree energy. Nothing in T, V or H moves with t
+    (``RigidBodyTree.depends_on_time``), so ∂L/∂t = ∂H/∂t = 0 without the expansion.
+    """
+    q, qd, t = system.coordinates, system.rates, system.time
+    n = len(q)
+    zero = se.Integer(0)
+    mass = Deferred(partial(_mass_rows, system))
+    accelerations = tuple(internal_symbol("lagrange_ddot", name) for name in system.coordinate_names)
+    recursive = _recursive_solve(system)
+    balance = EnergyBalance(
+        supplied=sum((qd[i] * system.forces[i] for i in range(n)), zero),
+        explicit_time=-zero,  # −∂L/∂t
+        gradient=None,
+        time_derivative=zero,  # ∂H/∂t
+    )
+    return EquationsOfMotion(
+        formulation="lagrange",
+        name=system.name,
+        time=t,
+        state=tuple(q) + tuple(qd),
+        state_names=system.coordinate_names + system.rate_names,
+        coordinate_names=system.coordinate_names,
+        parameters=system.parameters,
+        parameter_names=system.parameter_names,
+        solve=LinearSolve(
+            unknowns=accelerations,
+            unknown_names=tuple(f"{name}_ddot" for name in system.coordinate_names),
+            matrix=mass,
+            rhs=Deferred(partial(_tree_forcing, system)),
+            positive_definite=True,
+        ),
+        rates=tuple(qd) + accelerations,
+        kinetic=stored(system, "kinetic"),
+        potential=system.potential,
+        hamiltonian=stored(system, "hamiltonian"),
+        energy_balance=balance,
+        inputs=system.inputs,
+        outputs=system.outputs,
+        stop_conditions=system.stop_conditions,
+        observed_extra={k: e.xreplace(dict(zip(system.accelerations, accelerations)))
+                        for k, e in system.observed_extra.items()},  # fmt: skip
+        body_poses=system.body_poses,
+        recursive_solve=recursive,
+        tree_energy=_tree_energy(system, recursive),
+        mass_matrix=mass,
+        layout=StateLayout(positions=tuple(q), velocities=tuple(qd)),
+    )
+
+
+def _mass_rows(system: MechanicalSystem) -> tuple:
+    return tuple(tuple(row) for row in system.mass_matrix)
+
+
+def _tree_forcing(system: MechanicalSystem) -> tuple:
+    return tuple(system.forces[i] - system.bias_forces[i] for i in range(len(system.coordinates)))
 
 
 def _derive_with_attitudes(system: MechanicalSystem, *, location=None) -> EquationsOfMotion:
@@ -180,7 +253,7 @@ def _tree_energy(system: MechanicalSystem, recursive) -> TreeEnergy | None:
     tree = system.tree
     if recursive is None or recursive.kinetic is None or tree.hamiltonian_rest is None:
         return None
-    if system.kinetic is not tree.kinetic or system.hamiltonian is not tree.hamiltonian:
+    if not same(stored(system, "kinetic"), tree.kinetic) or not same(stored(system, "hamiltonian"), tree.hamiltonian):
         return None
     return TreeEnergy(recursive.kinetic_steps, recursive.kinetic, tree.kinetic_rest, tree.hamiltonian_rest)
 

@@ -24,6 +24,7 @@ import symengine as se
 from ..errors import Diagnostic, ModelError
 from ..expr.limits import EXPRESSION_SIZE_VARIABLE, expression_size_budget
 from ..expr.size import LEAF, VARYING_LEAF, measure
+from ..system.deferred import pending
 
 _CONTAINER_DEPTH = 6  # the equations are dataclasses of tuples, dicts and matrices: never deeper
 _LARGEST_SHOWN = 3
@@ -85,6 +86,8 @@ def _parts(obj: Any, label: str = "", depth: int = 0) -> Iterator[tuple[str, Any
         return
     elif dataclasses.is_dataclass(obj) and not isinstance(obj, type):
         for field in dataclasses.fields(obj):
+            if pending(obj, field.name):  # a statement no kernel evaluates, not built (system/deferred.py)
+                continue
             yield from _parts(getattr(obj, field.name), f"{label}.{field.name}" if label else field.name, depth + 1)
     elif isinstance(obj, dict):
         for key, value in obj.items():

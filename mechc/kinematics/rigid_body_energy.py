@@ -50,7 +50,7 @@ class RigidBodyEnergy:
 
 def body_motion(body: Body, frame: Frame, coordinates, rates, time, position_rates=None) -> BodyMotion:
     """r_C = r + R c, its velocity and the Jacobians J_v, J_ω of one body (per velocity in ``rates``)."""
-    centre = add(frame.origin, mat_vec(frame.rotation, body.centre_of_mass))
+    centre = centre_of_mass(body, frame)
     used = set().union(*(c.free_symbols for c in centre))
     if position_rates is None:
         linear = tuple(
@@ -68,6 +68,19 @@ def body_motion(body: Body, frame: Frame, coordinates, rates, time, position_rat
     omega_used = set().union(*(w.free_symbols for w in omega))
     angular = tuple(tuple(w.diff(qd) for w in omega) if qd in omega_used else None for qd in rates)
     return BodyMotion(centre, velocity, omega, linear, angular)
+
+
+def centre_of_mass(body: Body, frame: Frame) -> tuple:
+    """r_C = r + R c: the body's centre of mass in the world."""
+    return add(frame.origin, mat_vec(frame.rotation, body.centre_of_mass))
+
+
+def gravity_potential(bodies: Sequence[Body], frames: dict[str, Frame], gravity):
+    """V = −Σ m gᵀ r_C (4.55), the same expression as ``rigid_body_energy``'s, without the velocities."""
+    potential = ZERO
+    for body in bodies:
+        potential -= body.mass * dot(gravity, centre_of_mass(body, frames[body.name]))
+    return potential
 
 
 def _is_zero(v) -> bool:

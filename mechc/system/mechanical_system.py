@@ -10,6 +10,8 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
+from .deferred import BuildsDeferred
+
 
 @dataclass(frozen=True)
 class StopExpression:
@@ -36,7 +38,7 @@ class ConstraintExpression:
 
 
 @dataclass(frozen=True)
-class MechanicalSystem:
+class MechanicalSystem(BuildsDeferred):
     """A holonomic system in generalised coordinates ``q`` with rates ``q_dot``.
 
     ``lagrangian`` is L(t, q, q_dot) (notes eq. 4.78); ``kinetic`` and ``potential`` are
@@ -46,7 +48,9 @@ class MechanicalSystem:
     ``inputs`` keeps them by name so that they can be logged. ``energy_key`` names the
     model's key that gave the energies (``kinetic`` or ``L``), for located errors.
     ``dynamics`` is the spec the system was built from (``schema.dynamics``); ``symbols``
-    maps every name the model's expressions use to its symengine object.
+    maps every name the model's expressions use to its symengine object. From a tree of bodies,
+    ``lagrangian``, ``kinetic``, ``hamiltonian``, ``mass_matrix``, ``momenta`` and ``bias_forces``
+    are built when first read (``deferred.py``).
     """
 
     name: str

@@ -11,17 +11,19 @@ from __future__ import annotations
 
 from dataclasses import dataclass, replace
 from fractions import Fraction
+from functools import partial
 
 import symengine as se
 
 from ..expr.symbolic import to_symengine
-from ..kinematics.rigid_body_energy import rigid_body_energy
+from ..kinematics.rigid_body_energy import gravity_potential, rigid_body_energy
 from ..kinematics._linear import IDENTITY, ZERO, ZERO_VECTOR, mat_vec, transpose
 from ..kinematics.inertia import centre_of_mass_inertia, inertia_matrix, shape_inertia
 from ..kinematics.rigid_body_energy import generalised_force, motion_of
 from ..kinematics.dalembert import bias_acceleration, bias_forces
 from ..kinematics.rotation import about_axis, zyx
 from ..kinematics.tree import Body, Joint, body_frames
+from .deferred import Deferred
 from .mechanical_system import AttitudeStates, MechanicalSystem, StopExpression
 from .internal_symbols import internal_symbol
 
@@ -123,21 +125,28 @@ def with_mechanism(system: MechanicalSystem, mechanism, symbols) -> MechanicalSy
     bodies, shapes = mechanism_bodies(mechanism, symbols)
     frames = body_frames(bodies, q, chain, t)
     gravity = tuple(to_symengine(g, symbols) for g in mechanism.gravity) if mechanism.gravity else ZERO_VECTOR
-    derived = rigid_body_energy(bodies, frames, q, qd, t, gravity, qdot)
+    gravity_part = gravity_potential(bodies, frames, gravity)
 
     # Hand-written terms L₀ (springs, rotors): p₀ = ∂L₀/∂q̇, M₀ = ∂p₀/∂q̇.
     extra = system.lagrangian
     extra_momenta = [extra.diff(r) if r in extra.free_symbols else ZERO for r in qd]
     n = len(qd)
-    momenta = tuple(derived.momenta[i] + extra_momenta[i] for i in range(n))
-    mass = tuple(tuple(derived.mass_matrix[i][j] + (extra_momenta[i].diff(qd[j]) if extra_momenta[i] != ZERO else ZERO)
-                       for j in range(n)) for i in range(n))  # fmt: skip
-    kinetic = derived.kinetic + system.kinetic
     extra_hamiltonian = sum((p * r for p, r in zip(extra_momenta, qd)), ZERO) - extra
-    hamiltonian = derived.hamiltonian + extra_hamiltonian
-    potential = derived.potential + system.potential
+    potential = gravity_part + system.potential
+    # A tree (below) is simulated by the articulated-body recursion: its expanded T, H, M, p and h
+    # are built when something reads them (deferred.py); otherwise they are built now.
+    tree_applies = not set(qd) & extra.free_symbols and not attitudes
+    expanded = Deferred(partial(_expanded_statement, bodies, frames, system, extra_momenta, extra_hamiltonian,
+                                potential, gravity, qdot))  # fmt: skip
+    if tree_applies:
+        part = lambda name: Deferred(partial(_part, expanded, name))  # noqa: E731
+        kinetic, lagrangian, hamiltonian = part("kinetic"), part("lagrangian"), part("hamiltonian")
+        mass, momenta, bias = part("mass_matrix"), part("momenta"), part("bias_forces")
+    else:
+        built = expanded.value()
+        kinetic, lagrangian, hamiltonian = built.kinetic, built.lagrangian, built.hamiltonian
+        mass, momenta, bias = built.mass_matrix, built.momenta, built.bias_forces
 
-    bias = _bias_forces(bodies, derived, extra, extra_momenta, q, chain, t, gravity)
     forces = list(system.forces) + [ZERO] * (n - len(system.forces))
     for load in mechanism.loads:
         frame = frames[load.body]
@@ -170,12 +179,12 @@ def with_mechanism(system: MechanicalSystem, mechanism, symbols) -> MechanicalSy
     for attitude in attitudes:  # |q| is logged: 1 to round-off under the projection
         outputs[attitude.body + QUATERNION_NORM_SUFFIX] = se.sqrt(sum((c * c for c in attitude.quaternion), ZERO))
     tree = None
-    if not set(qd) & extra.free_symbols and not attitudes:
+    if tree_applies:
         # H = Σ (pᵀq̇ − T)_body + V_g + pᵀ₀q̇ − L₀; each body's part is its T when nothing moves with t
         # (what the articulated-body algorithm requires), so H = T_bodies + (V_g − L₀) there.
         tree = RigidBodyTree(tuple(bodies), gravity, extra, kinetic_rest=system.kinetic,
-                             hamiltonian_rest=derived.potential + extra_hamiltonian, kinetic=kinetic,
-                             hamiltonian=hamiltonian)  # fmt: skip
+                             hamiltonian_rest=gravity_part + extra_hamiltonian, kinetic=kinetic,
+                             hamiltonian=hamiltonian, depends_on_time=_depends_on_time(bodies, gravity, system, t))  # fmt: skip
     stops = list(system.stop_conditions)
     for body in bodies:
         if body.joint.kind == "free" and not body.joint.quaternion:
@@ -184,7 +193,7 @@ def with_mechanism(system: MechanicalSystem, mechanism, symbols) -> MechanicalSy
     poses = {body.name: (frames[body.name].rotation, frames[body.name].origin) for body in bodies}
     return replace(
         system,
-        lagrangian=kinetic - potential,
+        lagrangian=lagrangian,
         kinetic=kinetic,
         potential=potential,
         forces=tuple(forces),
@@ -218,6 +227,51 @@ class RigidBodyTree:
     hamiltonian_rest: object = None
     kinetic: object = None
     hamiltonian: object = None
+    # Whether t can appear in T, V or H (a body's placement, axis, mass or prescribed coordinate, gravity,
+    # the hand-written terms): when not, ∂L/∂t = ∂H/∂t = 0 without building the expanded T and H.
+    depends_on_time: bool = True
+
+
+@dataclass(frozen=True)
+class _ExpandedStatement:
+    """T, L = T − V, H, M, p and the bias forces h of M q̈ + h = Q, expanded (the statement)."""
+
+    kinetic: object
+    lagrangian: object
+    hamiltonian: object
+    mass_matrix: tuple
+    momenta: tuple
+    bias_forces: tuple
+
+
+def _expanded_statement(bodies, frames, system, extra_momenta, extra_hamiltonian, potential, gravity,
+                        qdot) -> _ExpandedStatement:  # fmt: skip
+    """The bodies' T, M and p by their velocity Jacobians (``rigid_body_energy``), h by d'Alembert,
+    with the hand-written L₀'s parts added: M₀ = ∂p₀/∂q̇."""
+    q, qd, t = system.positions, system.velocities, system.time
+    chain = qdot if qdot is not None else qd
+    n = len(qd)
+    derived = rigid_body_energy(bodies, frames, q, qd, t, gravity, qdot)
+    momenta = tuple(derived.momenta[i] + extra_momenta[i] for i in range(n))
+    mass = tuple(tuple(derived.mass_matrix[i][j] + (extra_momenta[i].diff(qd[j]) if extra_momenta[i] != ZERO else ZERO)
+                       for j in range(n)) for i in range(n))  # fmt: skip
+    kinetic = derived.kinetic + system.kinetic
+    hamiltonian = derived.hamiltonian + extra_hamiltonian
+    bias = _bias_forces(bodies, derived, system.lagrangian, extra_momenta, q, chain, t, gravity)
+    return _ExpandedStatement(kinetic, kinetic - potential, hamiltonian, mass, momenta, bias)
+
+
+def _part(expanded: Deferred, name: str):
+    return getattr(expanded.value(), name)
+
+
+def _depends_on_time(bodies, gravity, system, t) -> bool:
+    """Whether t is in anything T, V and H of the tree are made of (see ``RigidBodyTree``)."""
+    pieces = [system.lagrangian, system.kinetic, system.potential, *gravity]
+    for body in bodies:
+        pieces += [*body.offset, *(e for row in body.orientation for e in row), body.mass, *body.centre_of_mass,
+                   *(e for row in body.inertia for e in row), *(body.joint.axis or ()), *body.joint.coordinates]  # fmt: skip
+    return any(isinstance(e, se.Basic) and t in e.free_symbols for e in pieces)
 
 
 def _bias_forces(bodies, derived, extra, extra_momenta, q, qd, t, gravity) -> tuple:
