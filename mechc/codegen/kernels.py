@@ -64,7 +64,7 @@ class _KernelWriter:
         ``known`` maps further symbols (the unknowns of a linear solve) to local names
         already computed; ``loaded`` collects the loads already emitted in this kernel.
         """
-        renamed = [_basic(e).xreplace(self.rename) for e in expressions]
+        renamed = [_renamed(e, self.rename) for e in expressions]
         replacements, reduced = se.cse(renamed) if renamed else ([], [])
         replacements, reduced = bounded_statements(replacements, reduced)  # source that compiles
         names = {**self.names, **(known or {})}
@@ -91,7 +91,7 @@ class _KernelWriter:
         lines = []
 
         def load(expression):
-            renamed = _basic(expression).xreplace(self.rename)
+            renamed = _renamed(expression, self.rename)
             used = renamed.free_symbols
             new = [s for s in self.loads if s in used and s not in loaded]
             lines.extend(self.loads[s] for s in new)
@@ -102,6 +102,14 @@ class _KernelWriter:
             lines.append(f"    {prefix}{k} = {printer(load(expression))}")
             names[symbol] = f"{prefix}{k}"
         return lines, [printer(load(e)) for e in results]
+
+
+def _renamed(expression, rename: dict):
+    """``expression`` with the state, parameters and t as the kernel's locals. ``xreplace`` converts its
+    whole mapping on every call, so it gets only the symbols the expression holds (the same result:
+    a 50-link chain's recursion steps are 6,600 calls, each with 250 entries to convert, 1 s CPU)."""
+    expression = _basic(expression)
+    return expression.xreplace({symbol: rename[symbol] for symbol in expression.free_symbols if symbol in rename})
 
 
 def _basic(value):
