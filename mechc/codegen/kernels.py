@@ -89,11 +89,11 @@ class _KernelWriter:
         names = {**self.names, **(known or {})}
         printer = PythonPrinter(names, arrays=self.arrays)
         lines = []
+        order = {symbol: k for k, symbol in enumerate(self.loads)}  # loads are emitted in declaration order
 
         def load(expression):
             renamed = _renamed(expression, self.rename)
-            used = renamed.free_symbols
-            new = [s for s in self.loads if s in used and s not in loaded]
+            new = sorted((s for s in renamed.free_symbols if s in order and s not in loaded), key=order.__getitem__)
             lines.extend(self.loads[s] for s in new)
             loaded.update(new)
             return renamed
