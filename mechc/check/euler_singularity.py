@@ -14,7 +14,6 @@ import numpy as np
 
 from ..errors import Diagnostic, ModelError
 from ..schema.dynamics import mechanism_of
-from ..system.rigid_bodies import EULER_SINGULARITY_COS, SINGULARITY_SUFFIX
 
 STAGE = "checking the equations (free joints)"
 
@@ -26,8 +25,13 @@ def check_euler_angles(compiled, model, *, parameters=None, state=None) -> None:
     The joint's two stop conditions (``rigid_bodies.euler_singularity_stops``) hold cos θ − ε and cos θ + ε;
     cos θ is read back from the first. A start inside the band would cross neither.
     """
+    joints = [b for b in mechanism_of(model.dynamics).bodies if b.joint.kind == "free"]
+    if not joints:  # (then a warm start never imports the symbolic system, symengine with it)
+        return
+    from ..system.rigid_bodies import EULER_SINGULARITY_COS, SINGULARITY_SUFFIX
+
     names = tuple(getattr(compiled.module, "EVENT_NAMES", ()))
-    free = [b for b in mechanism_of(model.dynamics).bodies if b.joint.kind == "free" and b.name + SINGULARITY_SUFFIX in names]
+    free = [b for b in joints if b.name + SINGULARITY_SUFFIX in names]
     if not free:
         return
     values = np.zeros(len(names))

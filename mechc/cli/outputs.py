@@ -54,13 +54,13 @@ class OutputTargets:
 
     def write(self, compiled, run) -> list[Path]:
         """Write every chosen output of ``run``; the paths written, in order."""
-        from ..log import write_csv, write_parquet, write_rrd
+        from .. import log  # each writer's module imported only when it writes (``log.__getattr__``)
 
         written = []
         if self.rrd is not None:
-            written.append(write_rrd(run, self.rrd, model=compiled))  # inputs, units, bodies: from the model
+            written.append(log.write_rrd(run, self.rrd, model=compiled))  # inputs, units, bodies: from the model
         if self.csv is not None:
-            written.append(write_csv(run, self.csv, model=compiled, body_columns=self.body_columns))
+            written.append(log.write_csv(run, self.csv, model=compiled, body_columns=self.body_columns))
         if self.parquet is not None:
-            written.append(write_parquet(run, self.parquet, model=compiled, body_columns=self.body_columns))
+            written.append(log.write_parquet(run, self.parquet, model=compiled, body_columns=self.body_columns))
         return written

@@ -43,13 +43,14 @@ def has_attitude_expressions(model) -> bool:
 def attitude_initial_values(model, p: np.ndarray) -> tuple[list[float], list[float]]:
     """The initial quaternions (normalised; from `zyx` by eq. 2.64; default the joint frame's attitude) and
     body angular velocities of the quaternion joints, body by body, at the parameter vector ``p``."""
-    from ..expr import evaluate
-    from ..kinematics.quaternion import from_zyx, normalised
     from ..schema.dynamics import mechanism_of
 
     mechanism = mechanism_of(model.dynamics)
-    if mechanism is None:
-        return [], []
+    if mechanism is None or not any(body.joint.attitude == "quaternion" for body in mechanism.bodies):
+        return [], []  # (without importing kinematics, symengine with it: a warm start needs neither)
+    from ..expr import evaluate
+    from ..kinematics.quaternion import from_zyx, normalised
+
     at = dict(zip(model.parameters, (float(v) for v in p)))
     number = lambda c: c if isinstance(c, float) else float(evaluate(c, at))  # noqa: E731
     quaternions: list[float] = []

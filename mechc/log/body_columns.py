@@ -26,7 +26,7 @@ from typing import Any
 import numpy as np
 
 from ..expr.tree import Name
-from ..kinematics.rotation import quaternion_from_matrix
+from .quaternion_arrays import quaternion_from_matrix
 from ..schema.dynamics import mechanism_of
 from .rerun_bodies import body_poses
 

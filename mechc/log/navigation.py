@@ -17,8 +17,6 @@ from typing import Any
 
 import numpy as np
 
-from ..kinematics.geodetic import GeodeticOrigin, geodetic_columns
-
 SUFFIXES = ("latitude", "longitude", "height", "ecef_x", "ecef_y", "ecef_z")
 
 
@@ -44,6 +42,8 @@ def navigation_columns(compiled: Any, run: Any, poses: np.ndarray | None = None)
         from .rerun_bodies import body_poses
 
         poses = body_poses(compiled, run)
+    from ..kinematics.geodetic import GeodeticOrigin, geodetic_columns  # (mechc.kinematics imports symengine)
+
     origin = GeodeticOrigin(navigation.latitude, navigation.longitude, navigation.height)
     columns = {}
     for body in navigation.bodies:

@@ -28,7 +28,7 @@ from typing import Any, Callable
 import numpy as np
 
 from ..expr import evaluate
-from ..kinematics.rotation import quaternion_from_matrix
+from .quaternion_arrays import quaternion_from_matrix
 from ..schema.dynamics import mechanism_of
 from .colours import Colour, owner_hue, shade
 

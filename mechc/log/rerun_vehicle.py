@@ -67,7 +67,7 @@ class VehicleScene:
         import rerun as rr
 
         rec.log("world", rr.ViewCoordinates.FRD, static=True)
-        from ..kinematics.rotation import quaternion_from_matrix
+        from .quaternion_arrays import quaternion_from_matrix
 
         principal = quaternion_from_matrix(self.principal).reshape(4)  # (x, y, z, w)
         rec.log("world/vehicle/shape", rr.Ellipsoids3D(centers=[self.centre], half_sizes=[self.semi_axes],

@@ -1,0 +1,34 @@
+"""A warm ``mechc simulate`` (module and kernels cached) imports nothing symbolic.
+
+On a cache hit nothing is derived, so symengine, sympy and the symbolic stages (``mechc.system``,
+``mechc.derive``, ``mechc.kinematics``) are not needed: not for the initial state, the checks at
+the initial state, the run, or writing a CSV with the bodies' pose columns. Importing them cost
+about 0.1 s of every warm start (symengine alone 30-60 ms).
+"""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+
+import pytest
+
+from .conftest import MODELS, ROOT
+
+SYMBOLIC = ("symengine", "sympy", "mechc.system", "mechc.derive", "mechc.kinematics", "mechc.codegen.kernels")
+
+
+@pytest.mark.parametrize("name", ["double_pendulum_bodies", "pendulum", "planar_manipulator"])
+def test_a_warm_simulate_imports_no_symbolic_stage(name, tmp_path):
+    argv = ["simulate", str(MODELS / f"{name}.yaml"), "--duration", "0.05", "--no-rrd", "--csv",
+            str(tmp_path / "run.csv"), "-q"]  # fmt: skip
+    subprocess.run([sys.executable, "-m", "mechc", *argv], check=True, cwd=ROOT, capture_output=True)  # warms the cache
+    code = (
+        "import sys\n"
+        "from mechc.cli import app\n"
+        f"try:\n    app({argv!r})\nexcept SystemExit as done:\n    assert not done.code, done.code\n"
+        f"print('SYMBOLIC', [m for m in {SYMBOLIC!r} if m in sys.modules])\n"
+    )
+    output = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, cwd=ROOT).stdout
+    assert "SYMBOLIC []" in output
+    assert (tmp_path / "run.csv").stat().st_size > 0
