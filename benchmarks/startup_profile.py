@@ -5,7 +5,7 @@
 
 Each n runs in a fresh process on an empty cache. Stages are CPU seconds of this process
 (``time.process_time``: the machine is shared, and CPU time is what other processes inflate
-least): load + validate, build the symbolic system (expanded T, M and f of the bodies),
+least): load + validate, build the symbolic system (a tree's expanded T, M and f are deferred, not built),
 derive (Lagrange + the articulated-body recursion), the size budget, then the source of each
 kernel (CSE and printing; *generate*, all of them again with the module written and imported, is
 not in the total) and, for the two kernels numba compiles for every run, numba's

@@ -14,8 +14,8 @@ Algorithms* (2008), Table 7.1:
 
 It solves the same equations M q̈ + h = Q as the Lagrange/d'Alembert route
 (``system/rigid_bodies.py``), which stays the statement of the equations (for
-``mechc equations``, the mass matrix and every check); this is how the kernel evaluates
-them. M q̈ = f costs O(n³) there (entries of M and an LDLᵀ); here every quantity is a
+``mechc equations`` and linearisation, built only when read: ``system/deferred.py``); this is
+how the kernel evaluates them. M q̈ = f costs O(n³) there (entries of M and an LDLᵀ); here every quantity is a
 named intermediate of a few operations, so the kernel is O(n) straight-line code.
 
 Coordinates: each joint's spatial vectors are taken at its origin with the world's axes,
