@@ -16,17 +16,19 @@ and ``==`` read every field and so build it.
 
 from __future__ import annotations
 
+import threading
 from typing import Any, Callable
 
 
 class Deferred:
-    """A value computed by ``build()`` on the first ``value()``, then kept."""
+    """A value computed by ``build()`` on the first ``value()``, then kept (built once, also across threads)."""
 
-    __slots__ = ("_build", "_value")
+    __slots__ = ("_build", "_value", "_lock")
 
     def __init__(self, build: Callable[[], Any]):
         self._build = build
         self._value = None
+        self._lock = threading.Lock()
 
     @property
     def built(self) -> bool:
@@ -34,8 +36,10 @@ class Deferred:
 
     def value(self) -> Any:
         if self._build is not None:
-            self._value = self._build()
-            self._build = None
+            with self._lock:
+                if self._build is not None:
+                    self._value = self._build()
+                    self._build = None
         return self._value
 
     def __reduce__(self):  # a pickle or deep copy holds the value, never the closure
