@@ -64,7 +64,7 @@ class _KernelWriter:
         ``known`` maps further symbols (the unknowns of a linear solve) to local names
         already computed; ``loaded`` collects the loads already emitted in this kernel.
         """
-        renamed = [_basic(e).xreplace(self.rename) for e in expressions]
+        renamed = [_renamed(e, self.rename) for e in expressions]
         replacements, reduced = se.cse(renamed) if renamed else ([], [])
         replacements, reduced = bounded_statements(replacements, reduced)  # source that compiles
         names = {**self.names, **(known or {})}
@@ -89,11 +89,11 @@ class _KernelWriter:
         names = {**self.names, **(known or {})}
         printer = PythonPrinter(names, arrays=self.arrays)
         lines = []
+        order = {symbol: k for k, symbol in enumerate(self.loads)}  # loads are emitted in declaration order
 
         def load(expression):
-            renamed = _basic(expression).xreplace(self.rename)
-            used = renamed.free_symbols
-            new = [s for s in self.loads if s in used and s not in loaded]
+            renamed = _renamed(expression, self.rename)
+            new = sorted((s for s in renamed.free_symbols if s in order and s not in loaded), key=order.__getitem__)
             lines.extend(self.loads[s] for s in new)
             loaded.update(new)
             return renamed
@@ -102,6 +102,14 @@ class _KernelWriter:
             lines.append(f"    {prefix}{k} = {printer(load(expression))}")
             names[symbol] = f"{prefix}{k}"
         return lines, [printer(load(e)) for e in results]
+
+
+def _renamed(expression, rename: dict):
+    """``expression`` with the state, parameters and t as the kernel's locals. ``xreplace`` converts its
+    whole mapping on every call, so it gets only the symbols the expression holds (the same result:
+    a 50-link chain's recursion steps are 6,600 calls, each with 250 entries to convert, 1 s CPU)."""
+    expression = _basic(expression)
+    return expression.xreplace({symbol: rename[symbol] for symbol in expression.free_symbols if symbol in rename})
 
 
 def _basic(value):
@@ -277,7 +285,7 @@ def _unrolled_saddle_solve(n: int, m: int) -> list[str]:
 
 def _mass_matrix(eom: EquationsOfMotion, writer: _KernelWriter) -> str:
     """``mass_matrix(t, x, p, out)``: M = ∂²T/∂q̇² (symmetric; not the KKT matrix of a constrained solve)."""
-    n = len(eom.mass_matrix) if eom.mass_matrix is not None else 0
+    n = eom.mass_size
     pairs = [(i, j) for i in range(n) for j in range(i + 1)]
     recursive = eom.recursive_solve
     if recursive is not None and recursive.mass_entries:  # M by the composite-rigid-body recursion
@@ -313,15 +321,18 @@ def _observe(eom: EquationsOfMotion, writer: _KernelWriter) -> str:
     known = {}
     if eom.uses_unknowns_after_solve:
         known = {symbol: f"rates[{n + i}]" for i, symbol in enumerate(eom.solve.unknowns)}
-    kinetic, energy, hamiltonian, lines, loaded = eom.kinetic, eom.energy, eom.hamiltonian, [], set()
+    lines, loaded = [], set()
+    tree = eom.tree_energy if balance.gradient is None else None
+    if tree is None:  # (a tree's expanded T and H are the statement, not read here: system/deferred.py)
+        kinetic, energy, hamiltonian = eom.kinetic, eom.energy, eom.hamiltonian
     if balance.gradient is None:  # ∂H/∂x·ẋ = d/dε H(t, x + ε ẋ) at ε = 0, with ẋ = rates[:n]
         directions = tuple(internal_symbol("observe_xdot", str(i)) for i in range(n))
         known = {**known, **{d: f"rates[{i}]" for i, d in enumerate(directions)}}
-        rest = eom.hamiltonian
-        tree = eom.tree_energy
         if tree is not None:  # a tree of bodies: T_bodies and its rate by the recursion's named steps
             lines, kinetic, energy, hamiltonian, rate = _tree_energy_lines(eom, writer, tree, directions, known, loaded)
             rest = tree.hamiltonian_rest
+        else:
+            rest = eom.hamiltonian
         epsilon = internal_symbol("observe_epsilon")
         shifted = _basic(rest).xreplace({x: x + epsilon * d for x, d in zip(eom.state, directions)})
         along = [shifted.diff(epsilon).xreplace({epsilon: se.Integer(0)})]
