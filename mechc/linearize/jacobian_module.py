@@ -72,8 +72,9 @@ class JacobianKernel:
         return code, value, out
 
 
-# Bumped when the generated text changes for the same model (2: the _sign helper), so a cached module is rebuilt.
-JACOBIAN_FORMAT = 2
+# Bumped when the generated text changes for the same model (2: the _sign helper; 3: locals assigned once,
+# running sums, partials that are steps read), so a cached module is rebuilt.
+JACOBIAN_FORMAT = 3
 
 
 def module_text(eom, digest: str, n_model_param: int, with_parameters: bool) -> str:

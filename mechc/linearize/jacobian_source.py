@@ -11,13 +11,21 @@ the model's parameters (their partials alone cost more to compile than the rest)
 The solve ``A v = b`` (M q̈ = f, eq. 4.79, or the KKT system of eq. 4.87) is differentiated
 without differentiating the factorisation: ``A v̇ = ḃ − Ȧ v``, so the factors of A, computed
 once, serve every direction (``d q̈/dq = M⁻¹(∂f/∂q − ∂M/∂q q̈)``). The articulated-body
-recursion, a straight-line program itself, is differentiated step by step.
+recursion, a straight-line program itself, is differentiated step by step, its angle sums as
+running sums (``codegen/partial_sums.py``: O(n) additions and tangents for a chain, not O(n²)).
+
+Every local is assigned once and the column seeds have no branch (``(j == i) * 1.0``): numba's
+SSA reconstruction renames a local assigned twice (the same tangent in two column loops, or the
+two arms of a conditional expression) through every block of the function, 39 % of the n = 10
+chain's compile time before. One function per column group was measured and dropped: numba
+compiled the n = 20 chain's kernel in 59 s of CPU that way against 28 s as one function.
 """
 
 from __future__ import annotations
 
 import symengine as se
 
+from ..codegen.partial_sums import running_sums
 from ..codegen.solve_helpers import KERNEL_DECORATOR, SIGN, SINGULAR_CONSTRAINTS, SINGULAR_MASS_MATRIX
 from .tangent import TangentProgram, basic
 
@@ -109,7 +117,8 @@ def jacobian_source(eom, n_model_param: int, *, with_parameters: bool = False) -
         rename.update(zip(solve.unknowns, unknowns))
         if recursive is not None:
             steps = []
-            for index, (symbol, expression) in enumerate(recursive.steps):
+            # angle sums as running sums, as the rhs kernel has them: O(n) sums and tangents, not O(n²)
+            for index, (symbol, expression) in enumerate(running_sums(recursive.steps)):
                 local = se.Symbol(f"_a{index}")
                 steps.append((local, basic(expression).xreplace(rename)))
                 rename[symbol] = local
@@ -142,12 +151,14 @@ def jacobian_source(eom, n_model_param: int, *, with_parameters: bool = False) -
     body += primal
     body += [f"    value[{i}] = {r.name}" for i, r in enumerate(results)]
     for group, (_, lo, hi) in enumerate(groups):
-        active = {inputs[i]: f"_d{inputs[i].name}" for i in range(lo, hi)}
-        lines = [f"            {active[inputs[i]]} = 1.0 if j == {i} else 0.0" for i in range(lo, hi)]
-        lines += program.tangent_lines(active, 0, split, indent=" " * 12)
+        prefix = f"d{group}"
+        active = {inputs[i]: f"{prefix}{inputs[i].name}" for i in range(lo, hi)}
+        # the seed e_j without a branch (a conditional expression is two blocks and a merge for numba)
+        lines = [f"            {active[inputs[i]]} = (j == {i}) * 1.0" for i in range(lo, hi)]
+        lines += program.tangent_lines(active, 0, split, indent=" " * 12, prefix=prefix)
         if unknowns is not None:
-            lines += _solve_tangent(matrix, rhs, unknowns, active)
-        lines += program.tangent_lines(active, split, indent=" " * 12)
+            lines += _solve_tangent(matrix, rhs, unknowns, active, prefix)
+        lines += program.tangent_lines(active, split, indent=" " * 12, prefix=prefix)
         lines += [f"            out[{i}, j] = {active.get(r, '0.0')}" for i, r in enumerate(results)]
         body += [f"    if wanted[{group}] != 0:", f"        for j in range({lo}, {hi}):", *lines]
     body.append("    return 0")
@@ -155,7 +166,7 @@ def jacobian_source(eom, n_model_param: int, *, with_parameters: bool = False) -
     return LU_HELPERS + SIGN + "\n\n" + "\n".join(body) + "\n"
 
 
-def _solve_tangent(matrix, rhs, unknowns, active) -> list[str]:
+def _solve_tangent(matrix, rhs, unknowns, active, prefix: str) -> list[str]:
     """A v̇ = ḃ − Ȧ v with the factors of A; nothing when ḃ and Ȧ vanish for this group."""
     k = len(unknowns)
     rows = []
@@ -167,6 +178,6 @@ def _solve_tangent(matrix, rhs, unknowns, active) -> list[str]:
     lines = [f"            r[{i}] = {b}{''.join(terms)}" for i, (b, terms) in enumerate(rows)]
     lines.append("            _lu_solve(A, pivots, r)")
     for i, u in enumerate(unknowns):
-        active[u] = f"d_u{i}"
-        lines.append(f"            d_u{i} = r[{i}]")
+        active[u] = f"{prefix}_u{i}"
+        lines.append(f"            {prefix}_u{i} = r[{i}]")
     return lines

@@ -33,8 +33,10 @@ class TangentProgram:
 
     ``differentiable`` holds every symbol whose tangent may be non-zero (the inputs that can be
     seeded, then every assignment that depends on one); ``chain`` the tangent recursion as
-    (symbol, [(argument, coefficient source)]), in order. Every symbol is printed by its own
-    name, so names are unique across the kernel.
+    (symbol, [(argument, coefficient source, is a name, negated)]), in order. Every symbol is
+    printed by its own name, so names are unique across the kernel. A partial that is ± a symbol
+    or ± an expression the program already assigned is read from it (``_named``): numba spends
+    about a millisecond of compile time per statement, and −sin u of ∂cos u/∂u is a step already.
     """
 
     def __init__(self, names: dict, inputs):
@@ -44,6 +46,7 @@ class TangentProgram:
         self.chain: list[tuple] = []
         self.printer = PythonPrinter(self.names)
         self._pending: list = []
+        self.known: dict = {}  # expression -> the symbol assigned it (a partial that is one is read, not recomputed)
 
     def _fresh(self, prefix: str):
         symbol = se.Symbol(f"{prefix}{next(_FRESH)}")
@@ -85,6 +88,8 @@ class TangentProgram:
     def _differentiate(self, program) -> None:
         for symbol, expression in program:
             self.primal.append(f"    {self.names[symbol]} = {self.printer(expression)}")
+            if not expression.is_Atom:
+                self.known.setdefault(expression, symbol)
             terms = []
             for argument in sorted(expression.free_symbols & self.differentiable, key=lambda s: s.name):
                 try:
@@ -104,54 +109,85 @@ class TangentProgram:
         for symbol, terms in pending:
             for argument, partial in terms:
                 _refuse_underived(partial, symbol)
-                if not partial.is_Number:
+                if not partial.is_Number and self._named(partial) is None:
                     non_constant.append(partial)
         replacements, reduced = se.cse(non_constant) if non_constant else ([], [])
         replacements, reduced = bounded_statements(list(replacements), list(reduced))
         renaming = {}
         for symbol, expression in replacements:
+            expression = expression.xreplace(renaming)
+            named = self._named(expression)
+            if named is not None:  # ± a symbol: read where used, no statement
+                renaming[symbol] = -named[0] if named[1] else named[0]
+                continue
             fresh = self._fresh("_h")
             renaming[symbol] = fresh
-            self.primal.append(f"    {fresh.name} = {self.printer(expression.xreplace(renaming))}")
+            self.primal.append(f"    {fresh.name} = {self.printer(expression)}")
         values = iter(reduced)
         for symbol, terms in pending:
             coefficients = []
             for argument, partial in terms:
                 if partial.is_Number:
-                    coefficients.append((argument, self.printer(partial), False))
+                    negative = partial.is_negative
+                    coefficients.append((argument, self.printer(-partial if negative else partial), False, negative))
+                    continue
+                named = self._named(partial)
+                if named is not None:
+                    coefficients.append((argument, self.names[named[0]], True, named[1]))
                     continue
                 value = next(values).xreplace(renaming)
-                if value.is_Symbol:
-                    coefficients.append((argument, self.names[value], True))
+                named = self._named(value)
+                if named is not None:
+                    coefficients.append((argument, self.names[named[0]], True, named[1]))
                     continue
                 g = self._fresh("_g")
                 self.primal.append(f"    {g.name} = {self.printer(value)}")
-                coefficients.append((argument, g.name, True))
+                self.known.setdefault(value, g)
+                coefficients.append((argument, g.name, True, False))
             self.chain.append((symbol, coefficients))
+
+    def _named(self, value):
+        """(symbol, negated) when ``value`` is ± a symbol or ± an expression the program already
+        assigned (∂cos u/∂u = −sin u is the negation of a step): no statement of its own."""
+        if value.is_Symbol:
+            return value, False
+        if value in self.known:
+            return self.known[value], False
+        negated = -value
+        if negated.is_Symbol:
+            return negated, True
+        if negated in self.known:
+            return self.known[negated], True
+        return None
 
     def mark(self) -> int:
         """The position in the tangent recursion, for ``tangent_lines(..., start, end)``."""
         return len(self.chain)
 
     def tangent_lines(self, active: dict, start: int = 0, end: int | None = None, *, value=str,
-                      indent: str = "        ") -> list[str]:  # fmt: skip
+                      indent: str = "        ", prefix: str = "d") -> list[str]:  # fmt: skip
         """Tangent lines of the recursion between two marks, given ``active`` (symbol -> tangent name of
         each symbol whose tangent is non-zero for this seed set), which is extended in place.
 
-        ``value(name)`` is the source that reads a primal local (the partials) where the lines run."""
+        ``value(name)`` is the source that reads a primal local (the partials) where the lines run;
+        a tangent is named ``prefix`` + the primal's name (a prefix per column group keeps every
+        local assigned once, so numba's SSA reconstruction has nothing to rename)."""
         lines = []
         for symbol, coefficients in self.chain[start:end]:
             parts = []
-            for argument, coefficient, is_name in coefficients:
+            for argument, coefficient, is_name, negative in coefficients:
                 if argument not in active:
                     continue
                 tangent = active[argument]
                 if is_name:
                     coefficient = value(coefficient)
-                parts.append(tangent if coefficient == "1.0" else f"{coefficient} * {tangent}")
+                term = tangent if coefficient == "1.0" else f"{coefficient} * {tangent}"
+                parts.append((" - " if negative else " + ") + term)
             if parts:
-                active[symbol] = "d" + self.names[symbol]
-                lines.append(f"{indent}{active[symbol]} = " + " + ".join(parts))
+                active[symbol] = prefix + self.names[symbol]
+                text = "".join(parts)
+                text = "-" + text[3:] if text.startswith(" - ") else text[3:]
+                lines.append(f"{indent}{active[symbol]} = {text}")
         return lines
 
 
