@@ -25,11 +25,11 @@ import hashlib
 import json
 import os
 import sys
-import tempfile
 import threading
 from pathlib import Path
 
 from .cache_dir import CacheError
+from .private_file import write_private
 from .trust import file_problem
 
 MAGIC = b"MECHC-NATIVE 1 "
@@ -160,22 +160,7 @@ def _read(path: Path, key: str):
 def _write(path: Path, key: str, object_code: bytes, bitcode: bytes) -> None:
     payload = object_code + bitcode
     header = MAGIC + f"{key} {hashlib.sha256(payload).hexdigest()} {len(object_code)} {len(bitcode)}\n".encode()
-    try:
-        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")  # mode 0600
-    except OSError as error:
-        raise CacheError(f"cannot write the compiled kernel {path}: {error.strerror}") from None
-    try:
-        with os.fdopen(fd, "wb") as handle:
-            handle.write(header + payload)
-            handle.flush()
-            os.fsync(handle.fileno())
-        os.replace(tmp, path)
-    except BaseException as error:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        if isinstance(error, OSError):
-            raise CacheError(f"cannot write the compiled kernel {path}: {error.strerror}") from None
-        raise
+    write_private(path, header + payload, "the compiled kernel")
 
 
 def _discard(path: Path, problem: str) -> None:

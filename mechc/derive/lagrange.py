@@ -57,7 +57,6 @@ def derive_lagrange(system: MechanicalSystem, *, location=None) -> EquationsOfMo
     hamiltonian = system.hamiltonian
     if hamiltonian is None:
         hamiltonian = sum((momenta[i] * qd[i] for i in range(n)), se.Integer(0)) - L
-    state = tuple(q) + tuple(qd)
     recursive = _recursive_solve(system)
     balance = EnergyBalance(
         supplied=sum((qd[i] * system.forces[i] for i in range(n)), se.Integer(0)),
@@ -65,38 +64,9 @@ def derive_lagrange(system: MechanicalSystem, *, location=None) -> EquationsOfMo
         gradient=None,  # H(t, q, q̇) is explicit: the kernel differentiates it along ẋ
         time_derivative=hamiltonian.diff(t),
     )
-    return EquationsOfMotion(
-        formulation="lagrange",
-        name=system.name,
-        time=t,
-        state=state,
-        state_names=system.coordinate_names + system.rate_names,
-        coordinate_names=system.coordinate_names,
-        parameters=system.parameters,
-        parameter_names=system.parameter_names,
-        solve=LinearSolve(
-            unknowns=accelerations,
-            unknown_names=tuple(f"{name}_ddot" for name in system.coordinate_names),
-            matrix=tuple(tuple(row) for row in mass),
-            rhs=tuple(forcing),
-            positive_definite=True,
-        ),
-        rates=tuple(qd) + accelerations,
-        kinetic=system.kinetic,
-        potential=system.potential,
-        hamiltonian=hamiltonian,
-        energy_balance=balance,
-        inputs=system.inputs,
-        outputs=system.outputs,
-        stop_conditions=system.stop_conditions,
-        observed_extra={k: e.xreplace(dict(zip(system.accelerations, accelerations)))
-                        for k, e in system.observed_extra.items()},  # fmt: skip
-        body_poses=system.body_poses,
-        recursive_solve=recursive,
-        tree_energy=_tree_energy(system, recursive),
-        mass_matrix=tuple(tuple(row) for row in mass),
-        layout=StateLayout(positions=tuple(q), velocities=tuple(qd)),
-    )
+    matrix = tuple(tuple(row) for row in mass)
+    return _equations(system, accelerations, recursive, matrix=matrix, rhs=tuple(forcing),
+                      kinetic=system.kinetic, hamiltonian=hamiltonian, balance=balance)  # fmt: skip
 
 
 def _statement_deferred(system: MechanicalSystem) -> bool:
@@ -112,8 +82,7 @@ def _derive_tree(system: MechanicalSystem) -> EquationsOfMotion:
     articulated-body recursion and T, H from the tree energy. Nothing in T, V or H moves with t
     (``RigidBodyTree.depends_on_time``), so ∂L/∂t = ∂H/∂t = 0 without the expansion.
     """
-    q, qd, t = system.coordinates, system.rates, system.time
-    n = len(q)
+    qd, n = system.rates, len(system.coordinates)
     zero = se.Integer(0)
     mass = Deferred(partial(_mass_rows, system))
     accelerations = tuple(internal_symbol("lagrange_ddot", name) for name in system.coordinate_names)
@@ -124,10 +93,19 @@ def _derive_tree(system: MechanicalSystem) -> EquationsOfMotion:
         gradient=None,
         time_derivative=zero,  # ∂H/∂t
     )
+    return _equations(system, accelerations, recursive, matrix=mass, rhs=Deferred(partial(_tree_forcing, system)),
+                      kinetic=stored(system, "kinetic"), hamiltonian=stored(system, "hamiltonian"), balance=balance)  # fmt: skip
+
+
+def _equations(system: MechanicalSystem, accelerations, recursive, *, matrix, rhs, kinetic, hamiltonian,
+               balance) -> EquationsOfMotion:  # fmt: skip
+    """The ``EquationsOfMotion`` of M q̈ = f in (q, q̇), from the system and what the derivation computed
+    (``matrix`` and ``rhs`` as tuples, or deferred for a tree whose statement nothing has built)."""
+    q, qd = system.coordinates, system.rates
     return EquationsOfMotion(
         formulation="lagrange",
         name=system.name,
-        time=t,
+        time=system.time,
         state=tuple(q) + tuple(qd),
         state_names=system.coordinate_names + system.rate_names,
         coordinate_names=system.coordinate_names,
@@ -136,14 +114,14 @@ def _derive_tree(system: MechanicalSystem) -> EquationsOfMotion:
         solve=LinearSolve(
             unknowns=accelerations,
             unknown_names=tuple(f"{name}_ddot" for name in system.coordinate_names),
-            matrix=mass,
-            rhs=Deferred(partial(_tree_forcing, system)),
+            matrix=matrix,
+            rhs=rhs,
             positive_definite=True,
         ),
         rates=tuple(qd) + accelerations,
-        kinetic=stored(system, "kinetic"),
+        kinetic=kinetic,
         potential=system.potential,
-        hamiltonian=stored(system, "hamiltonian"),
+        hamiltonian=hamiltonian,
         energy_balance=balance,
         inputs=system.inputs,
         outputs=system.outputs,
@@ -153,7 +131,7 @@ def _derive_tree(system: MechanicalSystem) -> EquationsOfMotion:
         body_poses=system.body_poses,
         recursive_solve=recursive,
         tree_energy=_tree_energy(system, recursive),
-        mass_matrix=mass,
+        mass_matrix=matrix,
         layout=StateLayout(positions=tuple(q), velocities=tuple(qd)),
     )
 
