@@ -119,7 +119,7 @@ def test_spherical_pendulum_hangs_with_two_closed_form_pairs_and_a_zero_spin_mod
     lin = linearize(pendulum)
     assert lin.state_names == ("ball_attitude_error_x", "ball_attitude_error_y", "ball_attitude_error_z",
                                "ball_wx", "ball_wy", "ball_wz")  # fmt: skip
-    assert lin.reduced_from == pendulum.state_names and lin.state_units[:3] == ("rad",) * 3
+    assert lin.reduced_from == pendulum.state_names and lin.state_units == ("rad",) * 3 + ("rad/s",) * 3
     eigenvalues = np.linalg.eigvals(lin.A)
     frequencies = sorted(eigenvalues.imag[eigenvalues.imag > 0])
     expected = sorted(math.sqrt(M * G * D / (A + M * D**2)) for A in (A1, A2))

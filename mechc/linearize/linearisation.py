@@ -75,13 +75,15 @@ def linearize(compiled, *, x=None, t: float = 0.0, parameters=None, cache_dir=No
         C = C @ T
         reduced_from, state_names, basis = state_names, tuple(state_names[i] for i in independent), T
     units = compiled.units
+    # a body's angular velocity ω in its quaternion block (`<body>_wx..wz`): rad/s
+    angular = {f"{prefix}w{axis}" for prefix in attitude_error.quaternion_blocks(module) if prefix for axis in "xyz"}
     model_units = getattr(compiled.model, "output_units", {}) or {}
     observed = np.empty(len(compiled.observed_names))
     compiled.kernels.observe(t, x, p[:n_model_param], observed)
     return LinearModel(
         A=np.ascontiguousarray(A), B=np.ascontiguousarray(B), C=np.ascontiguousarray(C), D=np.ascontiguousarray(D),
         state_names=state_names, input_names=input_names, output_names=tuple(module.OUTPUT_NAMES),
-        state_units=tuple(_state_unit(s, units) for s in state_names),
+        state_units=tuple(_state_unit(s, units, angular) for s in state_names),
         output_units=tuple(model_units.get(o) for o in module.OUTPUT_NAMES),
         t=float(t), x=dict(zip(module.STATE_NAMES, map(float, x))),
         parameters=dict(zip(compiled.parameter_names, map(float, p[:n_model_param]))),
@@ -90,12 +92,14 @@ def linearize(compiled, *, x=None, t: float = 0.0, parameters=None, cache_dir=No
     )  # fmt: skip
 
 
-def _state_unit(state: str, units: dict) -> str | None:
-    """A coordinate's unit, or unit/s for its rate ``q_dot``."""
+def _state_unit(state: str, units: dict, angular=frozenset()) -> str | None:
+    """A coordinate's unit, unit/s for its rate ``q_dot``, rad for an attitude error, rad/s for a body's ω (``angular``)."""
     if state in units:
         return units[state]
     if attitude_error.is_error_state(state):
         return "rad"
+    if state in angular:
+        return "rad/s"
     if state.endswith("_dot") and state[:-4] in units:
         return f"{units[state[:-4]]}/s"
     return None
