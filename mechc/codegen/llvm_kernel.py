@@ -41,21 +41,14 @@ from __future__ import annotations
 
 import ast
 
+from .solve_helpers import SIGN_FUNCTION
+
 FLOAT, INT, BOOL = "float64", "int64", "bool"
 # Calls of ``math`` lowered to LLVM intrinsics, and to libm functions (mathimpl.py).
 _INTRINSICS = {"sin": "llvm.sin", "cos": "llvm.cos", "exp": "llvm.exp", "log": "llvm.log", "fabs": "llvm.fabs"}
 _LIBM = {name: name for name in ("sqrt", "tan", "asin", "acos", "atan", "sinh", "cosh", "tanh", "log1p", "expm1")}
 _ORDERED = {ast.Lt: "<", ast.LtE: "<=", ast.Gt: ">", ast.GtE: ">=", ast.Eq: "=="}
 _ARITHMETIC = (ast.Add, ast.Sub, ast.Mult, ast.Div, ast.Pow)
-SIGN_HELPER = '''
-def _sign(value):
-    if value > 0.0:
-        return 1.0
-    if value < 0.0:
-        return -1.0
-    return 0.0
-'''
-"""The only ``_sign`` a kernel may call (``solve_helpers``); another definition is refused."""
 
 
 class Unsupported(Exception):
@@ -87,7 +80,7 @@ class _Translator:
             raise Unsupported("a kernel takes t and at least one pointer")
         self.time, self.pointers = names[0], {name: i + 1 for i, name in enumerate(names[1:])}
         self.sign_allowed = "_sign" in helpers and ast.dump(helpers["_sign"]) == ast.dump(
-            ast.parse(SIGN_HELPER).body[0]
+            ast.parse(SIGN_FUNCTION).body[0]  # the only `_sign` a kernel may call
         )
         self.types: dict[str, str] = {}
         self.slots: dict[str, object] = {}

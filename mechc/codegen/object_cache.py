@@ -29,7 +29,7 @@ import threading
 from pathlib import Path
 
 from .cache_dir import CacheError
-from .private_file import write_private
+from .private_file import discard, write_private
 from .trust import file_problem
 
 MAGIC = b"MECHC-NATIVE 1 "
@@ -165,14 +165,9 @@ def _write(path: Path, key: str, object_code: bytes, bitcode: bytes) -> None:
 
 def _discard(path: Path, problem: str) -> None:
     """Remove an unusable entry (the kernel is compiled again), saying why; None."""
-    print(f"warning: compiling the kernel again: its cached machine code {path} cannot be used: {problem}", file=sys.stderr)
-    try:
-        if os.path.isdir(path) and not os.path.islink(path):
-            raise CacheError(f"the cached kernel {path} is a directory; remove it by hand")
-        os.unlink(path)
-    except FileNotFoundError:
-        pass
-    except OSError as error:
-        raise CacheError(f"the cached kernel {path} cannot be used ({problem}) and cannot be removed "
-                         f"({error.strerror}); remove it by hand") from None  # fmt: skip
+    warning = f"compiling the kernel again: its cached machine code {path} cannot be used: {problem}"
+    if os.path.isdir(path) and not os.path.islink(path):
+        print(f"warning: {warning}", file=sys.stderr)
+        raise CacheError(f"the cached kernel {path} is a directory; remove it by hand")
+    discard(path, problem, warning=warning, what="the cached kernel")
     return None

@@ -9,6 +9,7 @@ truncated entry. Cache files stay private (the trust rules of :mod:`.trust` acce
 from __future__ import annotations
 
 import os
+import sys
 import tempfile
 from pathlib import Path
 
@@ -34,3 +35,16 @@ def write_private(path: Path, data: bytes, what: str) -> None:
         if isinstance(error, OSError):
             raise CacheError(f"cannot write {what} {path}: {error.strerror}") from None
         raise
+
+
+def discard(path: Path, problem: str, *, warning: str, what: str) -> None:
+    """Remove the unusable cache file ``path`` (it is rebuilt) after printing ``warning``; ``CacheError``
+    naming ``what`` ("the cached module") when it cannot be removed."""
+    print(f"warning: {warning}", file=sys.stderr)
+    try:
+        os.unlink(path)
+    except FileNotFoundError:
+        pass
+    except OSError as error:
+        raise CacheError(f"{what} {path} cannot be used ({problem}) and cannot be removed "
+                         f"({error.strerror}); remove it by hand") from None  # fmt: skip

@@ -16,8 +16,8 @@ PIVOT_TOLERANCE = 1e-13
 
 KERNEL_DECORATOR = '@njit(cache=True, nogil=True, error_model="numpy")'
 
-SIGN = f'''
-{KERNEL_DECORATOR}
+# sign(x) of the generated code; the LLVM translator recognises this very text (``llvm_kernel``)
+SIGN_FUNCTION = '''
 def _sign(value):
     if value > 0.0:
         return 1.0
@@ -25,6 +25,9 @@ def _sign(value):
         return -1.0
     return 0.0
 '''
+
+SIGN = f'''
+{KERNEL_DECORATOR}{SIGN_FUNCTION}'''
 
 SOLVE_POSITIVE_DEFINITE = f'''{KERNEL_DECORATOR}
 def _solve_positive_definite(M, f):
