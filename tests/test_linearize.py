@@ -186,6 +186,53 @@ def test_trim_refuses_a_non_square_problem_with_its_location():
     assert "2 free variables for 1 equation;" in d.message and d.span.line == 18
 
 
+def test_default_trim_of_the_cartesian_pendulum_finds_it_hanging_on_its_rod():
+    """No `trim:` section, two constraint rows (the rod f = sqrt(x² + y²) − l, eq. 1.12, and its rate):
+    the derivatives of the independent states are zeroed, the dependent ones follow, and the point is the
+    hanging bob x = 0, y = l (y downwards) at rest, from the start θ = 0.5 rad."""
+    result = trim(load_compiled("models/pendulum_cartesian.yaml"))
+    x, y, x_dot, y_dot = result.x
+    assert abs(x) < 1e-10 and y == pytest.approx(1.0, abs=1e-12) and abs(x_dot) < 1e-12 and abs(y_dot) < 1e-12
+    assert set(result.residual) == {"d(x)/dt", "d(y)/dt", "d(x_dot)/dt", "d(y_dot)/dt", "position:rod", "velocity:rod"}
+    assert result.largest_residual <= 1e-10
+
+
+QUATERNION_VEHICLE = """\
+mechc: 1
+name: moored_body
+parameters: {m: 2.0, k: 3.0, kr: 1.5, c: 4.0}
+vehicle:
+  mass: m
+  inertia: [1.0, 2.0, 2.5]
+  initial: {x: 0.3, y: -0.2, z: 0.1, phi: 0.4, theta: -0.2, psi: 0.3, u: 0.1, r: -0.2}
+  forces: {X: -k*x - c*u, Y: -k*y - c*v, Z: -k*z - c*w, K: -kr*qx - c*p, M: -kr*qy - c*q, N: -kr*qz - c*r}
+simulate: {duration: 1.0, dt: 0.01}
+"""
+
+
+def test_default_trim_of_a_quaternion_vehicle_finds_its_isolated_rest_point():
+    """13 states and the unit-norm row: one quaternion component is dependent, the 12 other derivatives
+    vanish; springs on the position and on the quaternion's vector part (damped) leave one equilibrium,
+    η = 0 with q = ±(1, 0, 0, 0) and ν = 0, which the solve reaches from a displaced, moving start."""
+    compiled = _compiled(QUATERNION_VEHICLE)
+    result = trim(compiled)
+    state = dict(zip(compiled.state_names, result.x))
+    assert abs(abs(state["qw"]) - 1.0) < 1e-12
+    assert max(abs(v) for name, v in state.items() if name != "qw") < 1e-10
+    assert len(result.residual) == len(state) + 1 and result.largest_residual <= 1e-10
+
+
+def test_default_trim_of_the_heavy_top_is_refused_as_not_isolated():
+    """Turning the top about the vertical moves no weight: its equilibria form a family, not a point."""
+    with pytest.raises(ModelError) as raised:
+        trim(load_compiled("models/heavy_top.yaml"))
+    assert "singular" in raised.value.diagnostics[0].message and "square" not in raised.value.diagnostics[0].message
+
+
+def load_compiled(path: str):
+    return compile_model(load_model(path))
+
+
 def test_jacobian_module_leaves_the_model_module_and_its_key_alone(tmp_path):
     from mechc.codegen.cache import content_hash
 

@@ -2,8 +2,10 @@
 
 The trim problem (``mechc.linearize.trim_problem``) has one unknown per ``free`` name (a state, an
 input or a parameter) and one equation per ``zero`` state (ẋ_i = 0) plus one per invariant row of
-the model (``state_vector.invariant_rows``: constraint rows, quaternion unit norms). Both lists
-default to every state. Validation refuses, each at the name in the file:
+the model (``state_vector.invariant_rows``: constraint rows, quaternion unit norms). ``free``
+defaults to every state; ``zero`` to every state, or, with invariant rows, to the independent
+states (as many as the states less the rows: the solve picks them), so the default is square.
+Validation refuses, each at the name in the file:
 
 * a ``zero`` name that is not a state, or a ``free`` name that is no state, input or parameter
   (with what the name is, when it is a definition, an output or another section's name);
@@ -38,15 +40,17 @@ def trim_diagnostics(model) -> list[Diagnostic]:
     if found:
         return found
     rows = invariant_rows(model)
-    equations = len(zero) + len(rows)
+    zeroed = len(zero) if spec.zero is not None else len(states) - len(rows)  # default: the independent states'
+    equations = zeroed + len(rows)
     if len(free) == equations:
         return []
-    extra = f" ({len(zero)} zeroed derivatives and {_count(len(rows), 'constraint row')})" if rows else ""
+    extra = f" ({zeroed} zeroed derivatives and {_count(len(rows), 'constraint row')})" if rows else ""
     message = (f"the trim problem has {_count(len(free), 'free variable')} for {_count(equations, 'equation')}"
                f"{extra}; it must be square")  # fmt: skip
     loc = ("trim", "free") if spec.free is not None else ("trim", "zero") if spec.zero is not None else ("trim",)
-    return [Diagnostic(message, source.key_span(source.deepest(loc)), _squaring_hint(free, zero, equations, states,
-                                                                                     inputs + parameters))]  # fmt: skip
+    listed = zero if spec.zero is not None else []
+    hint = _squaring_hint(free, listed, equations, states, inputs + parameters)
+    return [Diagnostic(message, source.key_span(source.deepest(loc)), hint)]
 
 
 def _names(model, field: str, listed: list, known: tuple, what: str) -> list[Diagnostic]:
@@ -75,10 +79,11 @@ def _hint(model, name: str, known: tuple) -> str:
 
 
 def _squaring_hint(free: list, zero: list, equations: int, states: tuple, others: tuple) -> str:
+    """What to free or fix; ``zero`` is empty when the file lists none (its default cannot shrink)."""
     if len(free) > equations:
         k = len(free) - equations
         spare = [s for s in states if s not in zero]
-        add = f", or add {_count(k, 'state')} to `zero` (of {_list(spare)})" if len(spare) >= k else ""
+        add = f", or add {_count(k, 'state')} to `zero` (of {_list(spare)})" if zero and len(spare) >= k else ""
         return f"remove {k} of {_list(free)} from `free`{add}"
     k = equations - len(free)
     spare = [s for s in states + others if s not in free]

@@ -14,7 +14,8 @@ class TrimSpec(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True)
 
     zero: list[str] | None = Field(
-        None, description="States whose time derivative must vanish (default: every state)."
+        None, description="States whose time derivative must vanish (default: every state; with constraint rows "
+        "or a unit quaternion, the independent states, whose zero derivatives with the rows fix the others)."
     )
     free: list[str] | None = Field(
         None, description="States, inputs and parameters the solve may change (default: every state); "
