@@ -8,8 +8,9 @@ the start as :mod:`.independent` picks them for linearisation, follow from Φ = 
 the point found), so the default problem is square with every state free. Each iteration
 evaluates the residual and its Jacobian with the compiled Jacobian kernel and solves
 (JᵀJ + μ diag JᵀJ) δ = −Jᵀr, shrinking μ on success and growing it otherwise; with invariants, each
-trial point is first moved back onto Φ = 0 (``_onto_invariants``). A square problem is required; a Jacobian of lower rank than the free variables at the solution
-(the point is not isolated) is refused as singular, as is a solve that does not converge.
+trial point is first moved back onto Φ = 0 (``_onto_invariants``). A square problem is required;
+a Jacobian of lower rank than the free variables at the solution (the point is not isolated) is
+refused as singular, as is a solve that does not converge.
 """
 
 from __future__ import annotations
