@@ -13,8 +13,8 @@ is C-ordered rows × columns). The blocks start at ``lo, lo + w, …`` and the l
 Lane by lane the vector operations are the scalar ones (``fadd fsub fmul fdiv`` without
 fast-math flags, so no contraction into FMA and no reassociation; ``−a`` as ``fsub −0.0, a``;
 ``(j == i) * 1.0`` as ``uitofp`` of the comparison times 1.0), so the kernel's result is bit
-for bit the numba kernel's. ``W`` is 8 doubles where numba's code generator targets AVX-512,
-4 with AVX, else 2 (:func:`lanes`).
+for bit the numba kernel's. ``W`` is 4 doubles where numba's code generator targets AVX (or
+AVX-512: 8 lanes measured slower, :func:`lanes`), else 2.
 
 The subset is the straight-line kernel's plus these loops: ``for j in range(lo, hi)`` with int
 literal bounds, whose body assigns float expressions (``+ − * /``, unary ``−``, literals,
@@ -38,11 +38,16 @@ _OPERATIONS = {ast.Add: "fadd", ast.Sub: "fsub", ast.Mult: "fmul", ast.Div: "fdi
 
 @functools.lru_cache(maxsize=1)
 def lanes() -> int:
-    """Doubles per SIMD register of the machine numba's code generator compiles for (its features)."""
+    """Lanes per column block: 4 (256 bits) where numba's code generator targets AVX (also AVX-512), else 2.
+
+    Measured on the n-link chain (AVX-512 machine, µs per d q̈/d(q, v), W = 2 / 4 / 8 / 16):
+    n = 50: 71 / 45 / 59 / 70; n = 20: 6.1 (W = 4) against 10.1 (W = 8). The tangent program
+    has thousands of live vectors and most of them are spilled: 8 lanes double the bytes moved.
+    """
     from numba.core.registry import cpu_target
 
     features = set(cpu_target.target_context.codegen().magic_tuple()[2].split(","))
-    return 8 if "+avx512f" in features else 4 if "+avx" in features else 2
+    return 4 if "+avx" in features else 2
 
 
 def translate(function: ast.FunctionDef, symbol: str, columns: int, width: int, *, helpers: dict | None = None) -> str:
@@ -68,6 +73,8 @@ class _VectorTranslator(_Translator):
         self.out = list(self.pointers)[-1]
 
     def _statement(self, node) -> bool:
+        if isinstance(node, ast.Assign) and isinstance(node.value, ast.Call) and ast.unparse(node.value.func).startswith("np."):
+            raise Unsupported(f"the array `{ast.unparse(node)}` (the LU solve of a model whose dynamics is not a tree)")
         if isinstance(node, ast.For):
             self._loop(node)
             return False

@@ -9,6 +9,7 @@ and numba loads its machine code from the cache.
 
 from __future__ import annotations
 
+import ctypes
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -19,6 +20,8 @@ import numpy as np
 from ..codegen.cache import content_hash, module_name_for
 from ..codegen.module_loader import GENERATED_HEADER, load_cached_module, load_generated_module
 
+_POINTER = ctypes.POINTER(ctypes.c_double)
+
 
 @dataclass
 class JacobianKernel:
@@ -26,10 +29,29 @@ class JacobianKernel:
 
     Columns are the state, then the extended parameters (the model's, then one ``input:<name>``
     per input); columns of groups not computed (not asked for, or not in this variant) are NaN.
+
+    The kernel runs as machine code compiled from :mod:`.jacobian_ir` (column loops as SIMD
+    lanes; every tree model) when the module is in its subset, else as the module's numba
+    function (``numba_reason`` says why); both compute the same numbers, bit for bit.
     """
 
     module: ModuleType
     seconds: dict = field(default_factory=dict)
+    _native: object = None
+    numba_reason: str | None = None
+
+    @property
+    def native(self):
+        """The compiled kernel of :mod:`.jacobian_native` (pointer arguments; ``wanted`` as float64),
+        or None when the module's numba function is used; compiled, or loaded from its cache, on first use."""
+        if self.numba_reason is None and self._native is None:
+            from .jacobian_native import native_jacobian
+
+            started = time.perf_counter()
+            self._native, reason = native_jacobian(self.module)
+            self.numba_reason = reason if self._native is None else ""
+            self.seconds["native"] = time.perf_counter() - started
+        return self._native
 
     @property
     def state_names(self) -> tuple[str, ...]:
@@ -63,6 +85,12 @@ class JacobianKernel:
         value = np.empty(module.N_ROW)
         out = np.full((module.N_ROW, module.N_STATE + module.N_PARAM), np.nan)
         started = time.perf_counter()
+        native = self.native
+        if native is not None:
+            flags = wanted.astype(np.float64)
+            code = int(native.ctypes(float(t), *[a.ctypes.data_as(_POINTER) for a in (x, p, flags, value, out)]))
+            self.seconds.setdefault("first_call", time.perf_counter() - started)
+            return code, value, out
         if "first_call" not in self.seconds:
             from ..codegen.scalar_typing import install
 
