@@ -6,13 +6,13 @@
 
 The chain is ``n_link_bodies.py``'s (point masses on massless rods, revolute joints about z,
 relative angles, gravity along -y), at the state q = (0.35, 0.05, ...), v = (0.1, -0.2, 0.1, ...).
-Columns, µs per Jacobian (least of 5 repetitions of a timed loop):
+Columns, CPU µs per Jacobian (least of 5 repetitions of a timed loop):
 
 - *Pinocchio*: ``pin.computeABADerivatives`` through its Python binding (per call, so it
   includes the binding's call overhead, measured alone as *pin call*: ``pin.aba`` at n = 1).
 - *mechc exact*: the generated Jacobian kernel (``mechc.linearize``), position and velocity
-  columns; *from Python* is a call of the numba dispatcher, *in numba* the same kernel called in a
-  numba loop (no Python per call).
+  columns, as machine code from ``linearize/jacobian_ir.py`` (column blocks as SIMD lanes); *from
+  Python* is a ctypes call, *in numba* the same kernel called in a numba loop (no Python per call).
 - *mechc FD*: a central finite difference of mechc's compiled ``rhs`` inside numba (4n rhs calls).
 - *MuJoCo FD*: ``mujoco.mjd_transitionFD`` (centred, Euler integrator: it refuses RK4; it differentiates the discrete step, so the
   figure is its cost, not an agreement check) on the same chain.
@@ -26,6 +26,7 @@ the Jacobian module and of numba compiling it (once per model, cached). Also the
 
 from __future__ import annotations
 
+import ctypes
 import json
 import os
 import subprocess
@@ -55,10 +56,10 @@ def state(n: int) -> tuple[np.ndarray, np.ndarray]:
 def best_us(call, repetitions: int) -> float:
     best = float("inf")
     for _ in range(5):
-        started = time.perf_counter()
+        started = time.process_time()  # CPU time: the machine is shared
         for _ in range(repetitions):
             call()
-        best = min(best, (time.perf_counter() - started) / repetitions)
+        best = min(best, (time.process_time() - started) / repetitions)
     return best * 1e6
 
 
@@ -114,16 +115,27 @@ def measure_mechc(n: int, q, v, repetitions: int, cache: Path) -> dict:
     assert code == 0
     jacobian = full[n : 2 * n, : 2 * n].copy()
     module = kernel.module
-    wanted = np.array([name in ("positions", "velocities") for name in kernel.groups], dtype=np.int64)
     value = np.empty(module.N_ROW)
     out = np.zeros((module.N_ROW, module.N_STATE + module.N_PARAM))
-    function = module.jacobian
-    from_python = best_us(lambda: function(0.0, x, p, wanted, value, out), repetitions)
+    native = kernel.native  # machine code from linearize/jacobian_ir.py (pointer arguments), or None: numba's
+    if native is not None:
+        wanted = np.array([name in ("positions", "velocities") for name in kernel.groups], dtype=np.float64)
+        pointers = [a.ctypes.data_as(ctypes.POINTER(ctypes.c_double)) for a in (x, p, wanted, value, out)]
+        from_python = best_us(lambda: native.ctypes(0.0, *pointers), repetitions)
 
-    @numba.njit
-    def loop(count, x, p, wanted, value, out):
-        for _ in range(count):
-            function(0.0, x, p, wanted, value, out)
+        @numba.njit
+        def loop(count, x, p, wanted, value, out):
+            for _ in range(count):
+                native(0.0, x.ctypes, p.ctypes, wanted.ctypes, value.ctypes, out.ctypes)
+    else:
+        wanted = np.array([name in ("positions", "velocities") for name in kernel.groups], dtype=np.int64)
+        function = module.jacobian
+        from_python = best_us(lambda: function(0.0, x, p, wanted, value, out), repetitions)
+
+        @numba.njit
+        def loop(count, x, p, wanted, value, out):
+            for _ in range(count):
+                function(0.0, x, p, wanted, value, out)
 
     loop(1, x, p, wanted, value, out)
     count = repetitions * 10
