@@ -7,8 +7,10 @@ tangent program seeded by ``(j == i) * 1.0``. :func:`translate` lowers the prima
 over blocks of ``w = min(W, hi − lo)`` columns where every tangent local is a ``<w x double>``
 vector (lane l is column ``start + l``), every primal local read in the loop a broadcast, and
 ``out[i, j] = e`` one store of ``w`` contiguous doubles at ``out + i·COLUMNS + start`` (``out``
-is C-ordered rows × columns). The blocks start at ``lo, lo + w, …`` and the last one at
-``hi − w``: it overlaps the one before instead of being masked, and writes the same values.
+is C-ordered rows × columns), emitted right after the assignment of ``e`` (nothing in the loop
+reads ``out``: the vector is not kept live, and spilled, to the end of the block; about 5 % at
+n = 50). The blocks start at ``lo, lo + w, …`` and the last one at ``hi − w``: it overlaps the
+one before instead of being masked, and writes the same values.
 
 Lane by lane the vector operations are the scalar ones (``fadd fsub fmul fdiv`` without
 fast-math flags, so no contraction into FMA and no reassociation; ``−a`` as ``fsub −0.0, a``;
@@ -114,7 +116,7 @@ class _VectorTranslator(_Translator):
         self.start = b.select(b.icmp_signed("<", first, last), first, last)
         offsets = ir.Constant(ir.VectorType(self.i64, width), list(range(width)))
         self.lane_index = b.add(self._splat(self.start, ir.VectorType(self.i64, width)), offsets)
-        for statement in node.body:
+        for statement in _stores_after_definitions(node.body):
             self._lane_statement(statement)
         block.add_incoming(b.add(block, ir.Constant(self.i64, 1)), b.block)
         b.branch(header)
@@ -216,3 +218,33 @@ class _VectorTranslator(_Translator):
             return ir.Constant(kind, [scalar.constant] * kind.count)
         single = b.insert_element(ir.Constant(kind, ir.Undefined), scalar, ir.Constant(ir.IntType(32), 0))
         return b.shuffle_vector(single, ir.Constant(kind, ir.Undefined), ir.Constant(ir.VectorType(ir.IntType(32), kind.count), [0] * kind.count))
+
+
+def _stores_after_definitions(body: list) -> list:
+    """``body`` with each ``out[k, j] = name`` moved to just after the one assignment of ``name``.
+
+    Nothing in a column loop reads ``out``, so a store may happen as soon as its value exists: its
+    vector is then not kept (spilled) until the end of the block."""
+    assigned: dict[str, int] = {}
+    for statement in body:
+        for target in statement.targets if isinstance(statement, ast.Assign) else ():
+            if isinstance(target, ast.Name):
+                assigned[target.id] = assigned.get(target.id, 0) + 1
+    moved: dict[str, list] = {}
+    kept = []
+    for statement in body:
+        value = statement.value if isinstance(statement, ast.Assign) else None
+        if (isinstance(value, ast.Name) and isinstance(statement.targets[0], ast.Subscript)
+                and assigned.get(value.id) == 1):  # fmt: skip
+            moved.setdefault(value.id, []).append(statement)
+            continue
+        kept.append(statement)
+    ordered = []
+    for statement in kept:
+        ordered.append(statement)
+        target = statement.targets[0] if isinstance(statement, ast.Assign) else None
+        if isinstance(target, ast.Name):
+            ordered += moved.pop(target.id, [])
+    for stores in moved.values():  # a store of a name the loop never assigns: where it was, at the end
+        ordered += stores
+    return ordered
