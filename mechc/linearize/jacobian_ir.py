@@ -85,8 +85,8 @@ class _VectorTranslator(_Translator):
     def _loop(self, node: ast.For) -> None:
         iterator = node.iter
         bounds = iterator.args if isinstance(iterator, ast.Call) and ast.unparse(iterator.func) == "range" else []
-        if (not isinstance(node.target, ast.Name) or node.orelse or len(bounds) != 2 or iterator.keywords
-                or not all(isinstance(b, ast.Constant) and type(b.value) is int and 0 <= b.value < 2**31 for b in bounds)):  # fmt: skip
+        literal = all(isinstance(b, ast.Constant) and type(b.value) is int and 0 <= b.value < 2**31 for b in bounds)
+        if not isinstance(node.target, ast.Name) or node.orelse or len(bounds) != 2 or iterator.keywords or not literal:
             raise Unsupported(f"the loop `{ast.unparse(node).splitlines()[0]}`")
         lo, hi = bounds[0].value, bounds[1].value
         self.index, self.vectors, self.broadcasts = node.target.id, {}, {}
@@ -216,8 +216,8 @@ class _VectorTranslator(_Translator):
         kind = kind or self.vector
         if isinstance(scalar, ir.Constant):
             return ir.Constant(kind, [scalar.constant] * kind.count)
-        single = b.insert_element(ir.Constant(kind, ir.Undefined), scalar, ir.Constant(ir.IntType(32), 0))
-        return b.shuffle_vector(single, ir.Constant(kind, ir.Undefined), ir.Constant(ir.VectorType(ir.IntType(32), kind.count), [0] * kind.count))
+        undefined, zeros = ir.Constant(kind, ir.Undefined), ir.Constant(ir.VectorType(ir.IntType(32), kind.count), [0] * kind.count)
+        return b.shuffle_vector(b.insert_element(undefined, scalar, ir.Constant(ir.IntType(32), 0)), undefined, zeros)
 
 
 def _stores_after_definitions(body: list) -> list:
