@@ -198,7 +198,9 @@ def collect(path: Path) -> dict:
                                        [(x["kind"], x.get("what", ""), round(x["wall"], 2)) for x in m["pieces"]])
                                       for m in models],  # fmt: skip
                            "sums": sums, "cpu": p["cpu"]}
-    return {"wall": end - launched, "processes": table}
+    # A forked worker's CPU clock starts at the fork; the parent's at its launch.
+    cpu_path = max(p["cpu"] + (p["start"] - launched) for p in processes.values() if p["models"])
+    return {"wall": end - launched, "cpu_path": cpu_path, "processes": table}
 
 
 def main() -> None:
@@ -232,6 +234,8 @@ def main() -> None:
             cells.append(f"{wall:8.2f}" + (f" ({cpu:6.2f})" if cpu == cpu else " " * 9))
         print(f"{kind:24s}" + "".join(f"{c:>22s}" for c in cells))
     print(f"{'process CPU':24s}" + "".join(f"{figures['processes'][pid]['cpu']:>22.2f}" for pid in pids))
+    print(f"CPU critical path {figures['cpu_path']:.1f} s (until the fork, then the busiest process's CPU s: "
+          "the wall time on free cores)")
     for pid in pids:
         print(f"process {pid}:")
         for name, start, end, pieces in figures["processes"][pid]["models"]:
