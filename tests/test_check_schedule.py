@@ -135,3 +135,39 @@ def test_the_lines_json_and_junit_are_the_same_whatever_j_although_the_workers_t
     strip = lambda root: [(e.tag, {k: v for k, v in e.attrib.items() if k not in ("time", "timestamp")}, e.text)
                           for e in root.iter()]  # fmt: skip
     assert strip(x1) == strip(x2)
+
+
+def test_the_workers_are_forked_before_the_files_are_read_so_their_imports_overlap_it(tmp_path, monkeypatch):
+    import multiprocessing
+
+    from typer.testing import CliRunner
+
+    from mechc.cli import app
+    from mechc.regression import discover as discovery
+
+    seen = []
+
+    def discover(paths):
+        seen.append(len(multiprocessing.active_children()))  # the workers of -j 2, already running
+        return []
+
+    monkeypatch.setattr(discovery, "discover", discover)
+    result = CliRunner().invoke(app, ["check", "-j", "2", str(tmp_path)])
+    assert result.exit_code == 2 and "no model files" in result.output
+    assert seen == [2] and not multiprocessing.active_children()  # and shut down when nothing is found
+
+
+def test_at_most_as_many_workers_as_paths_when_all_are_files(tmp_path):
+    from mechc.cli.check import _most_workers
+
+    one = tmp_path / "a.yaml"
+    assert _most_workers([one], 4) == 1 and _most_workers([one, one], 4) == 2 and _most_workers([one] * 9, 4) == 4
+    assert _most_workers([tmp_path], 4) == 4 and _most_workers([one, tmp_path], 3) == 3  # a directory: any number
+
+
+def test_a_directory_with_one_model_checks_the_same_at_j_2_its_workers_left_unused(tmp_path):
+    (tmp_path / "pendulum.yaml").write_text((MODELS / "pendulum.yaml").read_text())
+    (tmp_path / "golden").mkdir()
+    (tmp_path / "golden" / "pendulum.parquet").write_bytes((MODELS / "golden" / "pendulum.parquet").read_bytes())
+    (code1, lines1), (code2, lines2) = _check(tmp_path, "1", tmp_path), _check(tmp_path, "2", tmp_path)
+    assert code1 == code2 == 0 and lines1 == lines2 and len(lines1) > 3

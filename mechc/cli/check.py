@@ -53,15 +53,21 @@ def check(
     if jobs is not None and jobs < 1:
         typer.echo(f"--jobs must be at least 1; got {jobs}", err=True)
         raise typer.Exit(EXIT_INVALID_MODEL)
-    files = discover(paths)
-    if not files:
-        typer.echo(f"no model files (YAML starting with `mechc:`) under {', '.join(map(str, paths))}", err=True)
-        raise typer.Exit(EXIT_INVALID_MODEL)
-    steps = (("step", step), ("rtol", rtol), ("atol", atol), ("max_step", max_step))
-    options = RunOptions(record=record, integrator=integrator, max_steps=max_steps, assignments=tuple(set_ or ()),
-                         step_options=steps, exact=exact, report_dir=str(report) if report else None)  # fmt: skip
     started = time.perf_counter()
-    reports = _run_all(files, options, jobs)
+    most = _most_workers(paths, jobs)
+    pool = _start_workers(most)
+    try:
+        files = discover(paths)
+        if not files:
+            typer.echo(f"no model files (YAML starting with `mechc:`) under {', '.join(map(str, paths))}", err=True)
+            raise typer.Exit(EXIT_INVALID_MODEL)
+        steps = (("step", step), ("rtol", rtol), ("atol", atol), ("max_step", max_step))
+        options = RunOptions(record=record, integrator=integrator, max_steps=max_steps, assignments=tuple(set_ or ()),
+                             step_options=steps, exact=exact, report_dir=str(report) if report else None)  # fmt: skip
+        reports = _run_all(files, options, pool, most)
+    finally:
+        if pool is not None:
+            pool.shutdown(wait=True, cancel_futures=True)
     _write_outputs(reports, junit, json_, annotations, report, time.perf_counter() - started)
     if any(r.interrupted for r in reports):
         typer.echo("interrupted; the remaining models were not checked", err=True)
@@ -72,11 +78,35 @@ def check(
         raise typer.Exit(EXIT_RUN_FAILED)
 
 
-def _run_all(files: list[Path], options, jobs: int | None):
+def _most_workers(paths: list[Path], jobs: int | None) -> int:
+    """The worker processes ``mechc check`` may use, known before the files are found: ``-j`` (default:
+    the cores), no more than the paths when they are all files."""
+    most = jobs or _cores()
+    return min(most, len(paths)) if all(not path.is_dir() for path in paths) else most
+
+
+def _start_workers(count: int):
+    """``count`` forked workers, started now (None for one): each imports the model pipeline
+    (numba, the driver module) while the parent reads and orders the files.
+
+    The workers are forked before numba or the model pipeline is imported here, and no thread
+    of ours runs at the fork. They ignore Ctrl-C between models.
+    """
+    if count <= 1:
+        return None
+    import multiprocessing
+    from concurrent.futures import ProcessPoolExecutor
+
+    pool = ProcessPoolExecutor(count, mp_context=multiprocessing.get_context("fork"), initializer=_worker_start)
+    pool.submit(int)  # with fork, the first submission starts every worker (`int()` does nothing)
+    return pool
+
+
+def _run_all(files: list[Path], options, pool, most: int):
     """Each model's report, in the order of ``files``, printed as soon as it and those before it are done."""
     from ..regression.runner import ModelReport, check_model
 
-    workers = min(len(files), jobs or _cores())
+    workers = min(len(files), most) if pool is not None else 1
     done: dict[int, ModelReport] = {}
     printed = [0]
 
@@ -96,25 +126,18 @@ def _run_all(files: list[Path], options, jobs: int | None):
             if finish(index, check_model(path, options)):
                 break
         return in_order()
-    return _run_parallel(files, options, workers, done, finish)
+    return _run_parallel(files, options, pool, workers, done, finish)
 
 
-def _run_parallel(files: list[Path], options, workers: int, done: dict, finish) -> list:
-    """The models in ``workers`` forked processes, handed out by ``regression.schedule`` (drivers first).
-
-    The workers are forked at once, before numba or the model pipeline is imported here, so
-    each loads what its models need in parallel with the other. No thread of ours runs at the
-    fork. The workers ignore Ctrl-C between models.
-    """
-    import multiprocessing
+def _run_parallel(files: list[Path], options, pool, workers: int, done: dict, finish) -> list:
+    """The models in ``workers`` of the ``pool``'s processes, handed out by ``regression.schedule`` (drivers first)."""
     import signal
-    from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+    from concurrent.futures import FIRST_COMPLETED, wait
 
     from ..regression.runner import ModelReport
     from ..regression.schedule import Dispatcher, jobs
 
     dispatcher = Dispatcher(jobs(files, options.integrator))
-    pool = ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("fork"), initializer=_worker_start)
     running: dict = {}
     try:
         while dispatcher or running:
@@ -150,6 +173,13 @@ def _worker_start() -> None:
     import signal
 
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:  # what every model needs, imported while the parent reads the files
+        import numba  # noqa: F401
+
+        from ..pipeline import compile_model  # noqa: F401
+        from ..simulate.driver_module import run_driver  # noqa: F401
+    except Exception:  # noqa: BLE001 - the first model's check_model meets it again and reports it
+        pass
 
 
 def _check_in_worker(path: Path, options):
