@@ -19,15 +19,15 @@ from mechc.pipeline import compile_model
 compiled = compile_model(sys.argv[1])
 overrides = json.loads(sys.argv[2])
 run = compiled.simulate(integrator="rk4", duration=0.5, parameters=overrides)
-from mechc.simulate.driver_module import driver_module
-loop = driver_module().rk4_driver
-rhs = compiled.kernels.native("rhs")
+from mechc.simulate.driver_module import entry_point
+driver = entry_point("rk4_driver_c")  # the driver's machine code: from mechc's object cache, or compiled now
 print(json.dumps({
     "derived": compiled.equations is not None,
     "module": compiled.module.__file__,
-    "cache_hits": sum(loop.stats.cache_hits.values()),
-    "cache_misses": sum(loop.stats.cache_misses.values()),
-    "rhs_from_cache": rhs.cache_hits,
+    "cache_hits": int(driver.from_cache),
+    "cache_misses": int(not driver.from_cache),
+    "rhs_from_cache": compiled.kernels.machine("rhs").cache_hits,
+    "numba": "numba" in sys.modules,
     "theta_end": float(run.column(run.state_names[0])[-1]),
 }))
 """
@@ -50,6 +50,7 @@ def test_second_process_reuses_module_and_machine_code(tmp_path):
     assert not warm["derived"], "a warm start must not derive the equations again"
     assert warm["module"] == cold["module"]
     assert warm["cache_hits"] == 1 and warm["cache_misses"] == 0 and warm["rhs_from_cache"] == 1
+    assert cold["numba"] and not warm["numba"], "a warm run loads its machine code without numba"
     assert warm["theta_end"] == cold["theta_end"]
 
 

@@ -184,20 +184,19 @@ from pathlib import Path
 from mechc.codegen.module_loader import import_module_file
 from mechc.codegen.native import ModelKernels
 from mechc.simulate import RK4
-from mechc.simulate.driver_module import driver_module
+from mechc.simulate.driver_module import entry_point
 
 kernels = ModelKernels(import_module_file(Path(sys.argv[1]), sys.argv[2]))
 RK4(step=0.1).run(kernels, np.array([1.0, 0.0]), np.array([1.0]), np.array([0.0, 1.0]), 100, np.zeros(0), observe=True)
-stats = driver_module().rk4_driver.stats
-rhs = kernels.native("rhs")
-print(json.dumps({"driver": [sum(stats.cache_hits.values()), sum(stats.cache_misses.values())],
-                  "rhs_from_cache": rhs.cache_hits}))
+driver = entry_point("rk4_driver_c")
+print(json.dumps({"driver": [int(driver.from_cache), int(not driver.from_cache)],
+                  "rhs_from_cache": kernels.machine("rhs").cache_hits, "numba": "numba" in sys.modules}))
 """
 
 
 def test_drivers_compile_once_for_every_model_and_process(tmp_path):
-    """The second process loads the driver and the kernels from numba's cache; a different model in a
-    third process still pays no driver compile (the driver module lives in MECHC_CACHE_DIR)."""
+    """The second process loads the driver and the kernels from mechc's object cache, without numba; a
+    different model in a third process still pays no driver compile (the driver lives in MECHC_CACHE_DIR)."""
     from mechc.codegen.module_loader import write_module
 
     env = {**os.environ, "MECHC_CACHE_DIR": str(tmp_path / "cache")}
@@ -213,5 +212,6 @@ def test_drivers_compile_once_for_every_model_and_process(tmp_path):
     assert first["driver"] == [0, 1] and first["rhs_from_cache"] == 0  # compiles the driver and the kernels
     again = probe("mechc_test_probe_oscillator")
     assert again["driver"] == [1, 0] and again["rhs_from_cache"] == 1  # loads both
+    assert first["numba"] and not again["numba"]
     other = probe("mechc_test_probe_falling")
     assert other["driver"] == [1, 0] and other["rhs_from_cache"] == 0  # a new model: its kernels only

@@ -104,7 +104,8 @@ def _compile(source: str, name: str = "f", pointers: int = 3):
     """A kernel ``name`` of ``source`` through the IR path and through numba, for the semantic corner tests."""
     from numba import cfunc, types
 
-    from mechc.codegen.object_cache import _kernel_class
+    from mechc.codegen.native_loader import MachineCode, c_function
+    from mechc.codegen.object_cache import first_class
 
     tree = ast.parse(source)
     functions = {f.name: f for f in tree.body}
@@ -119,7 +120,7 @@ def _compile(source: str, name: str = "f", pointers: int = 3):
         library.finalize()
         address = library.get_pointer_to_function(symbol)
     signature = types.int64(types.float64, *[types.CPointer(types.float64)] * pointers)
-    ours = _kernel_class()(library, address, signature, pointers, 0)
+    ours = first_class(MachineCode(address, c_function(address, pointers), 0, keep=library), signature)
     from numba import njit
 
     namespace = {"math": math}

@@ -63,8 +63,10 @@ class ModelKernels:
         """Whether ``native(name)`` is already in this process (then it costs nothing)."""
         return name in self._native
 
-    def native(self, name: str):
-        """The compiled kernel ``name`` (a ``numba`` CFunc); compiled, or loaded from numba's cache, on first use."""
+    def machine(self, name: str):
+        """Kernel ``name`` in machine code (``.address``, ``.ctypes``, ``.cache_hits``), compiled or loaded on
+        first use: a straight-line kernel cached on disk loads without numba (``object_cache.py``), any
+        other is a ``numba`` CFunc."""
         if name not in KERNEL_NAMES:
             raise KeyError(f"unknown kernel `{name}`; the kernels are {', '.join(KERNEL_NAMES)}")
         if not self.has(name):
@@ -79,12 +81,30 @@ class ModelKernels:
                     if compiled is None:
                         from numba import cfunc
 
+                        from .lazy_jit import materialize
                         from .scalar_typing import install
 
+                        materialize(self.module)
                         install()
                         compiled = cfunc(signature_of(name), cache=True, error_model="numpy")(getattr(self.module, name))
                     self.compile_seconds[name] = time.perf_counter() - started
                     self._native[name] = compiled
+        return compiled
+
+    def address(self, name: str) -> int:
+        """The machine-code address of kernel ``name`` (what the integrator drivers' entry points take)."""
+        return int(self.machine(name).address)
+
+    def native(self, name: str):
+        """Kernel ``name`` as a numba first-class function (a CFunc, or the straight-line kernel wrapped), for
+        numba code that calls it; imports numba."""
+        compiled = self.machine(name)
+        from .native_loader import MachineCode
+
+        if isinstance(compiled, MachineCode):
+            from .object_cache import first_class
+
+            return first_class(compiled, signature_of(name))
         return compiled
 
     def is_straight_line(self, name: str) -> bool:
@@ -128,7 +148,7 @@ class ModelKernels:
 
         function, helpers = found
         pointers = 4 if name == OBSERVE_KERNEL else 3
-        return native_kernel(entry_path(Path(module_file), name), entry_key(digest, name), signature_of(name), pointers,
+        return native_kernel(entry_path(Path(module_file), name), entry_key(digest, name), pointers,
                              lambda symbol: translate(function, symbol, helpers=helpers))  # fmt: skip
 
     def call(self, name: str, t: float, x: np.ndarray, p: np.ndarray, *outputs: np.ndarray) -> int:
@@ -146,7 +166,7 @@ class ModelKernels:
         for array, size in zip(outputs, sizes):
             _check(array, size, "out", writable=True)
         pointers = [_pointer(a) for a in (x, p, *outputs)] + ([_pointer(x)] if not outputs else [])
-        return int(self.native(name).ctypes(float(t), *pointers))
+        return int(self.machine(name).ctypes(float(t), *pointers))
 
     # The kernels by name, for Python callers, with the arrays they had before the ABI of pointers.
 

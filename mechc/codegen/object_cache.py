@@ -6,20 +6,21 @@ and features, optimisation passes and level, linked into the same engine), and r
 :class:`NativeKernel`. The object code and the bitcode numba keeps for linking are written
 beside the generated module as ``<module>.<kernel>.native``:
 
-    MECHC-NATIVE 1 <key> <sha256 of the payload> <object bytes> <bitcode bytes>\\n<payload>
+    MECHC-NATIVE 2 <key> <sha256 of the payload> <object bytes> <bitcode bytes> <symbol>\\n<payload>
 
 written to a private temporary file and renamed into place (atomic: processes writing the
 same entry at once leave one whole file). ``key`` covers the module's text (its SHA-256,
 which covers the whole model), the kernel's name, the source of this module and of the
-translator, the versions of numba and llvmlite and numba's description of the machine
-(``magic_tuple``: triple, CPU, features). A file is loaded only if ``trust.file_problem``
-accepts it and its key and checksum match; otherwise it is removed (with a warning) and
-the kernel compiled again.
+translator, and the toolchain (``native_loader.toolchain``: the versions of numba and
+llvmlite, the host triple, CPU and features, the ``NUMBA_*`` settings). A file is loaded
+only if ``trust.file_problem`` accepts it and its key and checksum match; otherwise it is
+removed (with a warning) and the kernel compiled again. A cached kernel is loaded with
+llvmlite alone (``native_loader.py``): a warm run imports no numba. The integrator drivers'
+entry points are kept in the same format (``mechc.simulate.native_driver``).
 """
 
 from __future__ import annotations
 
-import ctypes
 import functools
 import hashlib
 import json
@@ -32,7 +33,7 @@ from .cache_dir import CacheError
 from .private_file import discard, write_private
 from .trust import file_problem
 
-MAGIC = b"MECHC-NATIVE 1 "
+MAGIC = b"MECHC-NATIVE 2 "
 MAX_OBJECT_BYTES = 512 * 1024 * 1024
 _LOCK = threading.Lock()
 _LOADED: dict[str, object] = {}  # symbol -> NativeKernel: one definition per symbol in numba's engine
@@ -41,15 +42,12 @@ _HERE = Path(__file__).resolve().parent
 
 @functools.lru_cache(maxsize=1)
 def _toolchain() -> str:
-    import llvmlite
-    import numba
-    from numba.core.registry import cpu_target
+    from .native_loader import toolchain
 
     translator = hashlib.sha256()
-    for name in ("llvm_kernel.py", "object_cache.py", "kernel_abi.py"):
+    for name in ("llvm_kernel.py", "object_cache.py", "kernel_abi.py", "native_loader.py"):
         translator.update((_HERE / name).read_bytes())
-    magic = cpu_target.target_context.codegen().magic_tuple()
-    return json.dumps([translator.hexdigest(), numba.__version__, llvmlite.__version__, list(magic)])
+    return json.dumps([translator.hexdigest(), list(toolchain())])
 
 
 def entry_key(module_sha256: str, kernel: str) -> str:
@@ -62,42 +60,53 @@ def entry_path(module_file: Path, kernel: str) -> Path:
     return module_file.parent / f"{module_file.stem}.{kernel}.native"
 
 
-def native_kernel(path: Path, key: str, signature, pointers: int, build_ir) -> object:
-    """The kernel cached at ``path`` under ``key``, or compiled from ``build_ir(symbol)`` and cached there."""
+def native_kernel(path: Path, key: str, pointers: int, build_ir):
+    """The kernel cached at ``path`` under ``key`` (loaded without numba), or compiled from
+    ``build_ir(symbol)`` by numba's code generator and cached there; a ``native_loader.MachineCode``."""
+    from .native_loader import MachineCode, c_function, load
+
     symbol = f"mechc_native_{key[:32]}"
     with _LOCK:
         kernel = _LOADED.get(symbol)
         if kernel is not None:
             return kernel
-        payload = _read(path, key)
-        from numba.core.compiler_lock import global_compiler_lock
-        from numba.core.registry import cpu_target
-
-        codegen = cpu_target.target_context.codegen()
-        with global_compiler_lock:
-            if payload is not None:
-                object_code, bitcode = payload
-                library = codegen.unserialize_library((symbol, "object", (object_code, bitcode)))
-                hits = 1
-            else:
-                import llvmlite.binding as ll
-
-                library = codegen.create_library(symbol)
-                library.enable_object_caching()
-                module = ll.parse_assembly(build_ir(symbol))
-                module.verify()
-                library.add_llvm_module(module)
-                library.finalize()
-                hits = 0
+        entry = read_entry(path, key, "the kernel")
+        library, address, hits = None, 0, 1
+        if entry is not None and entry[2] == symbol:
+            address = load(entry[0], symbol)
+        if not address:  # not cached, or its object code cannot be linked here
+            library, hits = _compile(symbol, build_ir), 0
             address = library.get_pointer_to_function(symbol)
         if not address:
             raise CacheError(f"the compiled kernel {path.name} defines no function {symbol}")
         if hits == 0:
             _name, _kind, (object_code, bitcode) = library.serialize_using_object_code()
-            _write(path, key, object_code, bitcode)
-        kernel = _kernel_class()(library, address, signature, pointers, hits)
+            write_entry(path, key, object_code, bitcode, symbol, "the compiled kernel")
+        kernel = MachineCode(address, c_function(address, pointers), hits, keep=library)
         _LOADED[symbol] = kernel
         return kernel
+
+
+def _compile(symbol: str, build_ir):
+    """numba's JIT code library of the IR ``build_ir(symbol)``, finalised, object code kept."""
+    import llvmlite.binding as ll
+    from numba.core.compiler_lock import global_compiler_lock
+    from numba.core.registry import cpu_target
+
+    codegen = cpu_target.target_context.codegen()
+    with global_compiler_lock:
+        library = codegen.create_library(symbol)
+        library.enable_object_caching()
+        module = ll.parse_assembly(build_ir(symbol))
+        module.verify()
+        library.add_llvm_module(module)
+        library.finalize()
+    return library
+
+
+def first_class(kernel, signature):
+    """``kernel`` (a ``MachineCode``) as a numba first-class function of ``signature`` (imports numba)."""
+    return _kernel_class()(kernel, signature)
 
 
 @functools.lru_cache(maxsize=1)
@@ -110,13 +119,12 @@ def _kernel_class():
         ``cache_hits`` is 1 when the machine code came from the disk cache, as numba's CFunc counts it.
         """
 
-        def __init__(self, library, address: int, signature, pointers: int, hits: int):
-            self._library = library  # keeps the machine code alive
-            self.address = address
+        def __init__(self, machine, signature):
+            self._machine = machine  # keeps the machine code alive
+            self.address = machine.address
             self._signature = signature
-            self.cache_hits = hits
-            prototype = ctypes.CFUNCTYPE(ctypes.c_int64, ctypes.c_double, *[ctypes.POINTER(ctypes.c_double)] * pointers)
-            self.ctypes = prototype(address)
+            self.cache_hits = machine.cache_hits
+            self.ctypes = machine.ctypes
 
         def __wrapper_address__(self) -> int:
             return self.address
@@ -130,8 +138,10 @@ def _kernel_class():
     return NativeKernel
 
 
-def _read(path: Path, key: str):
-    """(object code, bitcode) of the entry at ``path`` if it is trusted and whole under ``key``, else None."""
+def read_entry(path: Path, key: str, what: str):
+    """(object code, bitcode, symbol) of the entry at ``path`` if it is trusted and whole under ``key``, else
+    None (an unusable file is removed with a warning naming ``what``, "the kernel")."""
+    _discard = functools.partial(_discard_entry, what=what)
     try:
         fd = os.open(path, os.O_RDONLY | os.O_NOFOLLOW | os.O_NONBLOCK | os.O_CLOEXEC)
     except FileNotFoundError:
@@ -144,30 +154,32 @@ def _read(path: Path, key: str):
             return _discard(path, problem)
         header = handle.readline(400)
         parts = header[len(MAGIC):].split() if header.startswith(MAGIC) and header.endswith(b"\n") else []
-        if len(parts) != 4 or not all(p.isdigit() for p in parts[2:]):
-            return _discard(path, "it is not a mechc native kernel (no header)")
+        if len(parts) != 5 or not all(p.isdigit() for p in parts[2:4]):
+            return _discard(path, "it is not mechc machine code (no header)")
         stored_key, digest, object_size, bitcode_size = parts[0].decode(), parts[1].decode(), int(parts[2]), int(parts[3])
+        symbol = parts[4].decode("ascii", "replace")
         if stored_key != key:
-            return _discard(path, "it was compiled from another kernel, mechc, numba or machine")
+            return _discard(path, f"it was compiled from another {what.removeprefix('the ')}, mechc, numba or machine")
         if object_size + bitcode_size > MAX_OBJECT_BYTES:
             return _discard(path, "it is larger than any compiled kernel")
         data = handle.read(object_size + bitcode_size + 1)
     if len(data) != object_size + bitcode_size or hashlib.sha256(data).hexdigest() != digest:
         return _discard(path, "its content does not match its checksum (truncated or edited)")
-    return data[:object_size], data[object_size:]
+    return data[:object_size], data[object_size:], symbol
 
 
-def _write(path: Path, key: str, object_code: bytes, bitcode: bytes) -> None:
+def write_entry(path: Path, key: str, object_code: bytes, bitcode: bytes, symbol: str, what: str) -> None:
+    """Write an entry (see the module docstring) atomically and privately; ``what`` names it in errors."""
     payload = object_code + bitcode
-    header = MAGIC + f"{key} {hashlib.sha256(payload).hexdigest()} {len(object_code)} {len(bitcode)}\n".encode()
-    write_private(path, header + payload, "the compiled kernel")
+    header = MAGIC + f"{key} {hashlib.sha256(payload).hexdigest()} {len(object_code)} {len(bitcode)} {symbol}\n".encode()
+    write_private(path, header + payload, what)
 
 
-def _discard(path: Path, problem: str) -> None:
-    """Remove an unusable entry (the kernel is compiled again), saying why; None."""
-    warning = f"compiling the kernel again: its cached machine code {path} cannot be used: {problem}"
+def _discard_entry(path: Path, problem: str, *, what: str) -> None:
+    """Remove an unusable entry (``what``, "the kernel", is compiled again), saying why; None."""
+    warning = f"compiling {what} again: its cached machine code {path} cannot be used: {problem}"
     if os.path.isdir(path) and not os.path.islink(path):
         print(f"warning: {warning}", file=sys.stderr)
-        raise CacheError(f"the cached kernel {path} is a directory; remove it by hand")
-    discard(path, problem, warning=warning, what="the cached kernel")
+        raise CacheError(f"the cached {what.removeprefix('the ')} {path} is a directory; remove it by hand")
+    discard(path, problem, warning=warning, what=f"the cached {what.removeprefix('the ')}")
     return None

@@ -30,20 +30,24 @@ import numpy as np
 from ..codegen.kernel_abi import signature_source
 from ..codegen.module_loader import GENERATED_HEADER
 from ..codegen.solve_helpers import SOLVE_GENERAL
+from .driver_entry import ENTRY_HELPERS, ENTRY_SUFFIX, driver_parameters, entry_source
 from .driver_source import njit_source
 from .integrators._events import INLINED, SHARED_HELPERS
 from .integrators._fixed_step_driver import NEWTON_HELPERS
 
 NO_STRUCTURE = 7
+ENTRY_SIGNATURE = "types.int64(types.CPointer(types.int64), types.CPointer(types.float64))"
 _LOCK = threading.Lock()
 
-HEADER = GENERATED_HEADER + f'''from numba import cfunc, types
+HEADER = GENERATED_HEADER + f'''from numba import carray, cfunc, types
+from numba.core import cgutils
 from numba.extending import intrinsic
 
 # The integrator drivers of every model (mechc/simulate/driver_module.py).
 
 KERNEL = {signature_source("KERNEL")}
 OBSERVE = {signature_source("OBSERVE")}
+ENTRY = {ENTRY_SIGNATURE}
 
 
 @intrinsic
@@ -58,25 +62,26 @@ def address(typingctx, array):
     return types.CPointer(types.float64)(array), codegen
 
 
-@cfunc(KERNEL, cache=True)
 def absent_kernel(t, x, p, out):
     """Stands for a kernel the model does not define (Python never lets a driver call it)."""
     return {NO_STRUCTURE}
 
 
-@cfunc(OBSERVE, cache=True)
 def absent_observe(t, x, p, rates, out):
     """Stands for ``observe`` in a run that stores no observed quantities."""
     return 0
 '''
 
 
+@functools.lru_cache(maxsize=1)
 def driver_module_source() -> str:
     """The whole text of the driver module."""
     from .integrators.names import registered_integrators  # the registry imports the integrators
 
     parts = [HEADER, SOLVE_GENERAL.strip("\n"), njit_source(*SHARED_HELPERS, inline=INLINED), njit_source(*NEWTON_HELPERS)]
-    parts += [cls.DRIVER_SOURCE for cls in registered_integrators()]
+    parts.append(ENTRY_HELPERS)
+    for cls in registered_integrators():
+        parts += [cls.DRIVER_SOURCE, entry_source(cls.DRIVER, driver_parameters(cls.DRIVER_SOURCE, cls.DRIVER))]
     return "\n\n".join(part.strip("\n") for part in parts) + "\n"
 
 
@@ -91,47 +96,81 @@ def driver_module() -> ModuleType:
 
 
 def run_driver(name: str, *arguments) -> None:
-    """Call driver ``name`` of the driver module; its first call compiles it (or loads it from numba's cache).
+    """Call driver ``name`` of the driver module through its C entry point (``driver_entry.py``).
 
-    The driver runs interruptibly (``integrators/_interruptible.py``): it takes the interrupt
+    The entry's machine code comes from mechc's object cache when another run compiled it
+    (``native_driver.py``: no numba in this process), else numba compiles it now, once per
+    installation (or loads it from numba's cache), and mechc keeps its object code. The
+    driver runs interruptibly (``integrators/_interruptible.py``): it takes the interrupt
     flag as its last argument, and Ctrl-C ends it with code 9 and the rows computed so far.
-
-    Later calls go straight to the compiled entry point: numba's own dispatch would type
-    the six first-class function arguments on every call (about 0.1 ms, 0.01 µs per step
-    of a 10 000-step run). The arrays always come in the dtypes of ``loop_arguments``.
+    Kernels are given by address, arrays in the dtypes of ``loop_arguments``.
     """
+    from .driver_entry import pack
     from .integrators._interruptible import run_interruptibly
 
-    entry = _ENTRIES.get(name)
-    if entry is None:
-        entry = _compiled_entry(name, (*arguments, np.zeros(1, dtype=np.int64)))
-    run_interruptibly(entry, *arguments)
+    entry = entry_point(name + ENTRY_SUFFIX)
+    parameters = driver_parameters_of(name)
+
+    def loop(*values) -> None:
+        words, numbers = pack(parameters, values)
+        entry.function(words.ctypes.data, numbers.ctypes.data)
+
+    run_interruptibly(loop, *arguments)
+
+
+@functools.lru_cache(maxsize=None)
+def driver_parameters_of(name: str) -> tuple[str, ...]:
+    """The parameter names of driver ``name`` (``rk4_driver``), from its source."""
+    from .integrators.names import registered_integrators
+
+    for cls in registered_integrators():
+        if cls.DRIVER == name:
+            return driver_parameters(cls.DRIVER_SOURCE, name)
+    raise KeyError(f"no integrator has the driver `{name}`")
 
 
 _ENTRIES: dict[str, object] = {}
+# The C signature of each compiled function of the driver module (the entries: ENTRY).
+SIGNATURES = {"absent_kernel": "KERNEL", "absent_observe": "OBSERVE"}
 
 
-def _compiled_entry(name: str, arguments: tuple):
-    """Compile (or load) driver ``name`` for the types of ``arguments``, loop vectorizer off; its entry point."""
+def entry_point(name: str):
+    """The machine code of function ``name`` of the driver module (``rk4_driver_c``, ``absent_kernel``):
+    a :class:`~mechc.simulate.native_driver.EntryPoint`, loaded or compiled once per process."""
+    entry = _ENTRIES.get(name)
+    if entry is None:
+        from . import native_driver
+
+        with _LOCK:
+            entry = _ENTRIES.get(name)
+            if entry is None:
+                source = driver_module_source()
+                entry = native_driver.load(source, name, SIGNATURES.get(name, "ENTRY"))
+                if entry is None:
+                    entry = native_driver.keep(source, name, SIGNATURES.get(name, "ENTRY"), _compiled_cfunc(name))
+                _ENTRIES[name] = entry
+    return entry
+
+
+def _compiled_cfunc(name: str):
+    """Compile (or load from numba's cache) ``name`` of the driver module as a cfunc, loop vectorizer off."""
     import numba
 
-    driver = getattr(driver_module(), name)
-    types = tuple(numba.typeof(a) for a in arguments)
-    with _LOCK, warnings.catch_warnings():
-        warnings.simplefilter("ignore", numba.NumbaExperimentalFeatureWarning)  # first-class function types
-        if types not in driver.overloads:
-            from ..codegen.scalar_typing import install
+    from ..codegen.lazy_jit import materialize
+    from ..codegen.scalar_typing import install
 
-            install()
-            saved = numba.config.LOOP_VECTORIZE
-            numba.config.LOOP_VECTORIZE = 0
-            try:
-                with _compile_lock(name):  # numba's compile loads from its cache first: what another process wrote
-                    driver.compile(types)
-            finally:
-                numba.config.LOOP_VECTORIZE = saved
-        _ENTRIES[name] = driver.overloads[types].entry_point
-    return _ENTRIES[name]
+    module = materialize(driver_module())
+    signature = getattr(module, SIGNATURES.get(name, "ENTRY"))
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", numba.NumbaExperimentalFeatureWarning)  # first-class function types
+        install()
+        saved = numba.config.LOOP_VECTORIZE
+        numba.config.LOOP_VECTORIZE = 0
+        try:
+            with _compile_lock(name):  # numba's compile loads from its cache first: what another process wrote
+                return numba.cfunc(signature, cache=True, error_model="numpy")(getattr(module, name))
+        finally:
+            numba.config.LOOP_VECTORIZE = saved
 
 
 def _compile_lock(name: str):
@@ -147,21 +186,18 @@ def _compile_lock(name: str):
 
 
 def is_driver_cached(name: str) -> bool:
-    """Whether driver ``name`` is compiled in this process or in numba's cache (its first run then compiles nothing)."""
-    driver = getattr(driver_module(), name)
-    if driver.overloads:
-        return True
-    try:  # numba's cache index beside the module: an internal detail, so only a hint for messages
-        return os.path.exists(driver._cache._cache_file._index_path)
-    except AttributeError:  # pragma: no cover - another numba version
-        return False
+    """Whether driver ``name`` is in this process or in mechc's object cache (its first run then compiles nothing)."""
+    from . import native_driver
+
+    entry = name + ENTRY_SUFFIX
+    return entry in _ENTRIES or native_driver.is_cached(driver_module_source(), entry, SIGNATURES.get(entry, "ENTRY"))
 
 
-def absent_kernel():
-    """The stand-in for a kernel a model does not define (returns NO_STRUCTURE, never called by a driver)."""
-    return driver_module().absent_kernel
+def absent_kernel() -> int:
+    """The address of the stand-in for a kernel a model does not define (returns NO_STRUCTURE, never called by a driver)."""
+    return entry_point("absent_kernel").address
 
 
-def absent_observe():
-    """The stand-in for ``observe`` in a run without observed quantities."""
-    return driver_module().absent_observe
+def absent_observe() -> int:
+    """The address of the stand-in for ``observe`` in a run without observed quantities."""
+    return entry_point("absent_observe").address

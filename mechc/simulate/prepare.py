@@ -43,7 +43,7 @@ def prepare(compiled, integrator, *, projection: bool = False, report: Callable[
 
     ``report(text)`` is told what comes next, before it starts (for a status line).
     """
-    from .driver_module import driver_module, is_driver_cached
+    from .driver_module import is_driver_cached
 
     report = report or (lambda text: None)
     kernels = compiled.kernels
@@ -54,10 +54,8 @@ def prepare(compiled, integrator, *, projection: bool = False, report: Callable[
         how = "LLVM" if kernels.is_straight_line(name) else "numba"
         report(f"{how}: the model's kernel `{name}` (compiled once per model, then cached)")
         started = time.perf_counter()
-        native = kernels.native(name)
+        native = kernels.machine(name)
         done.append(Prepared(f"kernel `{name}`", time.perf_counter() - started, native.cache_hits > 0, True))
-    report("numba: the integrator drivers (compiled once for every model, then cached)")
-    driver_module()
     cached = is_driver_cached(integrator.DRIVER)
     if not cached:
         report(f"numba: the {integrator.name} driver (compiled once for every model, then cached)")

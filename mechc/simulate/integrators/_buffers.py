@@ -48,20 +48,21 @@ def loop_arguments(x0, p, t_out, event_directions) -> tuple[np.ndarray, np.ndarr
 
 def model_kernels(kernels, *, projection: bool, observe: bool, structure: bool = False) -> tuple[tuple, int]:
     """The kernel arguments of a driver, ``(rhs, events, project, gradient, structure, observe)``, and the
-    projection flag: the model's cfuncs where it has them and the run uses them, stand-ins otherwise."""
+    projection flag: the addresses of the model's kernels where it has them and the run uses them,
+    of stand-ins otherwise."""
     from ..driver_module import absent_kernel, absent_observe
 
-    def kernel(name: str, wanted: bool = True):
-        return kernels.native(name) if wanted and kernels.has(name) else absent_kernel()
+    def kernel(name: str, wanted: bool = True) -> int:
+        return kernels.address(name) if wanted and kernels.has(name) else absent_kernel()
 
     project = projection and kernels.has("project")
     chosen = (
-        kernels.native("rhs"),
+        kernels.address("rhs"),
         kernel("events"),
         kernel("project", project),
         kernel("hamiltonian_gradient", structure),
         kernel("structure", structure),
-        kernels.native("observe") if observe else absent_observe(),
+        kernels.address("observe") if observe else absent_observe(),
     )
     return chosen, int(project)
 

@@ -10,10 +10,9 @@ from __future__ import annotations
 
 import math
 
-import numpy as np
-
 from ..driver_source import address
 from ._events import (
+    copy_into,
     failure_status,
     first_crossing,
     first_non_finite,
@@ -154,7 +153,7 @@ def _dopri5_crossing(events, rcont, t, h, t_new, p, g_old, g_new, event_dir, x_d
     stops at the first. The quarter where g first changes sign is bisected down to ~1e-13
     relative in t; ``g_lo`` is left holding g at that quarter's start, the crossing's reference.
     """
-    g_lo[:] = g_old
+    copy_into(g_lo, g_old)
     lo = 0.0
     hi = -1.0
     for quarter in range(1, 5):
@@ -163,12 +162,12 @@ def _dopri5_crossing(events, rcont, t, h, t_new, p, g_old, g_new, event_dir, x_d
             _dopri5_dense(rcont, theta, x_dense)
             events(t + theta * h, address(x_dense), address(p), address(g_try))
         else:
-            g_try[:] = g_new
+            copy_into(g_try, g_new)
         if first_crossing(g_lo, g_try, event_dir) >= 0:
             hi = theta
             break
         lo = theta
-        g_lo[:] = g_try
+        copy_into(g_lo, g_try)
     if hi < 0.0:
         return -1.0
     for _ in range(200):
@@ -184,8 +183,15 @@ def _dopri5_crossing(events, rcont, t, h, t_new, p, g_old, g_new, event_dir, x_d
     return hi
 
 
+def dopri5_workspace(n, n_rates, n_event):
+    """float64 words of the Dormand–Prince driver's scratch ``work``, carved in this order: x, x_new,
+    x_dense, stage (n each), k1..k7, rates (n_rates each), g_old, g_new, g_try, g_lo (n_event each). The
+    dense-output coefficients rcont are the 2-D argument ``work_dense`` (5, n)."""
+    return 4 * n + 8 * n_rates + 4 * n_event
+
+
 def dopri5_driver(rhs, events, project, observe, x0, p, t_out, rtol, atol, h0, max_steps, event_dir, xs, ts, obs, info,
-                  controller, projection, n_rates, interrupt):  # fmt: skip
+                  controller, projection, n_rates, work, work_dense, interrupt):  # fmt: skip
     """Adaptive Dormand–Prince from t_out[0] to t_out[-1]; rows at t_out from the dense output.
 
     ``controller`` = [safety, min_factor, max_factor, max_step, beta]: the new step is
@@ -205,25 +211,31 @@ def dopri5_driver(rhs, events, project, observe, x0, p, t_out, rtol, atol, h0, m
     n_out = t_out.shape[0]
     t = t_out[0]
     t_end = t_out[n_out - 1]
-    x = x0.copy()
     n = x0.shape[0]
     n_event = event_dir.shape[0]
-    x_new = np.zeros(n)  # x_new or stage is the input of a failing stage (see failure_status)
-    x_dense = np.empty(n)
-    stage = np.zeros(n)
-    k1 = np.empty(n_rates)
-    k2 = np.empty(n_rates)
-    k3 = np.empty(n_rates)
-    k4 = np.empty(n_rates)
-    k5 = np.empty(n_rates)
-    k6 = np.empty(n_rates)
-    k7 = np.empty(n_rates)
-    rates = np.empty(n_rates)
-    rcont = np.empty((5, n))
-    g_old = np.empty(n_event)
-    g_new = np.empty(n_event)
-    g_try = np.empty(n_event)
-    g_lo = np.empty(n_event)
+    # Every scratch array is a view of ``work`` (zeros, ``dopri5_workspace`` words) or ``work_dense``:
+    # the driver allocates nothing (no copy, no reshape), so its C entry point runs without numba's runtime.
+    x = work[0:n]
+    for i in range(n):
+        x[i] = x0[i]
+    x_new = work[n : 2 * n]  # x_new or stage is the input of a failing stage (see failure_status)
+    x_dense = work[2 * n : 3 * n]
+    stage = work[3 * n : 4 * n]
+    rcont = work_dense
+    at = 4 * n
+    k1 = work[at : at + n_rates]
+    k2 = work[at + n_rates : at + 2 * n_rates]
+    k3 = work[at + 2 * n_rates : at + 3 * n_rates]
+    k4 = work[at + 3 * n_rates : at + 4 * n_rates]
+    k5 = work[at + 4 * n_rates : at + 5 * n_rates]
+    k6 = work[at + 5 * n_rates : at + 6 * n_rates]
+    k7 = work[at + 6 * n_rates : at + 7 * n_rates]
+    rates = work[at + 7 * n_rates : at + 8 * n_rates]
+    at += 8 * n_rates
+    g_old = work[at : at + n_event]
+    g_new = work[at + n_event : at + 2 * n_event]
+    g_try = work[at + 2 * n_event : at + 3 * n_event]
+    g_lo = work[at + 3 * n_event : at + 4 * n_event]
     observing = obs.shape[1] > 0
     rows = write_row(ts, xs, 0, t, x)
     if observing:
@@ -337,7 +349,7 @@ def dopri5_driver(rhs, events, project, observe, x0, p, t_out, rtol, atol, h0, m
                 events(t_limit, address(x_new), address(p), address(g_new))
             event_index = max(first_crossing(g_lo, g_new, event_dir), 0)
             t = t_limit
-            x[:] = x_new
+            copy_into(x, x_new)
             rows = write_row(ts, xs, rows, t, x)
             if observing:
                 observe_row(rhs, observe, obs, rows - 1, t, x, p, rates)
@@ -346,11 +358,11 @@ def dopri5_driver(rhs, events, project, observe, x0, p, t_out, rtol, atol, h0, m
         if last_rejected:
             h_new = min(h_new, h)
         last_rejected = False
-        k1[:] = k7
-        x[:] = x_new
+        copy_into(k1, k7)
+        copy_into(x, x_new)
         t = t_new
         if n_event > 0:
-            g_old[:] = g_new
+            copy_into(g_old, g_new)
         if last:
             break
         h = min(h_new, max_step)

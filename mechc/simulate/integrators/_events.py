@@ -64,6 +64,19 @@ def failure_status(code, stage):
     return code
 
 
+def failure_status_rows(code, rows):
+    """``failure_status`` over every row of the 2-D ``rows`` (the work rows of a step)."""
+    for row in range(rows.shape[0]):
+        code = failure_status(code, rows[row])
+    return code
+
+
+def copy_into(target, source):
+    """target[i] = source[i] for every i: ``target[:] = source`` without numba's overlap copy (an allocation)."""
+    for i in range(target.shape[0]):
+        target[i] = source[i]
+
+
 def interrupted(flag):
     """True once the caller has asked the loop to stop (Ctrl-C): ``flag[0]`` != 0, read once per step."""
     return flag[0] != 0
@@ -112,7 +125,7 @@ def write_info(info, status, rows, steps, rejected, event_index, bad_variable, t
     info[7] = last_step
 
 
-SHARED_HELPERS = (first_crossing, first_non_finite, failure_status, interrupted, write_row, observe_row,
-                  observe_row_with_rates, write_info)  # fmt: skip
+SHARED_HELPERS = (first_crossing, first_non_finite, failure_status, failure_status_rows, copy_into, interrupted, write_row,
+                  observe_row, observe_row_with_rates, write_info)  # fmt: skip
 # Pasted with inline="always": a call per step of these costs more than they do (measured, RK4 at 4 states).
-INLINED = ("first_non_finite", "interrupted")
+INLINED = ("first_non_finite", "interrupted", "copy_into")

@@ -29,7 +29,8 @@ import re
 import numpy as np
 
 from ..driver_source import address, njit_source
-from ._events import failure_status, first_crossing, first_non_finite, interrupted, observe_row, write_info, write_row
+from ._events import (copy_into, failure_status, failure_status_rows, first_crossing, first_non_finite, interrupted,
+                      observe_row, write_info, write_row)  # fmt: skip
 
 NEWTON_NOT_CONVERGED = 8
 NEWTON_MAX_ITERATIONS = 50
@@ -80,26 +81,41 @@ def newton_update(A, residual, work_matrix, y, tol):
     return 0 if size <= tol * scale else 1
 
 
+def fixed_step_workspace(n, n_rates, n_event):
+    """float64 words of the fixed-step driver's scratch ``work``, carved in this order: x, x_new,
+    x_try (n each), S (n² + n), g_old, g_new, g_try (n_event each). The work rows W and the
+    Newton matrices A are the 2-D arguments ``work_rows`` (8, n_rates) and ``work_matrix`` (n, 2n)."""
+    return 3 * n + n * n + n + 3 * n_event
+
+
 def fixed_step_driver(rhs, events, project, gradient, structure, observe, x0, p, t_out, h, max_steps, event_dir,
-                      xs, ts, obs, info, tol, projection, n_rates, n_coordinate, interrupt):  # fmt: skip
+                      xs, ts, obs, info, tol, projection, n_rates, n_coordinate, work, work_rows, work_matrix,
+                      interrupt):  # fmt: skip
     """Fixed step h from t_out[0] to t_out[-1], landing exactly on every output time.
 
     Rows (and, when ``obs`` has columns, the observed quantities) at every output time;
     ``projection`` != 0 moves every step's end back onto the constraints (``project``);
     ``interrupt[0]`` != 0, set by another thread, ends the run (code 9) before the next step.
+    Every scratch array is a view of ``work`` (zeros, ``fixed_step_workspace`` words), ``work_rows``
+    or ``work_matrix`` (zeros): the driver allocates nothing (no copy, no reshape), so its C entry
+    point runs without numba's runtime.
     """
     n = x0.shape[0]
     n_event = event_dir.shape[0]
     n_out = t_out.shape[0]
-    x = x0.copy()
-    x_new = np.zeros(n)
-    x_try = np.empty(n)
-    W = np.zeros((8, n_rates))  # work rows; a failing stage's input is among them (see failure_status)
-    A = np.empty((n, 2 * n))  # Newton matrix and its working copy
-    S = np.empty(n * n + n)  # S = J − R and f of the structure kernel
-    g_old = np.empty(n_event)
-    g_new = np.empty(n_event)
-    g_try = np.empty(n_event)
+    x = work[0:n]
+    for i in range(n):
+        x[i] = x0[i]
+    x_new = work[n : 2 * n]
+    x_try = work[2 * n : 3 * n]
+    at = 3 * n
+    W = work_rows  # work rows; a failing stage's input is among them (see failure_status)
+    A = work_matrix  # Newton matrix and its working copy
+    S = work[at : at + n * n + n]  # S = J − R and f of the structure kernel
+    at += n * n + n
+    g_old = work[at : at + n_event]
+    g_new = work[at + n_event : at + 2 * n_event]
+    g_try = work[at + 2 * n_event : at + 3 * n_event]
     observing = obs.shape[1] > 0
     t = t_out[0]
     rows = write_row(ts, xs, 0, t, x)
@@ -129,7 +145,7 @@ def fixed_step_driver(rhs, events, project, gradient, structure, observe, x0, p,
         code = _fs_step(rhs, gradient, structure, t, x, p, step, tol, n_coordinate, W, A, S, x_new, known)
         steps += 1
         if code != 0:
-            status = failure_status(failure_status(code, x_new), W.ravel())
+            status = failure_status_rows(failure_status(code, x_new), W)
             break
         bad_variable = first_non_finite(x_new)
         if bad_variable >= 0:
@@ -171,15 +187,15 @@ def fixed_step_driver(rhs, events, project, gradient, structure, observe, x0, p,
                     events(t_new, address(x_new), address(p), address(g_new))
                     event_index = max(first_crossing(g_old, g_new, event_dir), 0)
                 t = t_new
-                x[:] = x_new
+                copy_into(x, x_new)
                 rows = write_row(ts, xs, rows, t, x)
                 if observing:
                     observe_row(rhs, observe, obs, rows - 1, t, x, p, W[0])
                 status = 1
                 break
-            g_old[:] = g_new
+            copy_into(g_old, g_new)
         t = t_new
-        x[:] = x_new
+        copy_into(x, x_new)
         if landing:
             rows = write_row(ts, xs, rows, t, x)
             if observing:
@@ -223,6 +239,10 @@ def run_fixed_step(kernels, driver, step, tolerance, x0, p, t_out, max_steps, ev
     if step is None:
         step = float(t_out[1] - t_out[0]) if t_out.shape[0] > 1 else 1.0
     chosen, projection = model_kernels(kernels, projection=projection, observe=observe, structure=structure)
+    n = x0.shape[0]
+    work = np.zeros(fixed_step_workspace(n, kernels.n_rates, event_dir.shape[0]))
+    work_rows, work_matrix = np.zeros((8, kernels.n_rates)), np.zeros((n, 2 * n))
     run_driver(driver, *chosen, x0, p, t_out, float(step), int(max_steps), event_dir, xs, ts, obs, info,
-               float(tolerance), projection, kernels.n_rates, int(getattr(kernels.module, "N_COORDINATE", 0)))  # fmt: skip
+               float(tolerance), projection, kernels.n_rates, int(getattr(kernels.module, "N_COORDINATE", 0)), work,
+               work_rows, work_matrix)  # fmt: skip
     return read_result(xs, ts, obs, info)

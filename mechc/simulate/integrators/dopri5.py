@@ -93,6 +93,8 @@ class Dopri5(AbstractIntegrator):
         xs, ts, obs, info = allocate(t_out, x0.shape[0], kernels.n_observed if observe else 0)
         h0 = float(self.first_step) if self.first_step is not None else 0.0
         (rhs, events, project, _, _, observed), projection = model_kernels(kernels, projection=projection, observe=observe)
+        work = np.zeros(_dopri5_driver.dopri5_workspace(x0.shape[0], kernels.n_rates, event_dir.shape[0]))
         run_driver(self.DRIVER, rhs, events, project, observed, x0, p, t_out, float(self.rtol), float(self.atol), h0,
-                   int(max_steps), event_dir, xs, ts, obs, info, self.controller(t_out), projection, kernels.n_rates)  # fmt: skip
+                   int(max_steps), event_dir, xs, ts, obs, info, self.controller(t_out), projection, kernels.n_rates,
+                   work, np.zeros((5, x0.shape[0])))  # fmt: skip
         return read_result(xs, ts, obs, info)

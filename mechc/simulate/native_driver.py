@@ -1,0 +1,91 @@
+"""The integrator drivers' entry points as object code kept by mechc, loaded by later processes without numba.
+
+After numba compiles a driver's C entry point (``driver_entry.py``; once per installation),
+its object code is written beside the driver module in mechc's cache directory as
+``<driver module>.<entry>.native``, in the format and with the trust checks of the kernels'
+object code (``codegen/object_cache.py``: private atomic write, SHA-256 of the payload, a
+truncated, edited or foreign file removed with a warning and compiled again). Its key
+covers the whole text of the driver module (hence every driver, step and helper), the
+entry's name and C signature, this module and the toolchain (``native_loader.toolchain``:
+numba and llvmlite versions, host triple, CPU name and features, ``NUMBA_*`` settings).
+Every later process loads it with llvmlite alone (``codegen/native_loader.py``).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from dataclasses import dataclass, field
+from pathlib import Path
+
+_HERE = Path(__file__).resolve().parent
+
+
+@dataclass(frozen=True)
+class EntryPoint:
+    """A compiled function of the driver module: its address, a ctypes function, where it came from."""
+
+    name: str
+    address: int
+    function: object  # ctypes: int64 (void *words, void *numbers) for a driver entry
+    from_cache: bool
+    keep: object = field(default=None, repr=False)  # the numba CFunc that owns the machine code, if compiled here
+
+
+def module_name(source: str) -> str:
+    """The driver module's name: ``mechc_drivers_<first 20 hex digits of the SHA-256 of its text>``."""
+    return f"mechc_drivers_{hashlib.sha256(source.encode()).hexdigest()[:20]}"
+
+
+def entry_key(source: str, name: str, kind: str) -> str:
+    from ..codegen.native_loader import toolchain
+
+    parts = [hashlib.sha256(source.encode()).hexdigest(), name, kind,
+             hashlib.sha256((_HERE / "native_driver.py").read_bytes()).hexdigest(), list(toolchain())]  # fmt: skip
+    return hashlib.sha256(json.dumps(parts).encode()).hexdigest()
+
+
+def entry_path(source: str, name: str) -> Path:
+    from ..codegen.cache_dir import cache_directory
+
+    return cache_directory() / f"{module_name(source)}.{name}.native"
+
+
+def is_cached(source: str, name: str, kind: str) -> bool:
+    """Whether the object code of ``name`` is in the cache (a hint for messages: it is checked when loaded)."""
+    return entry_path(source, name).is_file()
+
+
+def load(source: str, name: str, kind: str) -> EntryPoint | None:
+    """Entry point ``name`` from its cached object code (no numba), or None when there is none usable."""
+    from ..codegen.native_loader import c_function, load as load_object
+    from ..codegen.object_cache import read_entry
+
+    path = entry_path(source, name)
+    found = read_entry(path, entry_key(source, name, kind), "the driver")
+    if found is None:
+        return None
+    object_code, _bitcode, symbol = found
+    address = load_object(object_code, symbol)
+    if not address:
+        return None
+    return EntryPoint(name, address, _function(address, kind), True)
+
+
+def keep(source: str, name: str, kind: str, compiled) -> EntryPoint:
+    """Entry point ``name`` from ``compiled`` (the numba CFunc just compiled or loaded by numba), its object
+    code written to the cache for the next processes."""
+    from ..codegen.object_cache import write_entry
+
+    _name, _kind, (object_code, bitcode) = compiled._library.serialize_using_object_code()
+    write_entry(entry_path(source, name), entry_key(source, name, kind), object_code, b"", compiled.native_name,
+                "the compiled driver")  # fmt: skip
+    return EntryPoint(name, compiled.address, _function(compiled.address, kind), False, keep=compiled)
+
+
+def _function(address: int, kind: str):
+    from ..codegen.native_loader import c_function
+
+    if kind == "ENTRY":
+        return c_function(address, 2, scalar=False)
+    return c_function(address, 4 if kind == "OBSERVE" else 3)
