@@ -144,10 +144,13 @@ def entry_point(name: str):
         with _LOCK:
             entry = _ENTRIES.get(name)
             if entry is None:
-                source = driver_module_source()
-                entry = native_driver.load(source, name, SIGNATURES.get(name, "ENTRY"))
+                source, kind = driver_module_source(), SIGNATURES.get(name, "ENTRY")
+                entry = native_driver.load(source, name, kind)
                 if entry is None:
-                    entry = native_driver.keep(source, name, SIGNATURES.get(name, "ENTRY"), _compiled_cfunc(name))
+                    with _compile_lock(name):  # one process compiles; the others wait, then load what it wrote
+                        entry = native_driver.load(source, name, kind)
+                        if entry is None:
+                            entry = native_driver.keep(source, name, kind, _compiled_cfunc(name))
                 _ENTRIES[name] = entry
     return entry
 
@@ -167,22 +170,24 @@ def _compiled_cfunc(name: str):
         saved = numba.config.LOOP_VECTORIZE
         numba.config.LOOP_VECTORIZE = 0
         try:
-            with _compile_lock(name):  # numba's compile loads from its cache first: what another process wrote
-                return numba.cfunc(signature, cache=True, error_model="numpy")(getattr(module, name))
+            # Not cached by numba (mechc keeps its object code; a cfunc numba loads from its own cache
+            # has none left to keep); the drivers it calls are, so a rebuilt entry costs only its wrapper.
+            return numba.cfunc(signature, error_model="numpy")(getattr(module, name))
         finally:
             numba.config.LOOP_VECTORIZE = saved
 
 
 def _compile_lock(name: str):
-    """The lock of driver ``name`` (``codegen/file_lock.py``) while it compiles or loads.
+    """The lock of entry ``name`` (``codegen/file_lock.py``) while it compiles.
 
-    A process that needs a driver another one is compiling waits, and its ``compile`` then
-    finds the machine code in numba's cache (numba writes an entry whole, by rename).
+    A process that needs a driver another one is compiling waits, and then loads the object
+    code that one wrote (written whole, by rename, before the lock is released).
     """
     from ..codegen.cache_dir import cache_directory
     from ..codegen.file_lock import exclusive
+    from .native_driver import module_name
 
-    return exclusive(cache_directory(), f"{driver_module().__name__}.{name}")
+    return exclusive(cache_directory(), f"{module_name(driver_module_source())}.{name}")
 
 
 def is_driver_cached(name: str) -> bool:
