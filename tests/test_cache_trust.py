@@ -34,16 +34,23 @@ model = load_model(sys.argv[1])
 warm = load_cached(model) is not None
 compiled = compile_model(model)
 run = compiled.simulate(integrator=sys.argv[2], duration=0.5, dt=0.1)
-from mechc.simulate.driver_module import driver_module
-driver = getattr(driver_module(), sys.argv[2] + "_driver")
+from mechc.simulate.driver_module import entry_point
+entry = entry_point(sys.argv[2] + "_driver_c")  # from mechc's object cache, or compiled through numba here
+numba_used = "numba" in sys.modules
+driver_hits = 0
+if numba_used:
+    from mechc.simulate.driver_module import driver_module
+    driver_hits = sum(getattr(driver_module(), sys.argv[2] + "_driver").stats.cache_hits.values())
 print(json.dumps({
     "warm": warm,
     "module": compiled.module.__file__,
     "rows": len(run.times),
     "outcome": run.outcome.name,
     "theta_end": float(run.column("theta")[-1]),
-    "cache_hits": compiled.kernels.native("rhs").cache_hits,  # the model's machine code from the cache
-    "driver_cache_hits": sum(driver.stats.cache_hits.values()),
+    "cache_hits": compiled.kernels.machine("rhs").cache_hits,  # the model's machine code from the cache
+    "driver_from_cache": int(entry.from_cache),  # the driver's entry point from mechc's object cache
+    "driver_cache_hits": driver_hits,  # numba's cache hits of the driver, when the entry was compiled here
+    "numba": numba_used,
 }))
 """
 
@@ -286,6 +293,14 @@ class _Planted:
         return (open, (self.marker, "w"))
 
 
+def _through_numba(cache):
+    """Remove mechc's object code of the drivers' entry points, so that the next run goes through numba
+    (which then reads its own cache files of the drivers); returns ``cache``."""
+    for entry in cache.glob("mechc_drivers_*.native"):
+        entry.unlink()
+    return cache
+
+
 def _numba_files(cache, suffix):
     """numba's files of the rk4 driver (the model's straight-line kernels are not numba's: object_cache.py)."""
     files = sorted((cache / "__pycache__").glob(f"mechc_drivers_*.rk4_driver-*{suffix}"))
@@ -297,7 +312,7 @@ def _numba_files(cache, suffix):
 @pytest.mark.parametrize("suffix", [".nbi", ".nbc"])
 @pytest.mark.parametrize("how", ["owned by another user", "writable by other users", "writable by its group"])
 def test_a_planted_numba_file_is_never_loaded(warm_cache, tmp_path, suffix, how):
-    cache = _copy_of(warm_cache, tmp_path)
+    cache = _through_numba(_copy_of(warm_cache, tmp_path))
     marker = tmp_path / "pickle_ran"
     for planted in _numba_files(cache, suffix):
         planted.write_bytes(pickle.dumps(_Planted(str(marker))))
@@ -313,13 +328,13 @@ def test_a_planted_numba_file_is_never_loaded(warm_cache, tmp_path, suffix, how)
     assert "removed numba's cached file" in stderr and how in stderr
     assert result["rows"] == 6 and result["theta_end"] == warm_cache[1]["theta_end"]
     assert result["driver_cache_hits"] == 0, "recompiled"
-    again, _ = _probe(cache)
+    again, _ = _probe(_through_numba(cache))
     assert again["driver_cache_hits"] == 1
 
 
 def test_the_planted_pickle_of_the_tests_would_run_if_trusted(warm_cache, tmp_path):
     """Control for the test above: numba does unpickle a private index of ours."""
-    cache = _copy_of(warm_cache, tmp_path)
+    cache = _through_numba(_copy_of(warm_cache, tmp_path))
     marker = tmp_path / "pickle_ran"
     for planted in _numba_files(cache, ".nbi"):
         planted.write_bytes(pickle.dumps(_Planted(str(marker))))
@@ -330,7 +345,7 @@ def test_the_planted_pickle_of_the_tests_would_run_if_trusted(warm_cache, tmp_pa
 
 def test_group_writable_numba_files_in_a_private_directory_are_kept(warm_cache, tmp_path):
     """Under umask 002 numba writes 0664 files; in a 0700 directory no group member can reach them."""
-    cache = _copy_of(warm_cache, tmp_path)
+    cache = _through_numba(_copy_of(warm_cache, tmp_path))
     for index in _numba_files(cache, ".nbi"):
         os.chmod(index, 0o664)
     result, stderr = _probe(cache)
@@ -338,7 +353,7 @@ def test_group_writable_numba_files_in_a_private_directory_are_kept(warm_cache, 
 
 
 def test_a_planted_pycache_link_is_replaced_by_a_private_directory(warm_cache, tmp_path):
-    cache = _copy_of(warm_cache, tmp_path)
+    cache = _through_numba(_copy_of(warm_cache, tmp_path))
     elsewhere = tmp_path / "elsewhere"
     (cache / "__pycache__").rename(elsewhere)
     (cache / "__pycache__").symlink_to(elsewhere)
@@ -359,12 +374,74 @@ def test_numba_files_under_numba_cache_dir_are_checked_too(tmp_path):
     assert not list((cache / "__pycache__").glob("*.nbi"))
     indexes = sorted(numba_dir.rglob("mechc_drivers_*.rk4_driver-*.nbi"))
     assert indexes
-    warm, _ = _probe(cache, **settings)
+    warm, _ = _probe(_through_numba(cache), **settings)
     assert warm["driver_cache_hits"] == 1
     marker = tmp_path / "pickle_ran"
     for planted in indexes:
         planted.write_bytes(pickle.dumps(_Planted(str(marker))))
         os.chown(planted, OTHER_UID, OTHER_UID)
-    result, stderr = _probe(cache, **settings)
+    result, stderr = _probe(_through_numba(cache), **settings)
     assert not marker.exists() and "removed numba's cached file" in stderr
     assert result["driver_cache_hits"] == 0 and result["rows"] == 6
+
+
+# --- mechc's object code of the drivers' entry points ---------------------------------------------
+
+
+def _driver_entry(cache) -> Path:
+    (entry,) = cache.glob("mechc_drivers_*.rk4_driver_c.native")
+    return entry
+
+
+def test_a_warm_run_loads_the_driver_from_its_object_code_without_numba(warm_cache, tmp_path):
+    cache = _copy_of(warm_cache, tmp_path)
+    entry = _driver_entry(cache)
+    assert stat.S_IMODE(os.stat(entry).st_mode) == 0o600 and entry.read_bytes().startswith(b"MECHC-NATIVE 2 ")
+    result, stderr = _probe(cache)
+    assert result["warm"] and result["driver_from_cache"] == 1 and result["cache_hits"] == 1
+    assert not result["numba"] and "warning" not in stderr
+    assert result["theta_end"] == warm_cache[1]["theta_end"]
+
+
+def _truncated(data: bytes) -> bytes:
+    return data[: len(data) // 2]
+
+
+def _edited(data: bytes) -> bytes:
+    return data[:-10] + bytes(b ^ 0xFF for b in data[-10:])
+
+
+def _foreign(data: bytes) -> bytes:
+    header, _, payload = data.partition(b"\n")
+    parts = header.split(b" ")
+    parts[2] = b"0" * len(parts[2])  # the key of another driver text, mechc, numba or machine
+    return b" ".join(parts) + b"\n" + payload
+
+
+@pytest.mark.parametrize("damage, problem", [
+    (_truncated, "its content does not match its checksum (truncated or edited)"),
+    (_edited, "its content does not match its checksum (truncated or edited)"),
+    (_foreign, "it was compiled from another driver, mechc, numba or machine"),
+    (lambda data: b"#!/bin/sh\n" + data, "it is not mechc machine code (no header)"),
+])  # fmt: skip
+def test_a_damaged_driver_object_is_removed_and_compiled_again(warm_cache, tmp_path, damage, problem):
+    cache = _copy_of(warm_cache, tmp_path)
+    entry = _driver_entry(cache)
+    whole = entry.read_bytes()
+    entry.write_bytes(damage(whole))
+    result, stderr = _probe(cache)
+    assert f"compiling the driver again: its cached machine code {entry} cannot be used: {problem}" in stderr
+    assert result["driver_from_cache"] == 0 and result["numba"] and result["rows"] == 6
+    assert result["theta_end"] == warm_cache[1]["theta_end"]
+    assert entry.read_bytes().startswith(b"MECHC-NATIVE 2 ") and len(entry.read_bytes()) > len(whole) // 2
+    again, _ = _probe(cache)
+    assert again["driver_from_cache"] == 1 and not again["numba"]
+
+
+def test_a_driver_object_others_can_write_is_not_loaded(warm_cache, tmp_path):
+    cache = _copy_of(warm_cache, tmp_path)
+    entry = _driver_entry(cache)
+    os.chmod(entry, 0o646)
+    result, stderr = _probe(cache)
+    assert f"its cached machine code {entry} cannot be used: it is writable by other users" in stderr
+    assert result["driver_from_cache"] == 0 and result["theta_end"] == warm_cache[1]["theta_end"]

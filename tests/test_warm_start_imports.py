@@ -1,4 +1,4 @@
-"""A warm ``mechc simulate`` (module and kernels cached) imports nothing symbolic.
+"""A warm ``mechc simulate`` (module and kernels cached) imports nothing symbolic, and no numba.
 
 On a cache hit nothing is derived, so symengine, sympy and the symbolic stages (``mechc.system``,
 ``mechc.derive``, ``mechc.kinematics``) are not needed: not for the initial state, the checks at
@@ -31,4 +31,26 @@ def test_a_warm_simulate_imports_no_symbolic_stage(name, tmp_path):
     )
     output = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, cwd=ROOT).stdout
     assert "SYMBOLIC []" in output
+    assert (tmp_path / "run.csv").stat().st_size > 0
+
+
+COMPILERS = ("numba", "scipy")
+
+
+@pytest.mark.parametrize("name", ["double_pendulum_bodies", "pendulum", "planar_manipulator"])
+def test_a_warm_simulate_imports_neither_numba_nor_scipy(name, tmp_path):
+    """The kernels' and the driver's machine code load from mechc's object cache with llvmlite alone
+    (``codegen/native_loader.py``): importing numba (and scipy, which numba imports) cost 0.4-0.6 s."""
+    argv = ["simulate", str(MODELS / f"{name}.yaml"), "--duration", "0.05", "--no-rrd", "--csv",
+            str(tmp_path / "run.csv"), "-q"]  # fmt: skip
+    subprocess.run([sys.executable, "-m", "mechc", *argv], check=True, cwd=ROOT, capture_output=True)  # warms the cache
+    code = (
+        "import sys\n"
+        "from mechc.cli import app\n"
+        f"try:\n    app({argv!r})\nexcept SystemExit as done:\n    assert not done.code, done.code\n"
+        f"print('LOADED', sorted({{m.partition('.')[0] for m in sys.modules}} & set({COMPILERS!r})))\n"
+    )
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, cwd=ROOT)
+    assert "LOADED []" in done.stdout, done.stdout
+    assert "warning" not in done.stderr
     assert (tmp_path / "run.csv").stat().st_size > 0
