@@ -4,11 +4,13 @@ The module's text is assembled from the real Python of ``mechc/simulate/integrat
 (each integrator's ``DRIVER_SOURCE``, the shared pieces, the Newton helpers and the LU
 solve of the code generator), written into mechc's cache directory under the SHA-256 of
 that text (``mechc_drivers_<digest>.py``, through the cache's own ``write_module`` and
-``import_module_file``) and imported. Its drivers take the model's kernels as numba
-first-class functions (:mod:`mechc.codegen.kernel_abi`), so numba compiles each driver
-once, on its first run, caches it beside the module, and every later model and process
-loads it: the first run of a new model compiles only that model's kernels. Any change to
-a driver, step or helper changes the text, hence the module, hence the cache entry.
+``import_module_file``) and imported when something is to be compiled. Its drivers take the
+model's kernels as numba first-class functions (:mod:`mechc.codegen.kernel_abi`); each has a
+C entry point (:mod:`.driver_entry`) that numba compiles once, on the first run of the
+installation, and whose object code mechc keeps (:mod:`.native_driver`): every later model
+and process loads it without numba and calls it through ctypes, so the first run of a new
+model compiles only that model's kernels. Any change to a driver, step or helper changes the
+text, hence the module, hence the cache entries.
 
 LLVM's loop vectorizer is switched off while a driver compiles: on the short loops over
 a state of a few entries its run-time checks cost more than they save (measured, RK4 on
@@ -20,12 +22,9 @@ from __future__ import annotations
 
 import functools
 import hashlib
-import os
 import threading
 import warnings
 from types import ModuleType
-
-import numpy as np
 
 from ..codegen.kernel_abi import signature_source
 from ..codegen.module_loader import GENERATED_HEADER

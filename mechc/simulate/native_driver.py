@@ -58,7 +58,7 @@ def is_cached(source: str, name: str, kind: str) -> bool:
 
 def load(source: str, name: str, kind: str) -> EntryPoint | None:
     """Entry point ``name`` from its cached object code (no numba), or None when there is none usable."""
-    from ..codegen.native_loader import c_function, load as load_object
+    from ..codegen.native_loader import load as load_object
     from ..codegen.object_cache import read_entry
 
     path = entry_path(source, name)
