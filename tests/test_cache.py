@@ -29,6 +29,7 @@ print(json.dumps({
     "rhs_from_cache": compiled.kernels.machine("rhs").cache_hits,
     "numba": "numba" in sys.modules,
     "theta_end": float(run.column(run.state_names[0])[-1]),
+    "rows_sha256": __import__("hashlib").sha256(run.times.tobytes() + run.states.tobytes() + run.observed.tobytes()).hexdigest(),
 }))
 """
 
@@ -51,6 +52,9 @@ def test_second_process_reuses_module_and_machine_code(tmp_path):
     assert warm["module"] == cold["module"]
     assert warm["cache_hits"] == 1 and warm["cache_misses"] == 0 and warm["rhs_from_cache"] == 1
     assert cold["numba"] and not warm["numba"], "a warm run loads its machine code without numba"
+    # numba's machine code (cold: compiled in this process) and the same object code loaded without numba
+    # (warm) give the same times, states and observed quantities, bit for bit
+    assert warm["rows_sha256"] == cold["rows_sha256"]
     assert warm["theta_end"] == cold["theta_end"]
 
 
