@@ -70,28 +70,31 @@ def _install_deep() -> None:
     pipeline.compile_model = _timed("compile_model", pipeline.compile_model)
     runner._simulate = _timed("simulate", runner._simulate)
     ModelKernels.native = _timed("kernel", ModelKernels.native, skip=lambda self, name: self.is_cached(name))
-    original_entry, original_lock = driver_module._compiled_entry, driver_module._compile_lock
+    original_entry, original_lock = driver_module.entry_point, driver_module._compile_lock
+    from mechc.simulate import native_driver
 
-    def compiled_entry(name, arguments):
+    def entry_point(name):
+        if name in driver_module._ENTRIES:
+            return original_entry(name)
         started, cpu = time.perf_counter(), time.process_time()
-        how = ["in process"]
+        kind = driver_module.SIGNATURES.get(name, "ENTRY")
+        how = ["load" if native_driver.is_cached(driver_module.driver_module_source(), name, kind) else "compile"]
 
         @contextlib.contextmanager
         def lock(driver):
             waited = time.perf_counter()
             with original_lock(driver):
                 _piece("lock_wait", waited, time.process_time())
-                how[0] = "load" if driver_module.is_driver_cached(driver) else "compile"
                 yield
 
         driver_module._compile_lock = lock
         try:
-            return original_entry(name, arguments)
+            return original_entry(name)
         finally:
             driver_module._compile_lock = original_lock
             _piece("driver", started, cpu, what=f"{name} {how[0]}")
 
-    driver_module._compiled_entry = compiled_entry
+    driver_module.entry_point = entry_point
     _deep_installed[0] = True
 
 
