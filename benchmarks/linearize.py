@@ -96,6 +96,8 @@ def measure_pinocchio(n: int, q, v, repetitions: int) -> dict:
 def measure_mechc(n: int, q, v, repetitions: int, cache: Path) -> dict:
     import numba
 
+    from mechc.codegen.object_cache import first_class
+    from mechc.linearize.jacobian_native import signature
     from mechc.linearize.jacobian_module import jacobian_kernel
     from mechc.linearize.linearisation import extended_parameters
     from mechc.pipeline import compile_model
@@ -122,11 +124,12 @@ def measure_mechc(n: int, q, v, repetitions: int, cache: Path) -> dict:
         wanted = np.array([name in ("positions", "velocities") for name in kernel.groups], dtype=np.float64)
         pointers = [a.ctypes.data_as(ctypes.POINTER(ctypes.c_double)) for a in (x, p, wanted, value, out)]
         from_python = best_us(lambda: native.ctypes(0.0, *pointers), repetitions)
+        jacobian_kernel = first_class(native, signature())
 
         @numba.njit
         def loop(count, x, p, wanted, value, out):
             for _ in range(count):
-                native(0.0, x.ctypes, p.ctypes, wanted.ctypes, value.ctypes, out.ctypes)
+                jacobian_kernel(0.0, x.ctypes, p.ctypes, wanted.ctypes, value.ctypes, out.ctypes)
     else:
         wanted = np.array([name in ("positions", "velocities") for name in kernel.groups], dtype=np.int64)
         function = module.jacobian

@@ -93,11 +93,13 @@ def test_the_lu_solve_of_a_non_tree_model_stays_numba():
 
 
 def test_the_ir_kernel_is_cached_as_object_code_beside_its_module():
+    from mechc.codegen.object_cache import MAGIC
+
     model = _chain(5)
     kernel = jacobian_kernel(model)
     assert kernel.native is not None
     entry = Path(kernel.module.__file__).with_suffix(".jacobian.native")
-    assert entry.is_file() and entry.read_bytes().startswith(b"MECHC-NATIVE 1 ")
+    assert entry.is_file() and entry.read_bytes().startswith(MAGIC)
 
 
 def test_column_loops_outside_the_subset_are_refused():

@@ -59,15 +59,15 @@ def translate(function: ast.FunctionDef, symbol: str, *, helpers: dict[str, ast.
     """LLVM IR text of ``function`` as ``i64 @symbol(double t, double* ...)``; ``Unsupported`` outside the subset."""
     from llvmlite import ir
 
-    return str(_Translator(function, helpers or {}, ir).module(symbol))
+    return str(Translator(function, helpers or {}, ir).module(symbol))
 
 
 def check(function: ast.FunctionDef, *, helpers: dict[str, ast.FunctionDef] | None = None) -> None:
     """Raise ``Unsupported`` exactly when :func:`translate` would, without building IR (no llvmlite)."""
-    _Translator(function, helpers or {}, None).check()
+    Translator(function, helpers or {}, None).check()
 
 
-class _Translator:
+class Translator:
     """One pass over the statements; with ``ir`` None it only infers types and checks the subset."""
 
     def __init__(self, function: ast.FunctionDef, helpers: dict, ir):

@@ -31,7 +31,7 @@ from __future__ import annotations
 import ast
 import functools
 
-from ..codegen.llvm_kernel import FLOAT, INT, Unsupported, _Translator
+from ..codegen.llvm_kernel import FLOAT, INT, Unsupported, Translator
 
 POINTERS = 5  # x, p, wanted, value, out
 _VECTOR, _MASK = "vector", "mask"
@@ -64,7 +64,7 @@ def check(function: ast.FunctionDef, *, helpers: dict | None = None) -> None:
     _VectorTranslator(function, helpers or {}, None, 1, 1).check()
 
 
-class _VectorTranslator(_Translator):
+class _VectorTranslator(Translator):
     """The straight-line translator, plus column loops lowered to vectors of lanes."""
 
     def __init__(self, function, helpers, ir, columns: int, width: int):

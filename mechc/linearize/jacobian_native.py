@@ -41,7 +41,7 @@ def signature():
 
 def native_jacobian(module: ModuleType) -> tuple[object | None, str]:
     """(the compiled kernel, "") or (None, why the module's numba kernel is used instead)."""
-    from .jacobian_ir import Unsupported, check, lanes, translate
+    from .jacobian_ir import POINTERS, Unsupported, check, lanes, translate
 
     digest, path = getattr(module, "__mechc_sha256__", None), getattr(module, "__file__", None)
     loader = getattr(module, "__loader__", None)
@@ -64,6 +64,6 @@ def native_jacobian(module: ModuleType) -> tuple[object | None, str]:
 
     width, columns = lanes(), int(module.N_STATE) + int(module.N_PARAM)
     name = f"jacobian-simd{width}-{_translator_digest()[:16]}"
-    kernel = native_kernel(entry_path(Path(path), "jacobian"), entry_key(digest, name), signature(), 5,
+    kernel = native_kernel(entry_path(Path(path), "jacobian"), entry_key(digest, name), POINTERS,
                            lambda symbol: translate(function, symbol, columns, width, helpers=helpers))  # fmt: skip
     return kernel, ""
