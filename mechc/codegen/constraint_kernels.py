@@ -26,18 +26,20 @@ PROJECTION_ITERATIONS = 6
 # Stop Gauss–Newton when every holonomic residual is below this (relative to 1 + |q|).
 PROJECTION_TOLERANCE = 1e-15
 
-PROJECT = f'''
+PROJECT = '''
 def project(t, x, p, out):
     """Project q onto the position rows φ(t, q) = 0 and then v onto the velocity rows g = 0; 0, or 6 if singular."""
     nq = N_POSITION
     nv = N_VELOCITY
     h = N_POSITION_ROW
     m = N_VELOCITY_ROW
-    position = np.empty(max(h, 1))
-    velocity = np.empty(max(m, 1))
+    position = stack_vector({H1})
+    velocity = stack_vector({M1})
     if h > 0:
-        J = np.empty((h, nq))
-        for _ in range({PROJECTION_ITERATIONS}):
+        J = stack_matrix({H1}, {NQ})
+        A = stack_matrix({H1}, {H1})
+        mu = stack_vector({H1})
+        for _ in range({ITERATIONS}):
             constraint_residuals_jit(t, x, p, position, velocity)
             size = 0.0
             worst = 0.0
@@ -45,17 +47,17 @@ def project(t, x, p, out):
                 size = max(size, abs(x[i]))
             for a in range(h):
                 worst = max(worst, abs(position[a]))
-            if worst <= {PROJECTION_TOLERANCE!r} * (1.0 + size):
+            if worst <= {TOLERANCE} * (1.0 + size):
                 break
             position_jacobian_jit(t, x, p, J)
-            A = np.empty((h, h))
             for a in range(h):
                 for b in range(h):
                     s = 0.0
                     for i in range(nq):
                         s += J[a, i] * J[b, i]
                     A[a, b] = s
-            mu = position[:h].copy()
+            for a in range(h):
+                mu[a] = position[a]
             status = _solve_general(A, mu)
             if status != 0:
                 return status
@@ -63,17 +65,19 @@ def project(t, x, p, out):
                 for a in range(h):
                     x[i] -= J[a, i] * mu[a]
     if m > 0:
-        G = np.empty((m, nv))
+        G = stack_matrix({M1}, {NV})
+        A = stack_matrix({M1}, {M1})
+        rows = stack_vector({M1})
         constraint_residuals_jit(t, x, p, position, velocity)
         constraint_jacobian_jit(t, x, p, G)
-        A = np.empty((m, m))
         for a in range(m):
             for b in range(m):
                 s = 0.0
                 for i in range(nv):
                     s += G[a, i] * G[b, i]
                 A[a, b] = s
-        rows = velocity[:m].copy()
+        for a in range(m):
+            rows[a] = velocity[a]
         status = _solve_general(A, rows)
         if status != 0:
             return status
@@ -109,8 +113,18 @@ def constraint_sources(eom: EquationsOfMotion) -> str:
         parts.append(_residuals(eom, name, arrays, decorator))
         parts.append(_jacobian(eom, "constraint_jacobian", layout.velocity_rows, layout.nv, name, arrays, decorator))
         parts.append(_jacobian(eom, "position_jacobian", layout.position_rows, layout.nq, name, arrays, decorator))
-    parts.append(PROJECT.strip("\n"))
+    parts.append(project_source(len(layout.position_rows), layout.nq, len(layout.velocity_rows), layout.nv))
     return "\n\n\n".join(parts) + "\n"
+
+
+def project_source(h: int, nq: int, m: int, nv: int) -> str:
+    """The ``project`` kernel of h position rows on nq positions and m velocity rows on nv velocities.
+
+    Its scratch arrays are on the stack (``stack_array.py``, sizes as literals, at least 1):
+    the kernel allocates nothing, so its object code loads without numba."""
+    sizes = {"H1": max(h, 1), "M1": max(m, 1), "NQ": max(nq, 1), "NV": max(nv, 1)}
+    text = PROJECT.strip("\n").format(ITERATIONS=PROJECTION_ITERATIONS, TOLERANCE=repr(PROJECTION_TOLERANCE), **sizes)
+    return "from mechc.codegen.lazy_jit import stack_matrix, stack_vector\n\n\n" + text
 
 
 def _residuals(eom: EquationsOfMotion, suffix: str, arrays: bool, decorator: str | None) -> str:

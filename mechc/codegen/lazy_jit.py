@@ -11,6 +11,8 @@ every recorded function in the module by ``numba.njit(**options)(function)``, so
 compiler sees real dispatchers in the module's globals. That happens when Python calls one
 of the functions (``module.mass_matrix(...)``) or reads an attribute of one, and before
 mechc hands a function of the module to ``numba.cfunc`` (``ModelKernels``, the drivers).
+The stack scratch arrays a kernel uses (``stack_vector``, ``stack_matrix``: ``stack_array.py``)
+are named the same way, by placeholders replaced there by the numba intrinsics.
 """
 
 from __future__ import annotations
@@ -51,6 +53,23 @@ class LazyJit:
         return getattr(self.dispatcher(), name)
 
 
+class LazyIntrinsic:
+    """A numba intrinsic of :mod:`mechc.codegen.stack_array` named by a generated module; ``materialize``
+    puts the intrinsic itself in its place (importing numba only then)."""
+
+    def __init__(self, name: str):
+        self.name = name
+
+    def resolve(self):
+        from . import stack_array
+
+        return getattr(stack_array, self.name)
+
+
+stack_vector = LazyIntrinsic("stack_vector")
+stack_matrix = LazyIntrinsic("stack_matrix")
+
+
 def njit(*arguments, **options):
     """``@njit`` / ``@njit(**options)``: recorded, compiled by numba only when needed (module docstring)."""
     if arguments and callable(arguments[0]) and not options:
@@ -77,5 +96,7 @@ def materialize(module: ModuleType) -> ModuleType:
         for attribute, value in list(vars(module).items()):
             if isinstance(value, LazyJit) and value.__module__ == name:
                 setattr(module, attribute, numba.njit(**value.options)(value.py_func))
+            elif isinstance(value, LazyIntrinsic):
+                setattr(module, attribute, value.resolve())
         setattr(module, _READY, True)
     return module

@@ -9,8 +9,10 @@ kernel's source alone:
   ``observe``) is translated to LLVM IR and compiled by numba's code generator without
   numba's type inference (:mod:`mechc.codegen.object_cache`; its object code is kept
   beside the module): about 30x less compile time, the same machine code semantics;
-* any other kernel (loops, array helpers, tables: ``project``) is a ``numba.cfunc`` (numba
-  keeps its machine code beside the module).
+* any other kernel (loops, array helpers, tables: ``project``) is a ``numba.cfunc``; when it
+  allocates nothing (``project`` takes its scratch from the stack) mechc keeps its object code
+  beside the module (:mod:`mechc.codegen.kept_cfunc`) and a warm run loads it without numba,
+  else numba keeps its machine code (its own cache).
 
 Both are numba first-class functions the integrator drivers take, with ``.ctypes`` and
 ``cache_hits`` (1 when loaded from the disk cache). Only the kernels a run needs are
@@ -65,8 +67,8 @@ class ModelKernels:
 
     def machine(self, name: str):
         """Kernel ``name`` in machine code (``.address``, ``.ctypes``, ``.cache_hits``), compiled or loaded on
-        first use: a straight-line kernel cached on disk loads without numba (``object_cache.py``), any
-        other is a ``numba`` CFunc."""
+        first use: a straight-line kernel cached on disk loads without numba (``object_cache.py``), as does
+        a cfunc kernel whose object code mechc keeps (``kept_cfunc.py``); any other is a ``numba`` CFunc."""
         if name not in KERNEL_NAMES:
             raise KeyError(f"unknown kernel `{name}`; the kernels are {', '.join(KERNEL_NAMES)}")
         if not self.has(name):
@@ -79,17 +81,47 @@ class ModelKernels:
                     started = time.perf_counter()
                     compiled = self._straight_line(name)
                     if compiled is None:
-                        from numba import cfunc
-
-                        from .lazy_jit import materialize
-                        from .scalar_typing import install
-
-                        materialize(self.module)
-                        install()
-                        compiled = cfunc(signature_of(name), cache=True, error_model="numpy")(getattr(self.module, name))
+                        compiled = self._kept_cfunc(name)
+                    if compiled is None:
+                        compiled = self._cfunc(name, cache=True)
                     self.compile_seconds[name] = time.perf_counter() - started
                     self._native[name] = compiled
         return compiled
+
+    def _cfunc(self, name: str, *, cache: bool):
+        """Kernel ``name`` compiled by ``numba.cfunc`` (from numba's cache when ``cache``)."""
+        from numba import cfunc
+
+        from .lazy_jit import materialize
+        from .scalar_typing import install
+
+        materialize(self.module)
+        install()
+        return cfunc(signature_of(name), cache=cache, error_model="numpy")(getattr(self.module, name))
+
+    def _kept_cfunc(self, name: str):
+        """Kernel ``name`` as a numba cfunc whose object code mechc keeps (``kept_cfunc.py``): loaded without
+        numba when kept, else compiled under the kernel's file lock and kept; None for a kernel whose source
+        allocates (``np.`` calls) or a module of unknown origin (numba's own cache keeps those)."""
+        digest = getattr(self.module, "__mechc_sha256__", None)
+        module_file = getattr(self.module, "__file__", None)
+        source = _module_text(self.module)
+        function = _function(source, name) if source is not None else None
+        if digest is None or module_file is None or function is None or "np." in ast.unparse(function):
+            return None
+        from . import kept_cfunc
+        from .file_lock import exclusive
+        from .object_cache import entry_path
+
+        path, key = entry_path(Path(module_file), name), kept_cfunc.entry_key(digest, name)
+        pointers = 4 if name == OBSERVE_KERNEL else 3
+        kernel = kept_cfunc.load(path, key, pointers)
+        if kernel is None:
+            with exclusive(path.parent, path.stem):  # one process compiles; the others load it
+                kernel = kept_cfunc.load(path, key, pointers)
+                if kernel is None:
+                    kernel = kept_cfunc.keep(path, key, pointers, self._cfunc(name, cache=False))
+        return kernel
 
     def address(self, name: str) -> int:
         """The machine-code address of kernel ``name`` (what the integrator drivers' entry points take)."""

@@ -1,0 +1,89 @@
+"""A kernel numba compiles as a ``cfunc`` (outside the straight-line subset: loops, array helpers), its
+object code kept by mechc and loaded by later processes without numba.
+
+Kept exactly as the integrator drivers' entry points are (``mechc.simulate.native_driver``):
+after numba compiles the cfunc (not from numba's own cache: a library numba loads from there
+has no object code left to keep), its object code is written beside the generated module as
+``<module>.<kernel>.native`` by ``object_cache.write_entry`` (private atomic write, SHA-256
+of the payload) and read back by ``object_cache.read_entry`` (trust checks; a truncated,
+edited or foreign file is removed with a warning and the kernel compiled again). Its key
+covers the module's SHA-256 (the whole model), the kernel's name, the source of this module
+and of what numba compiles the kernel with (``stack_array.py``, ``scalar_typing.py``,
+``lazy_jit.py``, ``kernel_abi.py``) and the toolchain (``native_loader.toolchain``). One
+process compiles while others wait on the kernel's file lock (``file_lock.py``) and then
+load what it wrote.
+
+Only machine code that allocates nothing is kept: it must call none of numba's runtime
+allocators (``NRT_Allocate``, ``NRT_MemInfo_alloc*``: they need numba's memory system, which
+only numba initialises; the drivers' entries too refer only to ``NRT_Free`` and
+``NRT_MemInfo_call_dtor`` on paths the kernels never take). The generated ``project`` takes its scratch arrays from the
+stack (``stack_array.py``) for that. A kernel whose source allocates (``np.`` calls, e.g. the
+``rhs`` of a model whose mass matrix is too large to unroll) stays a numba CFunc cached by
+numba, and a warm run of it imports numba.
+"""
+
+from __future__ import annotations
+
+import functools
+import hashlib
+import json
+from pathlib import Path
+
+_HERE = Path(__file__).resolve().parent
+# numba's runtime functions that allocate (they need its memory system, which only numba initialises).
+_ALLOCATORS = ("NRT_Allocate", "NRT_MemInfo_alloc", "NRT_MemInfo_new", "NRT_MemInfo_varsize", "NRT_Reallocate",
+               "NRT_adapt_ndarray_from_python", "NRT_meminfo_new_from_pyobject")  # fmt: skip
+
+
+@functools.lru_cache(maxsize=1)
+def _compiler_sources() -> str:
+    digest = hashlib.sha256()
+    for name in ("kept_cfunc.py", "stack_array.py", "scalar_typing.py", "lazy_jit.py", "kernel_abi.py"):
+        digest.update((_HERE / name).read_bytes())
+    return digest.hexdigest()
+
+
+def entry_key(module_sha256: str, kernel: str) -> str:
+    """The key of a kept cfunc kernel's object code (see the module docstring)."""
+    from .native_loader import toolchain
+
+    parts = [module_sha256, kernel, "numba cfunc", _compiler_sources(), list(toolchain())]
+    return hashlib.sha256(json.dumps(parts).encode()).hexdigest()
+
+
+def allocates(object_code: bytes) -> bool:
+    """Whether the object code calls one of numba's runtime allocators (``NRT_Allocate``, ``NRT_MemInfo_alloc*``
+    ...: they need numba's memory system initialised, which only numba does)."""
+    from .native_loader import undefined_symbols
+
+    return any(s.startswith(_ALLOCATORS) for s in undefined_symbols(object_code))
+
+
+def load(path: Path, key: str, pointers: int):
+    """The kernel from its kept object code (no numba) as a ``native_loader.MachineCode``, or None."""
+    from .native_loader import MachineCode, c_function
+    from .native_loader import load as load_object
+    from .object_cache import read_entry
+
+    found = read_entry(path, key, "the kernel")
+    if found is None:
+        return None
+    object_code, _bitcode, symbol = found
+    if allocates(object_code):
+        return None
+    address = load_object(object_code, symbol)
+    if not address:
+        return None
+    return MachineCode(address, c_function(address, pointers), 1)
+
+
+def keep(path: Path, key: str, pointers: int, compiled):
+    """``compiled`` (a numba CFunc just compiled) as a ``MachineCode``, its object code written to ``path``
+    for the next processes unless it allocates (then nothing is written)."""
+    from .native_loader import MachineCode, c_function
+    from .object_cache import write_entry
+
+    _name, _kind, (object_code, _bitcode) = compiled._library.serialize_using_object_code()
+    if not allocates(object_code):
+        write_entry(path, key, object_code, b"", compiled.native_name, "the compiled kernel")
+    return MachineCode(compiled.address, c_function(compiled.address, pointers), 0, keep=compiled)
