@@ -203,13 +203,17 @@ def test_constructs_outside_the_subset_are_refused(source, reason):
 
 
 def test_kernels_with_loops_stay_numba_cfuncs(compiled_models):
-    """``project`` (loops, array helpers) is compiled by numba; ``rhs`` through the IR path."""
+    """``project`` (loops, array helpers) is compiled by numba (``numba_reasons``), its object code kept by
+    mechc (``kept_cfunc.py``); ``rhs`` through the IR path."""
     kernels = compiled_models("pendulum_cartesian").kernels
     assert kernels.is_straight_line("rhs") and kernels.is_straight_line("observe")
-    assert not kernels.is_straight_line("project")
+    assert not kernels.is_straight_line("project") and "project" in kernels.numba_reasons
     from numba.core.ccallback import CFunc
 
-    assert isinstance(kernels.native("project"), CFunc) and not isinstance(kernels.native("rhs"), CFunc)
+    from mechc.codegen.native_loader import MachineCode
+
+    assert isinstance(kernels.machine("project"), MachineCode) and not isinstance(kernels.native("rhs"), CFunc)
+    assert Path(kernels.module.__file__).with_suffix(".project.native").is_file()
 
 
 CACHE_SCRIPT = r"""

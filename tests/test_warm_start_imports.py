@@ -54,3 +54,21 @@ def test_a_warm_simulate_imports_neither_numba_nor_scipy(name, tmp_path):
     assert "LOADED []" in done.stdout, done.stdout
     assert "warning" not in done.stderr
     assert (tmp_path / "run.csv").stat().st_size > 0
+
+
+def test_a_warm_check_of_every_shipped_model_imports_neither_numba_nor_scipy():
+    """Every shipped model, constrained ones too: ``project`` is a numba cfunc whose object code mechc keeps
+    (``codegen/kept_cfunc.py``), so a warm ``mechc check models/`` (one process: ``-j 1``) loads every kernel
+    and driver with llvmlite alone, and passes every check."""
+    warm_up = subprocess.run([sys.executable, "-m", "mechc", "check", str(MODELS), "-j", "2"], cwd=ROOT,
+                             capture_output=True, text=True)  # fmt: skip
+    assert warm_up.returncode == 0, warm_up.stdout[-2000:] + warm_up.stderr[-2000:]
+    code = (
+        "import sys\n"
+        "from mechc.cli import app\n"
+        f"try:\n    app(['check', {str(MODELS)!r}, '-j', '1'])\nexcept SystemExit as done:\n    assert not done.code, done.code\n"
+        f"print('LOADED', sorted({{m.partition('.')[0] for m in sys.modules}} & set({COMPILERS!r})))\n"
+    )
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, cwd=ROOT)
+    assert "LOADED []" in done.stdout, done.stdout[-2000:]
+    assert " 0 failed" in done.stdout and "warning" not in done.stderr
