@@ -12,7 +12,9 @@ nothing special. A model whose layout has invariants defines the kernel
 2. moves v onto the velocity rows g = G v + G_t = 0 (every constraint, eq. 4.4) with the
    minimum-norm step Δv = −Gᵀ (G Gᵀ)⁻¹ g, one linear solve.
 
-It returns 6 (singular constraints) when J Jᵀ or G Gᵀ is singular. ``constraint_residuals`` and
+It returns 6 (singular constraints) when J Jᵀ or G Gᵀ is singular. Its scratch arrays (φ, g, J, G,
+J Jᵀ, G Gᵀ and the solves' right-hand sides) are on the stack (``stack_array.py``, sizes from the
+layout): it allocates nothing, so mechc keeps its object code (``kept_cfunc.py``). ``constraint_residuals`` and
 ``constraint_jacobian`` are also emitted as plain numpy (no JIT) for the checks at the
 initial state (``mechc.check.constraints``).
 """
