@@ -27,9 +27,12 @@ from __future__ import annotations
 import functools
 import hashlib
 import json
+import threading
 from pathlib import Path
 
 _HERE = Path(__file__).resolve().parent
+_LOCK = threading.Lock()
+_LOADED: dict[str, object] = {}  # key -> MachineCode: each kept kernel linked once per process
 # numba's runtime functions that allocate (they need its memory system, which only numba initialises).
 _ALLOCATORS = ("NRT_Allocate", "NRT_MemInfo_alloc", "NRT_MemInfo_new", "NRT_MemInfo_varsize", "NRT_Reallocate",
                "NRT_adapt_ndarray_from_python", "NRT_meminfo_new_from_pyobject")  # fmt: skip
@@ -60,21 +63,27 @@ def allocates(object_code: bytes) -> bool:
 
 
 def load(path: Path, key: str, pointers: int):
-    """The kernel from its kept object code (no numba) as a ``native_loader.MachineCode``, or None."""
+    """The kernel from its kept object code (no numba) as a ``native_loader.MachineCode``, or None; linked
+    once per process (a second model object of the same module gets the same machine code)."""
     from .native_loader import MachineCode, c_function
     from .native_loader import load as load_object
     from .object_cache import read_entry
 
-    found = read_entry(path, key, "the kernel")
-    if found is None:
-        return None
-    object_code, _bitcode, symbol = found
-    if allocates(object_code):
-        return None
-    address = load_object(object_code, symbol)
-    if not address:
-        return None
-    return MachineCode(address, c_function(address, pointers), 1)
+    with _LOCK:
+        kernel = _LOADED.get(key)
+        if kernel is not None:
+            return kernel
+        found = read_entry(path, key, "the kernel")
+        if found is None:
+            return None
+        object_code, _bitcode, symbol = found
+        if allocates(object_code):
+            return None
+        address = load_object(object_code, symbol)
+        if not address:
+            return None
+        kernel = _LOADED[key] = MachineCode(address, c_function(address, pointers), 1)
+        return kernel
 
 
 def keep(path: Path, key: str, pointers: int, compiled):
@@ -84,6 +93,9 @@ def keep(path: Path, key: str, pointers: int, compiled):
     from .object_cache import write_entry
 
     _name, _kind, (object_code, _bitcode) = compiled._library.serialize_using_object_code()
+    kernel = MachineCode(compiled.address, c_function(compiled.address, pointers), 0, keep=compiled)
     if not allocates(object_code):
         write_entry(path, key, object_code, b"", compiled.native_name, "the compiled kernel")
-    return MachineCode(compiled.address, c_function(compiled.address, pointers), 0, keep=compiled)
+        with _LOCK:
+            _LOADED.setdefault(key, kernel)
+    return kernel
