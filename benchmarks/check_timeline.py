@@ -112,11 +112,10 @@ def _install(launched: float) -> None:
             if first[0]:
                 first[0] = False
                 started, cpu0 = time.perf_counter(), time.process_time()
-                import numba  # noqa: F401  what the first model of a process imports anyway
+                import importlib
 
-                import mechc.pipeline  # noqa: F401
-                import mechc.simulate.driver_module  # noqa: F401
-
+                for name in runner.WARM_IMPORTS:  # what a worker imports at its start (not numba)
+                    importlib.import_module(name)
                 _piece("imports", started, cpu0)
                 if not _deep_installed[0]:
                     _install_deep()

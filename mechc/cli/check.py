@@ -86,20 +86,44 @@ def _most_workers(paths: list[Path], jobs: int | None) -> int:
 
 
 def _start_workers(count: int):
-    """``count`` forked workers, started now (None for one): each imports the model pipeline
-    (numba, the driver module) while the parent reads and orders the files.
+    """``count`` forked workers, started now (None for one).
 
-    The workers are forked before numba or the model pipeline is imported here, and no thread
-    of ours runs at the fork. They ignore Ctrl-C between models.
+    Before the fork the parent imports what every model's check needs on a warm cache
+    (``regression.runner.WARM_IMPORTS``: the schema, the pipeline, numpy, llvmlite): once, shared by
+    the workers, instead of once per worker (0.5 CPU s each, measured; on 2 busy cores that is wall
+    time). Not numba: a warm run loads kernels and drivers without it, and a cold compile imports it
+    in the worker that needs it. Modules that start threads when imported (pyarrow) are imported by
+    each worker after the fork (``_worker_start``), so no thread of ours but OpenBLAS's (which
+    handles the fork) runs at the fork.
     """
     if count <= 1:
         return None
     import multiprocessing
     from concurrent.futures import ProcessPoolExecutor
 
+    _import(name for name in _warm_imports() if not name.startswith(_AFTER_FORK))
     pool = ProcessPoolExecutor(count, mp_context=multiprocessing.get_context("fork"), initializer=_worker_start)
     pool.submit(int)  # with fork, the first submission starts every worker (`int()` does nothing)
     return pool
+
+
+_AFTER_FORK = ("pyarrow",)  # start a thread when imported (jemalloc's)
+
+
+def _warm_imports() -> tuple[str, ...]:
+    from ..regression.runner import WARM_IMPORTS
+
+    return WARM_IMPORTS
+
+
+def _import(names) -> None:
+    import importlib
+
+    for name in names:
+        try:
+            importlib.import_module(name)
+        except Exception:  # noqa: BLE001 - the first model's check_model meets it again and reports it
+            pass
 
 
 def _run_all(files: list[Path], options, pool, most: int):
@@ -170,16 +194,12 @@ def _run_parallel(files: list[Path], options, pool, workers: int, done: dict, fi
 
 
 def _worker_start() -> None:
+    """A worker's start: ignore Ctrl-C between models; import the rest of ``WARM_IMPORTS`` while the
+    parent reads and orders the files."""
     import signal
 
     signal.signal(signal.SIGINT, signal.SIG_IGN)
-    try:  # what every model needs, imported while the parent reads the files
-        import numba  # noqa: F401
-
-        from ..pipeline import compile_model  # noqa: F401
-        from ..simulate.driver_module import run_driver  # noqa: F401
-    except Exception:  # noqa: BLE001 - the first model's check_model meets it again and reports it
-        pass
+    _import(name for name in _warm_imports() if name.startswith(_AFTER_FORK))
 
 
 def _check_in_worker(path: Path, options):

@@ -8,7 +8,6 @@ from typing import Annotated
 import typer
 
 from ..errors import MechcError
-from ..schema.dynamics import mechanism_of
 from ._report import fail
 
 
@@ -16,6 +15,7 @@ def inspect(file: Annotated[Path, typer.Argument(help="The model file.", show_de
     """Print each body's world pose at the initial state, the total mass and centre of mass,
     and the principal moments and axes of each inertia about its centre of mass (notes eq. 3.43)."""
     from ..pipeline import load_model
+    from ..schema.dynamics import mechanism_of
 
     try:
         model = load_model(file)
@@ -33,6 +33,7 @@ def format_bodies(model) -> str:
     import symengine as se
 
     from ..kinematics._linear import basic
+    from ..schema.dynamics import mechanism_of
     from ..kinematics.inertia import principal_axes
     from ..kinematics.tree import body_frames
     from ..system import build_system

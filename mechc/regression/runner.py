@@ -17,6 +17,30 @@ from ..errors import MechcError
 from .check import CheckResult
 
 
+# What ``check_model`` imports on a warm cache (measured with ``-X importtime``), imported up
+# front by each worker of ``mechc check -j N``; numba is not among them (a warm run never needs it).
+WARM_IMPORTS = (
+    "numpy",
+    "mechc.pipeline",
+    "mechc.summaries",
+    "mechc.summaries.columns",
+    "mechc.simulate",
+    "mechc.simulate.integrators",
+    "mechc.simulate.driver_module",
+    "mechc.codegen.native",
+    "mechc.codegen.native_loader",
+    "mechc.cli.overrides",
+    "mechc.regression.defaults",
+    "mechc.regression.read",
+    "mechc.regression.golden",
+    "mechc.log.body_columns",
+    "symengine",  # the body models (a third of the shipped ones) read their kinematics with it
+    "llvmlite.binding",
+    "pyarrow.parquet",
+    "pyarrow.dataset",
+)
+
+
 @dataclass(frozen=True)
 class RunOptions:
     """What the command line changes about the runs (``None``: the model's own setting)."""

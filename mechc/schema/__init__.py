@@ -1,38 +1,60 @@
 """Stage 2: the model format (pydantic), validation and the validated model.
 
 Imports neither sympy, symengine, numba nor rerun, so that ``mechc validate`` is fast.
+The names below are loaded on first use (PEP 562): importing a light submodule such as
+``mechc.schema.integrators`` (the command line's help texts) does not build the pydantic
+models (0.25 s), so ``mechc check -j N`` forks its workers that much sooner.
 """
 
 from __future__ import annotations
 
-from .model import FORMAT_VERSION as FORMAT_VERSION
-from .model import CoordinateSpec as CoordinateSpec
-from .model import LagrangianSpec as LagrangianSpec
-from .model import ModelSpec as ModelSpec
-from .model import ParameterSpec as ParameterSpec
-from .model import SimulateSpec as SimulateSpec
-from .model import StopConditionSpec as StopConditionSpec
-from .names import rate_name as rate_name
-from .validate import validate as validate
-from .valid_model import Coordinate as Coordinate
-from .valid_model import Parameter as Parameter
-from .valid_model import SimulationSettings as SimulationSettings
-from .valid_model import StopCondition as StopCondition
-from .valid_model import ValidModel as ValidModel
+import importlib
+from typing import TYPE_CHECKING
 
-__all__ = [
-    "FORMAT_VERSION",
-    "Coordinate",
-    "CoordinateSpec",
-    "LagrangianSpec",
-    "ModelSpec",
-    "Parameter",
-    "ParameterSpec",
-    "SimulateSpec",
-    "SimulationSettings",
-    "StopCondition",
-    "StopConditionSpec",
-    "ValidModel",
-    "rate_name",
-    "validate",
-]
+_WHERE = {
+    "FORMAT_VERSION": "model",
+    "CoordinateSpec": "model",
+    "LagrangianSpec": "model",
+    "ModelSpec": "model",
+    "ParameterSpec": "model",
+    "SimulateSpec": "model",
+    "StopConditionSpec": "model",
+    "rate_name": "names",
+    "validate": "validate",
+    "Coordinate": "valid_model",
+    "Parameter": "valid_model",
+    "SimulationSettings": "valid_model",
+    "StopCondition": "valid_model",
+    "ValidModel": "valid_model",
+}
+
+__all__ = sorted(_WHERE)
+
+if TYPE_CHECKING:  # pragma: no cover
+    from .model import FORMAT_VERSION as FORMAT_VERSION
+    from .model import CoordinateSpec as CoordinateSpec
+    from .model import LagrangianSpec as LagrangianSpec
+    from .model import ModelSpec as ModelSpec
+    from .model import ParameterSpec as ParameterSpec
+    from .model import SimulateSpec as SimulateSpec
+    from .model import StopConditionSpec as StopConditionSpec
+    from .names import rate_name as rate_name
+    from .valid_model import Coordinate as Coordinate
+    from .valid_model import Parameter as Parameter
+    from .valid_model import SimulationSettings as SimulationSettings
+    from .valid_model import StopCondition as StopCondition
+    from .valid_model import ValidModel as ValidModel
+    from .validate import validate as validate
+
+
+def __getattr__(name: str):
+    """``mechc.schema.<name>``: imports the submodule that defines it, once."""
+    if name not in _WHERE:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    value = getattr(importlib.import_module(f".{_WHERE[name]}", __name__), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(_WHERE))
