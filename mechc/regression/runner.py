@@ -17,8 +17,9 @@ from ..errors import MechcError
 from .check import CheckResult
 
 
-# What ``check_model`` imports on a warm cache (measured with ``-X importtime``), imported up
-# front by each worker of ``mechc check -j N``; numba is not among them (a warm run never needs it).
+# What ``check_model`` imports on a warm cache (measured with ``-X importtime``): ``mechc check -j N``
+# imports it once before forking its workers (pyarrow in each worker after the fork). Not numba: a warm
+# run loads kernels and drivers without it; a model with something to compile imports it then.
 WARM_IMPORTS = (
     "numpy",
     "mechc.pipeline",
