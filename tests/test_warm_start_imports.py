@@ -16,43 +16,44 @@ import pytest
 from .conftest import MODELS, ROOT
 
 SYMBOLIC = ("symengine", "sympy", "mechc.system", "mechc.derive", "mechc.kinematics", "mechc.codegen.kernels")
+COMPILERS = ("numba", "scipy")
 
 
-@pytest.mark.parametrize("name", ["double_pendulum_bodies", "pendulum", "planar_manipulator"])
-def test_a_warm_simulate_imports_no_symbolic_stage(name, tmp_path):
-    argv = ["simulate", str(MODELS / f"{name}.yaml"), "--duration", "0.05", "--no-rrd", "--csv",
-            str(tmp_path / "run.csv"), "-q"]  # fmt: skip
-    subprocess.run([sys.executable, "-m", "mechc", *argv], check=True, cwd=ROOT, capture_output=True)  # warms the cache
+def _warm_modules(argv: list[str], wanted: tuple[str, ...], *, warm_up: list[str] | None = None):
+    """Run ``mechc argv`` once to fill the cache (or ``warm_up``), then again in a fresh interpreter:
+    (its standard output, its standard error, which of the modules ``wanted`` it imported)."""
+    command = [sys.executable, "-m", "mechc", *(warm_up or argv)]
+    first = subprocess.run(command, cwd=ROOT, capture_output=True, text=True)
+    assert first.returncode == 0, first.stdout[-2000:] + first.stderr[-2000:]
     code = (
         "import sys\n"
         "from mechc.cli import app\n"
         f"try:\n    app({argv!r})\nexcept SystemExit as done:\n    assert not done.code, done.code\n"
-        f"print('SYMBOLIC', [m for m in {SYMBOLIC!r} if m in sys.modules])\n"
+        f"print('LOADED', [m for m in {wanted!r} if m in sys.modules])\n"  # a package's submodule imports the package
     )
-    output = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, cwd=ROOT).stdout
-    assert "SYMBOLIC []" in output
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, cwd=ROOT)
+    return done.stdout, done.stderr
+
+
+def _simulate_argv(name: str, tmp_path) -> list[str]:
+    return ["simulate", str(MODELS / f"{name}.yaml"), "--duration", "0.05", "--no-rrd", "--csv",
+            str(tmp_path / "run.csv"), "-q"]  # fmt: skip
+
+
+@pytest.mark.parametrize("name", ["double_pendulum_bodies", "pendulum", "planar_manipulator"])
+def test_a_warm_simulate_imports_no_symbolic_stage(name, tmp_path):
+    output, _ = _warm_modules(_simulate_argv(name, tmp_path), SYMBOLIC)
+    assert "LOADED []" in output
     assert (tmp_path / "run.csv").stat().st_size > 0
-
-
-COMPILERS = ("numba", "scipy")
 
 
 @pytest.mark.parametrize("name", ["double_pendulum_bodies", "pendulum", "planar_manipulator"])
 def test_a_warm_simulate_imports_neither_numba_nor_scipy(name, tmp_path):
     """The kernels' and the driver's machine code load from mechc's object cache with llvmlite alone
     (``codegen/native_loader.py``): importing numba (and scipy, which numba imports) cost 0.4-0.6 s."""
-    argv = ["simulate", str(MODELS / f"{name}.yaml"), "--duration", "0.05", "--no-rrd", "--csv",
-            str(tmp_path / "run.csv"), "-q"]  # fmt: skip
-    subprocess.run([sys.executable, "-m", "mechc", *argv], check=True, cwd=ROOT, capture_output=True)  # warms the cache
-    code = (
-        "import sys\n"
-        "from mechc.cli import app\n"
-        f"try:\n    app({argv!r})\nexcept SystemExit as done:\n    assert not done.code, done.code\n"
-        f"print('LOADED', sorted({{m.partition('.')[0] for m in sys.modules}} & set({COMPILERS!r})))\n"
-    )
-    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, cwd=ROOT)
-    assert "LOADED []" in done.stdout, done.stdout
-    assert "warning" not in done.stderr
+    output, errors = _warm_modules(_simulate_argv(name, tmp_path), COMPILERS)
+    assert "LOADED []" in output, output
+    assert "warning" not in errors
     assert (tmp_path / "run.csv").stat().st_size > 0
 
 
@@ -60,15 +61,7 @@ def test_a_warm_check_of_every_shipped_model_imports_neither_numba_nor_scipy():
     """Every shipped model, constrained ones too: ``project`` is a numba cfunc whose object code mechc keeps
     (``codegen/kept_cfunc.py``), so a warm ``mechc check models/`` (one process: ``-j 1``) loads every kernel
     and driver with llvmlite alone, and passes every check."""
-    warm_up = subprocess.run([sys.executable, "-m", "mechc", "check", str(MODELS), "-j", "2"], cwd=ROOT,
-                             capture_output=True, text=True)  # fmt: skip
-    assert warm_up.returncode == 0, warm_up.stdout[-2000:] + warm_up.stderr[-2000:]
-    code = (
-        "import sys\n"
-        "from mechc.cli import app\n"
-        f"try:\n    app(['check', {str(MODELS)!r}, '-j', '1'])\nexcept SystemExit as done:\n    assert not done.code, done.code\n"
-        f"print('LOADED', sorted({{m.partition('.')[0] for m in sys.modules}} & set({COMPILERS!r})))\n"
-    )
-    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, cwd=ROOT)
-    assert "LOADED []" in done.stdout, done.stdout[-2000:]
-    assert " 0 failed" in done.stdout and "warning" not in done.stderr
+    argv = ["check", str(MODELS), "-j", "1"]
+    output, errors = _warm_modules(argv, COMPILERS, warm_up=["check", str(MODELS), "-j", "2"])
+    assert "LOADED []" in output, output[-2000:]
+    assert " 0 failed" in output and "warning" not in errors
