@@ -14,9 +14,9 @@ Every figure is a whole process or a best-of-N in a fresh process, on the chain 
   first run of an installation, drivers included; n = 2 only).
 - *driver compiled*: whether that cold run compiled an integrator driver (it must not).
 - *warm s*: the same command again (least of 5).
-- *µs/step loop*: ``RK4(step=1e-3).run(kernels, ...)`` without observed quantities (least of 3).
+- *µs/step loop*: ``RK4(step=1e-3).run(kernels, ...)`` without observed quantities (least of 5).
 - *µs/step simulate*: the same run as ``simulate`` does it, with every observed quantity at
-  every row (least of 3); *ratio* = simulate / loop.
+  every row (least of 5); *ratio* = simulate / loop.
 - *MuJoCo µs*: MuJoCo's RK4 on the same chain, contacts off (``n_link_bodies.py``), when
   ``mujoco`` is importable (not a mechc dependency), and *× MuJoCo* = MuJoCo / mechc simulate.
 """
@@ -53,7 +53,7 @@ rk4 = RK4(step=1e-3)
 
 def best(observe):
     least = float("inf")
-    for _ in range(3):
+    for _ in range(5):
         started = time.perf_counter()
         run = rk4.run(compiled.kernels, x0, p, t_out, 10**8, dirs, observe=observe)
         least = min(least, time.perf_counter() - started)
