@@ -62,24 +62,42 @@ def allocates(object_code: bytes) -> bool:
     return any(s.startswith(_ALLOCATORS) for s in undefined_symbols(object_code))
 
 
+def loaded_address(path: Path, key: str, what: str) -> int:
+    """The address of the function in the object code kept at ``path`` under ``key``, linked without numba;
+    0 when there is none usable (absent, untrusted, allocating, or not linkable here). ``what`` names it in
+    warnings ("the kernel", "the driver")."""
+    from .native_loader import load as load_object
+    from .object_cache import read_entry
+
+    found = read_entry(path, key, what)
+    if found is None:
+        return 0
+    object_code, _bitcode, symbol = found
+    return 0 if allocates(object_code) else load_object(object_code, symbol)
+
+
+def write_object_code(path: Path, key: str, compiled, what: str) -> bool:
+    """Keep the object code of ``compiled`` (a numba CFunc just compiled) at ``path`` under ``key`` unless it
+    allocates; whether it was kept."""
+    from .object_cache import write_entry
+
+    _name, _kind, (object_code, _bitcode) = compiled._library.serialize_using_object_code()
+    if allocates(object_code):
+        return False
+    write_entry(path, key, object_code, b"", compiled.native_name, what)
+    return True
+
+
 def load(path: Path, key: str, pointers: int):
     """The kernel from its kept object code (no numba) as a ``native_loader.MachineCode``, or None; linked
     once per process (a second model object of the same module gets the same machine code)."""
     from .native_loader import MachineCode, c_function
-    from .native_loader import load as load_object
-    from .object_cache import read_entry
 
     with _LOCK:
         kernel = _LOADED.get(key)
         if kernel is not None:
             return kernel
-        found = read_entry(path, key, "the kernel")
-        if found is None:
-            return None
-        object_code, _bitcode, symbol = found
-        if allocates(object_code):
-            return None
-        address = load_object(object_code, symbol)
+        address = loaded_address(path, key, "the kernel")
         if not address:
             return None
         kernel = _LOADED[key] = MachineCode(address, c_function(address, pointers), 1)
@@ -90,12 +108,9 @@ def keep(path: Path, key: str, pointers: int, compiled):
     """``compiled`` (a numba CFunc just compiled) as a ``MachineCode``, its object code written to ``path``
     for the next processes unless it allocates (then nothing is written)."""
     from .native_loader import MachineCode, c_function
-    from .object_cache import write_entry
 
-    _name, _kind, (object_code, _bitcode) = compiled._library.serialize_using_object_code()
     kernel = MachineCode(compiled.address, c_function(compiled.address, pointers), 0, keep=compiled)
-    if not allocates(object_code):
-        write_entry(path, key, object_code, b"", compiled.native_name, "the compiled kernel")
+    if write_object_code(path, key, compiled, "the compiled kernel"):
         with _LOCK:
             _LOADED.setdefault(key, kernel)
     return kernel

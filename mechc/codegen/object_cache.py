@@ -2,8 +2,9 @@
 
 :func:`native_kernel` hands the IR of :mod:`mechc.codegen.llvm_kernel` to numba's own code
 generator (the JIT codegen numba compiles every cfunc with: same target machine, host CPU
-and features, optimisation passes and level, linked into the same engine), and returns a
-:class:`NativeKernel`. The object code and the bitcode numba keeps for linking are written
+and features, optimisation passes and level), and returns a ``native_loader.MachineCode``
+(later processes link the kept object code with llvmlite alone; :func:`first_class` wraps one
+for numba code that calls it). The object code and the bitcode numba keeps for linking are written
 beside the generated module as ``<module>.<kernel>.native``:
 
     MECHC-NATIVE 2 <key> <sha256 of the payload> <object bytes> <bitcode bytes> <symbol>\\n<payload>
@@ -36,7 +37,7 @@ from .trust import file_problem
 MAGIC = b"MECHC-NATIVE 2 "
 MAX_OBJECT_BYTES = 512 * 1024 * 1024
 _LOCK = threading.Lock()
-_LOADED: dict[str, object] = {}  # symbol -> NativeKernel: one definition per symbol in numba's engine
+_LOADED: dict[str, object] = {}  # symbol -> MachineCode: each kernel linked once per process
 _HERE = Path(__file__).resolve().parent
 
 

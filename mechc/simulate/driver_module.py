@@ -21,7 +21,6 @@ kernels dominate).
 from __future__ import annotations
 
 import functools
-import hashlib
 import threading
 import warnings
 from types import ModuleType
@@ -89,9 +88,10 @@ def driver_module() -> ModuleType:
     """The imported driver module (written into the cache directory first if it is not there)."""
     from ..codegen.module_loader import load_generated_module
 
+    from .native_driver import module_name
+
     source = driver_module_source()
-    name = f"mechc_drivers_{hashlib.sha256(source.encode()).hexdigest()[:20]}"
-    return load_generated_module(source, module_name=name)
+    return load_generated_module(source, module_name=module_name(source))
 
 
 def run_driver(name: str, *arguments) -> None:

@@ -4,7 +4,8 @@ After numba compiles a driver's C entry point (``driver_entry.py``; once per ins
 its object code is written beside the driver module in mechc's cache directory as
 ``<driver module>.<entry>.native``, in the format and with the trust checks of the kernels'
 object code (``codegen/object_cache.py``: private atomic write, SHA-256 of the payload, a
-truncated, edited or foreign file removed with a warning and compiled again). Its key
+truncated, edited or foreign file removed with a warning and compiled again), read and written
+by the same functions as the kept cfunc kernels' (``codegen/kept_cfunc.py``). Its key
 covers the whole text of the driver module (hence every driver, step and helper), the
 entry's name and C signature, this module and the toolchain (``native_loader.toolchain``:
 numba and llvmlite versions, host triple, CPU name and features, ``NUMBA_*`` settings).
@@ -58,28 +59,18 @@ def is_cached(source: str, name: str, kind: str) -> bool:
 
 def load(source: str, name: str, kind: str) -> EntryPoint | None:
     """Entry point ``name`` from its cached object code (no numba), or None when there is none usable."""
-    from ..codegen.native_loader import load as load_object
-    from ..codegen.object_cache import read_entry
+    from ..codegen.kept_cfunc import loaded_address
 
-    path = entry_path(source, name)
-    found = read_entry(path, entry_key(source, name, kind), "the driver")
-    if found is None:
-        return None
-    object_code, _bitcode, symbol = found
-    address = load_object(object_code, symbol)
-    if not address:
-        return None
-    return EntryPoint(name, address, _function(address, kind), True)
+    address = loaded_address(entry_path(source, name), entry_key(source, name, kind), "the driver")
+    return EntryPoint(name, address, _function(address, kind), True) if address else None
 
 
 def keep(source: str, name: str, kind: str, compiled) -> EntryPoint:
     """Entry point ``name`` from ``compiled`` (the numba CFunc just compiled or loaded by numba), its object
-    code written to the cache for the next processes."""
-    from ..codegen.object_cache import write_entry
+    code written to the cache for the next processes (``kept_cfunc.write_object_code``: unless it allocates)."""
+    from ..codegen.kept_cfunc import write_object_code
 
-    _name, _kind, (object_code, bitcode) = compiled._library.serialize_using_object_code()
-    write_entry(entry_path(source, name), entry_key(source, name, kind), object_code, b"", compiled.native_name,
-                "the compiled driver")  # fmt: skip
+    write_object_code(entry_path(source, name), entry_key(source, name, kind), compiled, "the compiled driver")
     return EntryPoint(name, compiled.address, _function(compiled.address, kind), False, keep=compiled)
 
 
