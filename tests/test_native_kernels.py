@@ -273,6 +273,33 @@ def test_object_code_is_cached_and_corrupt_or_foreign_entries_are_rebuilt(tmp_pa
         assert entry.stat().st_uid == os.geteuid()
 
 
+WARM_SCRIPT = r"""
+import json, sys
+import mechc.codegen.native as native
+def refuse(*arguments, **keywords):
+    raise AssertionError("the kernel's source was read again")
+native.check = native._function = refuse  # deciding the subset again would call these
+from mechc.pipeline import compile_model
+compiled = compile_model(sys.argv[1])
+rhs = compiled.kernels.machine("rhs")
+print(json.dumps({"hits": rhs.cache_hits, "decided": sorted(compiled.kernels._decided)}))
+"""
+
+
+def test_a_kept_kernel_loads_by_its_key_without_reading_its_source(tmp_path):
+    """Warm, the kept object code of a straight-line kernel is found by its key (which covers the module's text
+    and the translator): the kernel's source is not parsed and checked against the subset again."""
+    model, cache = ROOT / "models" / "pendulum.yaml", tmp_path / "cache"
+    _run(model, cache)
+    env = dict(os.environ, MECHC_CACHE_DIR=str(cache), PYTHONPATH=str(ROOT))
+    result = subprocess.run([sys.executable, "-c", WARM_SCRIPT, str(model)], capture_output=True, text=True,
+                            env=env, timeout=600)  # fmt: skip
+    assert result.returncode == 0, result.stderr
+    import json
+
+    assert json.loads(result.stdout.strip().splitlines()[-1]) == {"hits": 1, "decided": []}
+
+
 def test_concurrent_processes_writing_one_entry_leave_a_whole_file(tmp_path):
     """Two cold processes compile the same kernel at once: both run, and the entry left is whole and loadable."""
     import json

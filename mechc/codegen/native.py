@@ -170,18 +170,26 @@ class ModelKernels:
         return function, helpers
 
     def _straight_line(self, name: str):
-        """The kernel compiled from LLVM IR (or loaded from its cached object code), or None outside the subset."""
-        found = self._straight_line_source(name)
+        """The kernel compiled from LLVM IR (or loaded from its cached object code), or None outside the subset.
+
+        A kernel kept under this key was in the subset when it was written (the key covers the module's
+        text and the translator): it is loaded without reading the source again."""
         digest = getattr(self.module, "__mechc_sha256__", None)
         module_file = getattr(self.module, "__file__", None)
-        if found is None or digest is None or module_file is None:
+        if digest is None or module_file is None:
             return None
-        from .object_cache import entry_key, entry_path, native_kernel
+        from .object_cache import entry_key, entry_path, kept_kernel, native_kernel, stored_key
 
-        function, helpers = found
+        path, key = entry_path(Path(module_file), name), entry_key(digest, name)
         pointers = 4 if name == OBSERVE_KERNEL else 3
-        return native_kernel(entry_path(Path(module_file), name), entry_key(digest, name), pointers,
-                             lambda symbol: translate(function, symbol, helpers=helpers))  # fmt: skip
+        kept = kept_kernel(path, key, pointers) if stored_key(path) == key else None
+        if kept is not None:
+            return kept
+        found = self._straight_line_source(name)
+        if found is None:
+            return None
+        function, helpers = found
+        return native_kernel(path, key, pointers, lambda symbol: translate(function, symbol, helpers=helpers))
 
     def call(self, name: str, t: float, x: np.ndarray, p: np.ndarray, *outputs: np.ndarray) -> int:
         """Call kernel ``name`` from Python: ``x`` may be updated in place (``project``), ``outputs`` are written.

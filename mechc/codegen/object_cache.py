@@ -26,6 +26,7 @@ import functools
 import hashlib
 import json
 import os
+import stat
 import sys
 import threading
 from pathlib import Path
@@ -36,7 +37,7 @@ from .trust import file_problem
 
 MAGIC = b"MECHC-NATIVE 2 "
 MAX_OBJECT_BYTES = 512 * 1024 * 1024
-_LOCK = threading.Lock()
+_LOCK = threading.RLock()
 _LOADED: dict[str, object] = {}  # symbol -> MachineCode: each kernel linked once per process
 _HERE = Path(__file__).resolve().parent
 
@@ -64,28 +65,56 @@ def entry_path(module_file: Path, kernel: str) -> Path:
 def native_kernel(path: Path, key: str, pointers: int, build_ir):
     """The kernel cached at ``path`` under ``key`` (loaded without numba), or compiled from
     ``build_ir(symbol)`` by numba's code generator and cached there; a ``native_loader.MachineCode``."""
-    from .native_loader import MachineCode, c_function, load
+    from .native_loader import MachineCode, c_function
 
-    symbol = f"mechc_native_{key[:32]}"
+    symbol = _symbol(key)
     with _LOCK:
-        kernel = _LOADED.get(symbol)
+        kernel = kept_kernel(path, key, pointers)
         if kernel is not None:
             return kernel
-        entry = read_entry(path, key, "the kernel")
-        library, address, hits = None, 0, 1
-        if entry is not None and entry[2] == symbol:
-            address = load(entry[0], symbol)
-        if not address:  # not cached, or its object code cannot be linked here
-            library, hits = _compile(symbol, build_ir), 0
-            address = library.get_pointer_to_function(symbol)
+        library = _compile(symbol, build_ir)  # not cached, or its object code cannot be linked here
+        address = library.get_pointer_to_function(symbol)
         if not address:
             raise CacheError(f"the compiled kernel {path.name} defines no function {symbol}")
-        if hits == 0:
-            _name, _kind, (object_code, bitcode) = library.serialize_using_object_code()
-            write_entry(path, key, object_code, bitcode, symbol, "the compiled kernel")
-        kernel = MachineCode(address, c_function(address, pointers), hits, keep=library)
-        _LOADED[symbol] = kernel
+        _name, _kind, (object_code, bitcode) = library.serialize_using_object_code()
+        write_entry(path, key, object_code, bitcode, symbol, "the compiled kernel")
+        kernel = _LOADED[symbol] = MachineCode(address, c_function(address, pointers), 0, keep=library)
         return kernel
+
+
+def kept_kernel(path: Path, key: str, pointers: int):
+    """The kernel kept at ``path`` under ``key``, linked without numba (a ``MachineCode``), or None when
+    there is none usable here (an untrusted, damaged or foreign file is removed with a warning)."""
+    from .native_loader import MachineCode, c_function, load
+
+    symbol = _symbol(key)
+    with _LOCK:
+        kernel = _LOADED.get(symbol)
+        if kernel is None:
+            entry = read_entry(path, key, "the kernel")
+            address = load(entry[0], symbol) if entry is not None and entry[2] == symbol else 0
+            if address:
+                kernel = _LOADED[symbol] = MachineCode(address, c_function(address, pointers), 1)
+        return kernel
+
+
+def stored_key(path: Path) -> str | None:
+    """The key in the header of the entry at ``path`` (None: no entry, or not one of ours); nothing checked
+    or removed (``read_entry`` does that): it tells which kind of kernel is kept there."""
+    try:
+        fd = os.open(path, os.O_RDONLY | os.O_NOFOLLOW | os.O_NONBLOCK | os.O_CLOEXEC)
+    except OSError:
+        return None
+    with os.fdopen(fd, "rb") as handle:
+        if not stat.S_ISREG(os.fstat(fd).st_mode):  # a pipe or device is never read from
+            return None
+        header = handle.readline(400)
+    parts = header[len(MAGIC):].split() if header.startswith(MAGIC) else []
+    return parts[0].decode("ascii", "replace") if parts else None
+
+
+def _symbol(key: str) -> str:
+    return f"mechc_native_{key[:32]}"
 
 
 def _compile(symbol: str, build_ir):
