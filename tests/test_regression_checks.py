@@ -144,6 +144,7 @@ def test_record_then_exact_rerun_in_a_new_process_is_bit_identical(tmp_path):
                            capture_output=True, text=True, env=environment, timeout=600)  # fmt: skip
     assert rerun.returncode == 0, rerun.stdout + rerun.stderr
     assert "max |run − reference| = 0)" in rerun.stdout
+    assert " of 1 model: " in rerun.stdout.splitlines()[-1] and " 0 invalid models " in rerun.stdout  # counted in English
 
 
 def test_two_runs_of_a_model_are_bit_identical(compiled_models):

@@ -241,8 +241,9 @@ def _write_outputs(reports, junit, json_path, annotations, report_dir, seconds: 
     from ..regression import reports as writers
 
     totals = writers.summary(reports)
-    print(f"{totals['checks']} checks of {totals['models']} models: {totals['passed']} passed, {totals['failed']} "
-          f"failed, {totals['invalid_models']} invalid models ({seconds:.1f} s)")  # fmt: skip
+    counted = writers.counted
+    print(f"{counted(totals['checks'], 'check')} of {counted(totals['models'], 'model')}: {totals['passed']} passed, "
+          f"{totals['failed']} failed, {counted(totals['invalid_models'], 'invalid model')} ({seconds:.1f} s)")  # fmt: skip
     if annotations == "github" or (annotations is None and os.environ.get("GITHUB_ACTIONS") == "true"):
         for line in writers.github_annotations(reports):
             print(line)

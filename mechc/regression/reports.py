@@ -21,6 +21,11 @@ JSON_FORMAT = 1
 _LOCATION = re.compile(r"^(?P<file>[^\n:]+):(?P<line>\d+):(?P<column>\d+): ", re.MULTILINE)
 
 
+def counted(number: int, noun: str) -> str:
+    """``1 model``, ``2 models``: the totals lines say what they count in English."""
+    return f"{number} {noun}{'' if number == 1 else 's'}"
+
+
 def summary(reports: list[ModelReport]) -> dict[str, int]:
     results = [r for report in reports for r in report.results]
     return {

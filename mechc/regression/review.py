@@ -17,6 +17,7 @@ from typing import Any
 import numpy as np
 
 from ..log.atomic import atomic_output, atomic_path
+from .reports import counted
 
 
 def write_review_recording(path: Path, name: str, data: Any, signals: tuple[str, ...], reference: Any,
@@ -74,7 +75,7 @@ def write_review(reports: list, directory: Path) -> Path:
     checks = sum(len(r.results) for r in reports)
     lines = ["## mechc check", ""]
     if not failing:
-        lines.append(f"All {checks} checks of {len(reports)} models passed.")
+        lines.append(f"All {counted(checks, 'check')} of {counted(len(reports), 'model')} passed.")
     else:
         failed = sum(not c.passed for r in reports for c in r.results)
         invalid = sum(r.error is not None for r in reports)
