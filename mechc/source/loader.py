@@ -1,6 +1,8 @@
 """Read YAML into plain Python while remembering where every value came from.
 
-The text is composed into a node graph with a ``yaml.SafeLoader`` subclass and
+The text is composed into a node graph by PyYAML's composer over libyaml's parser
+(``LibyamlModelLoader``; the pure-Python ``ModelLoader``, a ``yaml.SafeLoader``, is the
+reference: it reads every text libyaml finds a problem in, so messages are its own) and
 converted to dicts, lists and scalars here, so that each value's position,
 its key's position and its scalar style are recorded under its loc path (the
 tuple of keys and indices that pydantic also uses).  Nothing user-controlled
@@ -9,10 +11,14 @@ ever reaches a constructor that can build arbitrary objects.
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import yaml
+from yaml.composer import Composer
+from yaml.constructor import SafeConstructor
 from yaml.nodes import MappingNode, Node, ScalarNode, SequenceNode
+from yaml.resolver import Resolver
 
 from ..errors import Diagnostic, ModelError, SourceSpan
 from .document import NodeLocation, SourceDocument, split_lines
@@ -40,8 +46,8 @@ class _AliasRefused(Exception):
         self.event = event
 
 
-class ModelLoader(yaml.SafeLoader):
-    """Safe loader with the YAML 1.2 core schema (``yaml_core_schema.py``) and no aliases.
+class _ModelComposition:
+    """What both parsers compose with: aliases refused, untagged scalars recorded, YAML 1.2 numbers.
 
     Aliases are refused outright: expanding them is the "billion laughs" attack
     and a model never needs to share a subtree.
@@ -49,10 +55,6 @@ class ModelLoader(yaml.SafeLoader):
 
     untagged_scalars: set[int]
     """``id`` of each scalar node whose tag was resolved from its text (no `!!tag` written)."""
-
-    def __init__(self, stream):
-        super().__init__(stream)
-        self.untagged_scalars = set()
 
     def compose_node(self, parent, index):
         if self.check_event(yaml.AliasEvent):
@@ -64,6 +66,8 @@ class ModelLoader(yaml.SafeLoader):
         node = super().compose_scalar_node(anchor)
         if untagged:
             self.untagged_scalars.add(id(node))
+        if node.style == "":  # libyaml's plain style; PyYAML's is None
+            node.style = None
         return node
 
     def construct_yaml_int(self, node):
@@ -73,7 +77,66 @@ class ModelLoader(yaml.SafeLoader):
         return construct_float(node)
 
 
+class ModelLoader(_ModelComposition, yaml.SafeLoader):
+    """Safe loader with the YAML 1.2 core schema (``yaml_core_schema.py``) and no aliases, in pure Python:
+    the reference reading of a model file, and the one whose messages a file that does not parse gets."""
+
+    def __init__(self, stream):
+        super().__init__(stream)
+        self.untagged_scalars = set()
+
+
 install_core_schema(ModelLoader)
+
+try:
+    from yaml._yaml import CParser
+except ImportError:  # PyYAML built without libyaml: the pure-Python loader reads every file
+    CParser = None
+
+if CParser is not None:
+
+    class LibyamlModelLoader(_ModelComposition, Composer, CParser, SafeConstructor, Resolver):
+        """``ModelLoader`` with libyaml's scanner and parser (C) under PyYAML's composer: the same node graph,
+        marks, tags and styles (``tests/test_yaml_parsers.py`` holds them equal), about 10 times faster."""
+
+        def __init__(self, stream):
+            CParser.__init__(self, stream)
+            Composer.__init__(self)
+            SafeConstructor.__init__(self)
+            Resolver.__init__(self)
+            self.untagged_scalars = set()
+
+    install_core_schema(LibyamlModelLoader)
+else:
+    LibyamlModelLoader = None
+
+
+_READ_APART = re.compile("[\ufeff\t]")
+"""Characters the parsers read differently: PyYAML gives a byte-order mark no column, and refuses tabs in
+places libyaml takes them (after a value, ``mechc: 1<tab>``). Text with one is read by the reference alone."""
+
+
+def libyaml_reads(text: str) -> bool:
+    """Whether ``compose`` tries libyaml on ``text`` first (it is there, and no character is read apart)."""
+    return LibyamlModelLoader is not None and not _READ_APART.search(text)
+
+
+def compose(text: str):
+    """(loader, root node) of ``text``: libyaml first; on any problem the pure-Python parser reads the text
+    again, so that a file that does not parse gets the reference's message (and the reference's reading)."""
+    if libyaml_reads(text):
+        loader = LibyamlModelLoader(text)
+        try:
+            return loader, loader.get_single_node()
+        except (yaml.YAMLError, _AliasRefused, RecursionError):
+            pass
+        finally:
+            loader.dispose()
+    loader = ModelLoader(text)
+    try:
+        return loader, loader.get_single_node()
+    finally:
+        loader.dispose()
 
 
 def load_source(path: str | Path) -> SourceDocument:
@@ -110,10 +173,8 @@ def load_source_text(text: str, file: str = "<string>") -> SourceDocument:
         )
     text = text.replace("\r\n", "\n").replace("\r", "\n")
     lines = split_lines(text)
-    loader = None
     try:
-        loader = ModelLoader(text)
-        root = loader.get_single_node()
+        loader, root = compose(text)
     except _AliasRefused as refused:
         mark = refused.event.start_mark
         raise ModelError(
@@ -127,9 +188,6 @@ def load_source_text(text: str, file: str = "<string>") -> SourceDocument:
         raise ModelError(diagnostic_from_yaml_error(error, file, lines)) from None
     except RecursionError:
         raise ModelError(Diagnostic("the YAML is nested too deeply", SourceSpan(file, 1, 1))) from None
-    finally:
-        if loader is not None:
-            loader.dispose()
     if root is None:
         raise ModelError(
             Diagnostic("the model file is empty", SourceSpan(file, 1, 1), "start with `mechc: 1`")
