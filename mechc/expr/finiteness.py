@@ -22,60 +22,30 @@ Values are followed in three kinds:
 Everything that uses a coordinate, a rate, ``t`` or another state is not
 constant and is not checked here (the code printer refuses non-finite results
 of simplification, such as ``1/(x - x)``).
+
+This module walks the tree and holds the rules at the defaults; the values and the
+refused part are in ``constant_value.py``, the exact arithmetic in ``exact_arithmetic.py``
+and the error bounds of the approximate values in ``error_bounds.py``.
 """
 
 from __future__ import annotations
 
 import math
-import operator
-from dataclasses import dataclass
-from decimal import Decimal, localcontext
 from fractions import Fraction
 from typing import Callable
 
+from .constant_value import APPROXIMATE as APPROXIMATE
+from .constant_value import DEFAULTS as DEFAULTS
+from .constant_value import EXACT as EXACT
+from .constant_value import Problem as Problem
+from .constant_value import Refused
+from .constant_value import Value as Value
+from .error_bounds import APPROXIMATE_FUNCTIONS, FLOAT_BINARY, ULP, approximate_binary, domain_problem
 from .evaluate import COMPARISONS, FLOAT_FUNCTIONS
+from .exact_arithmetic import FAMILY, IDENTITY, exact_binary, gathered, magnitude
 from .tree import Binary, Call, Compare, Expression, Logical, Name, Node, Not, Number, Unary, left_spine
 
-_ULP = 2.0**-53
-_FUNCTION_ERROR = 4 * _ULP  # math.sin etc. are within an ulp or two; this bounds their rounding
-_LARGEST_EXACT_BITS = 20_000  # far beyond floats (1e308 is 1024 bits); bounds exact arithmetic
 _CONSTANTS = {"pi": math.pi, "e": math.e}
-
-EXACT, APPROXIMATE, DEFAULTS = "exact", "approximate", "defaults"
-
-
-@dataclass(frozen=True)
-class Value:
-    """A constant value: exact (``number`` a Fraction), approximate (a float within ``error``),
-    or a float at the default parameter values (``parameters`` it depends on)."""
-
-    kind: str
-    number: Fraction | float
-    error: float = 0.0
-    parameters: frozenset[str] = frozenset()
-
-    @property
-    def as_float(self) -> float:
-        return float(self.number)
-
-
-@dataclass(frozen=True)
-class Problem:
-    """A part of an expression that is not a finite real number: where, and why."""
-
-    node: Node
-    reason: str
-    parameters: frozenset[str] = frozenset()  # empty: a constant; else the defaults it was evaluated at
-
-    @property
-    def at_defaults(self) -> bool:
-        return bool(self.parameters)
-
-
-class _Refused(Exception):
-    def __init__(self, problem: Problem):
-        self.problem = problem
-
 
 Lookup = Callable[[str], "Value | None"]
 
@@ -91,7 +61,7 @@ def check_finite(expression: Expression, lookup: Lookup) -> tuple[Value | None, 
     def name_value(name: str) -> Value | None:
         if name in expression.names:
             return lookup(name)
-        return Value(APPROXIMATE, _CONSTANTS[name], _CONSTANTS[name] * _ULP)
+        return Value(APPROXIMATE, _CONSTANTS[name], _CONSTANTS[name] * ULP)
 
     evaluator = _Evaluator(name_value, expression.text)
     try:
@@ -99,7 +69,7 @@ def check_finite(expression: Expression, lookup: Lookup) -> tuple[Value | None, 
         if value is not None and value.kind == EXACT:
             evaluator.approximate(expression.root, value)  # the folded constant must be a float
         return value, None
-    except _Refused as refused:
+    except Refused as refused:
         return None, refused.problem
 
 
@@ -124,7 +94,7 @@ class _Evaluator:
         parameters = frozenset().union(*(v.parameters for v in operands if v is not None))
         if parameters and not reachable:
             raise _Unreachable
-        raise _Refused(Problem(node, reason, parameters))
+        raise Refused(Problem(node, reason, parameters))
 
     # -- conversions ------------------------------------------------------------------------
 
@@ -137,8 +107,8 @@ class _Evaluator:
         except OverflowError:
             number = math.inf
         if not math.isfinite(number):
-            raise _Refused(Problem(node, f"is about {_magnitude(value.number)}, beyond the float range (±1.8e308)"))
-        return Value(APPROXIMATE, number, 0.0 if Fraction(number) == value.number else abs(number) * _ULP)
+            raise Refused(Problem(node, f"is about {magnitude(value.number)}, beyond the float range (±1.8e308)"))
+        return Value(APPROXIMATE, number, 0.0 if Fraction(number) == value.number else abs(number) * ULP)
 
     # -- evaluation -------------------------------------------------------------------------
 
@@ -181,14 +151,14 @@ class _Evaluator:
         value, left_node = self.value(first, reachable=reachable), first
         family, coefficient = None, None
         for link in chain:
-            link_family = _FAMILY[link.op]
+            link_family = FAMILY[link.op]
             if link_family != family:
                 family = link_family
                 coefficient = self.coefficient(left_node, value, family)
             right = self.value(link.right, reachable=reachable)
             if coefficient is not None:
                 number = self.coefficient(link.right, right, family)
-                coefficient = None if number is None else _gathered(link.op, coefficient, number)
+                coefficient = None if number is None else gathered(link.op, coefficient, number)
             value = self.binary(link, link.op, (left_node, value), (link.right, right), reachable)
             if value is None and coefficient is not None:
                 self.approximate(link, Value(EXACT, coefficient))
@@ -206,9 +176,9 @@ class _Evaluator:
         if family is None:
             return None
         if value is not None:
-            return value.number if value.kind == EXACT else _IDENTITY[family]
+            return value.number if value.kind == EXACT else IDENTITY[family]
         merged = self.coefficients.get(id(node))
-        return merged[1] if merged is not None and merged[0] == family else _IDENTITY[family]
+        return merged[1] if merged is not None and merged[0] == family else IDENTITY[family]
 
     def binary(self, node, op, left, right, reachable) -> Value | None:
         (left_node, a), (right_node, b) = left, right
@@ -224,75 +194,14 @@ class _Evaluator:
                 reason = f"raises {base} to a power that varies (its derivative holds the logarithm of {base})"
                 self.fail(node, reason, (a,), reachable)
             return None
+        division = self.division(right_node) if op == "/" else ""
         if a.kind == EXACT and b.kind == EXACT:
-            return self.exact_binary(node, op, a, b, right_node)
+            return exact_binary(node, op, a, b, division)
         integer_exponent = b.kind == EXACT and b.number.denominator == 1
         a, b = self.approximate(left_node, a), self.approximate(right_node, b)
         if a.parameters or b.parameters:
-            return self.at_defaults(node, _FLOAT_BINARY[op], (a, b), reachable)
-        return self.approximate_binary(node, op, a, b, right_node, integer_exponent)
-
-    def exact_binary(self, node, op, a: Value, b: Value, right_node) -> Value:
-        x, y = a.number, b.number
-        if op in ("+", "-", "*"):
-            result = x + y if op == "+" else x - y if op == "-" else x * y
-        elif op == "/":
-            if y == 0:
-                raise _Refused(Problem(node, self.division(right_node)))
-            result = x / y
-        elif y.denominator == 1:  # an integer power, exact as in symengine
-            if x == 0 and y < 0:
-                raise _Refused(Problem(node, "raises zero to a negative power (a division by zero)"))
-            bits = abs(int(y)) * max(x.numerator.bit_length(), x.denominator.bit_length())
-            if bits > _LARGEST_EXACT_BITS:
-                raise _Refused(Problem(node, "is far beyond the float range (±1.8e308)"))
-            result = x ** int(y)
-        else:  # a rational power: symengine keeps a root, which is real only for x >= 0
-            if x < 0:
-                raise _Refused(Problem(node, "is not a real number (a root of a negative number)"))
-            if x == 0 and y < 0:
-                raise _Refused(Problem(node, "raises zero to a negative power (a division by zero)"))
-            value = _checked_float(lambda: float(x) ** float(y))
-            if value is None:
-                raise _Refused(Problem(node, "is beyond the float range (±1.8e308)"))
-            return Value(APPROXIMATE, value, abs(value) * 2 * _ULP)
-        if max(result.numerator.bit_length(), result.denominator.bit_length()) > _LARGEST_EXACT_BITS:
-            raise _Refused(Problem(node, "is far beyond the float range (±1.8e308)"))
-        return Value(EXACT, result)
-
-    def approximate_binary(self, node, op, a: Value, b: Value, right_node, integer_exponent: bool) -> Value:
-        x, ex, y, ey = a.as_float, a.error, b.as_float, b.error
-        if op in ("+", "-"):
-            value = x + y if op == "+" else x - y
-            error = ex + ey
-        elif op == "*":
-            value, error = x * y, abs(x) * ey + abs(y) * ex + ex * ey
-        elif op == "/":
-            if abs(y) <= ey:
-                raise _Refused(Problem(node, self.division(right_node)))
-            value = x / y
-            error = (ex + abs(value) * ey) / (abs(y) - ey)
-        else:
-            value, error = self.approximate_power(node, a, b, integer_exponent)
-        if not math.isfinite(value):
-            raise _Refused(Problem(node, "is beyond the float range (±1.8e308)"))
-        return Value(APPROXIMATE, value, error + abs(value) * _ULP)
-
-    def approximate_power(self, node, a: Value, b: Value, integer_exponent: bool) -> tuple[float, float]:
-        x, ex, y, ey = a.as_float, a.error, b.as_float, b.error
-        may_be_zero = abs(x) <= ex
-        if x < -ex and not integer_exponent:
-            raise _Refused(Problem(node, "is not a real number (a negative number to a fractional power)"))
-        if may_be_zero and y < 0:
-            raise _Refused(Problem(node, "raises zero to a negative power (a division by zero)"))
-        base = x if integer_exponent or not may_be_zero else max(x, 0.0)  # symengine's zero, not -1e-17
-        value = _checked_float(lambda: math.pow(base, y))
-        if value is None:
-            raise _Refused(Problem(node, "is beyond the float range (±1.8e308)"))
-        if may_be_zero:
-            return value, (abs(x) + ex) ** max(y - ey, 0.0) if y - ey > 0 else math.inf
-        relative = abs(y) * ex / (abs(x) - ex) + abs(math.log(abs(x))) * ey
-        return value, abs(value) * math.expm1(min(relative, 700.0))
+            return self.at_defaults(node, FLOAT_BINARY[op], (a, b), reachable)
+        return approximate_binary(node, op, a, b, division, integer_exponent)
 
     def at_defaults(self, node, function, operands: tuple[Value, ...], reachable: bool) -> Value | None:
         """``function`` of the operands' floats at the default parameter values."""
@@ -323,11 +232,11 @@ class _Evaluator:
         args = [self.approximate(child, a) for child, a in zip(node.args, args)]
         if any(a.parameters for a in args):
             exact = tuple(Value(a.kind, a.number, 0.0, a.parameters) for a in args)
-            refusal = _domain_problem(node.function, exact)
+            refusal = domain_problem(node.function, exact)
             if refusal is not None:
                 self.fail(node, refusal, exact, reachable)
             return self.at_defaults(node, FLOAT_FUNCTIONS[node.function], tuple(args), reachable)
-        return _APPROXIMATE_FUNCTIONS[node.function](self, node, *args)
+        return APPROXIMATE_FUNCTIONS[node.function](node, *args)
 
     def where(self, node: Call, reachable: bool) -> Value | None:
         condition, if_true, if_false = node.args
@@ -369,123 +278,3 @@ class _Evaluator:
 
 class _Unreachable(Exception):
     """A part that depends on parameters failed where the defaults do not evaluate it."""
-
-
-def _approximate_function(name: str) -> Callable[..., Value]:
-    function = FLOAT_FUNCTIONS[name]
-
-    def evaluate(evaluator: _Evaluator, node: Call, *args: Value) -> Value:
-        refusal = _domain_problem(name, args)
-        if refusal is not None:
-            raise _Refused(Problem(node, refusal))
-        value = _checked_float(lambda: function(*(a.as_float for a in args)))
-        if value is None:
-            raise _Refused(Problem(node, "is beyond the float range (±1.8e308)"))
-        return Value(APPROXIMATE, value, _propagated_error(name, value, args))
-
-    return evaluate
-
-
-def _domain_problem(name: str, args: tuple[Value, ...]) -> str | None:
-    """Why symengine would give a non-real or infinite value, given the error bounds; else None."""
-    x, error = args[0].as_float, args[0].error
-    if name == "log":
-        if abs(x) <= error:
-            return "is the logarithm of zero"
-        if x < 0:
-            return "is not a real number (the logarithm of a negative number)"
-    elif name == "sqrt" and x < -error:
-        return "is not a real number (the square root of a negative number)"
-    elif name in ("asin", "acos") and abs(x) > 1.0 + error:
-        return f"is not a real number (`{name}` is defined on [-1, 1])"
-    elif name == "tan" and abs(math.cos(x)) <= error + _FUNCTION_ERROR:
-        return "is at a pole of `tan` (its cosine is zero)"
-    elif name == "atan2":
-        y_value, y_error, x_value, x_error = args[0].as_float, args[0].error, args[1].as_float, args[1].error
-        if abs(y_value) <= y_error and abs(x_value) <= x_error:
-            return "is undefined (`atan2(0, 0)`)"
-    return None
-
-
-def _propagated_error(name: str, value: float, args: tuple[Value, ...]) -> float:
-    """A bound on the absolute error of ``name(args)``: |f'| times the argument's error, plus rounding."""
-    x, error = args[0].as_float, args[0].error
-    rounding = _FUNCTION_ERROR * max(1.0, abs(value))
-    if name in ("sin", "cos", "atan", "tanh", "abs"):
-        return error + rounding
-    if name in ("exp", "sinh", "cosh"):  # |f'| <= cosh(x) <= e^|x|, finite since f(x) is
-        slope = abs(value) if name == "exp" else math.cosh(x)
-        return slope * math.expm1(min(error, 700.0)) * 2 + rounding
-    if name == "tan":
-        return error * (1.0 + value * value) * 2 + rounding
-    if name == "log":
-        return error / max(abs(x) - error, 1e-300) + rounding
-    if name == "sqrt":
-        return (math.sqrt(error) if abs(x) <= 4 * error else error / math.sqrt(abs(x))) + rounding
-    if name in ("asin", "acos"):
-        margin = 1.0 - min(abs(x) + error, 1.0)
-        return (error / math.sqrt(margin * (2.0 - margin)) if margin > 0 else math.sqrt(2 * error) * 2) + rounding
-    if name == "atan2":
-        y_error, x_error = args[0].error, args[1].error
-        radius = math.hypot(args[0].as_float, args[1].as_float) - y_error - x_error
-        return ((y_error + x_error) / radius if radius > 0 else math.pi) + rounding
-    if name == "sign":
-        return 0.0 if abs(x) > error else 1.0
-    if name in ("min", "max"):
-        return max(a.error for a in args) + rounding
-    raise AssertionError(f"no error rule for {name}")  # pragma: no cover - every function has one
-
-
-_APPROXIMATE_FUNCTIONS = {name: _approximate_function(name) for name in FLOAT_FUNCTIONS}
-
-
-def _float_power(x: float, y: float) -> float:
-    if x == 0.0 and y < 0:
-        raise ZeroDivisionError
-    return math.pow(x, y)
-
-
-_FLOAT_BINARY: dict[str, Callable[[float, float], float]] = {
-    "+": operator.add,
-    "-": operator.sub,
-    "*": operator.mul,
-    "/": operator.truediv,
-    "**": _float_power,
-}
-
-
-def _checked_float(compute: Callable[[], float]) -> float | None:
-    """The float ``compute()`` returns, or None where it overflows; domain errors are checked before."""
-    try:
-        value = compute()
-    except (OverflowError, ValueError, ZeroDivisionError):
-        return None
-    return value if math.isfinite(value) else None
-
-
-def _magnitude(number: Fraction) -> str:
-    """``2e+600`` for a Fraction too large for a float."""
-    with localcontext() as context:
-        context.prec = 3
-        return f"{Decimal(number.numerator) / Decimal(number.denominator):.1e}"
-
-
-_FAMILY = {"+": "sum", "-": "sum", "*": "product", "/": "product", "**": None}
-_IDENTITY = {"sum": Fraction(0), "product": Fraction(1)}
-
-
-def _gathered(op: str, coefficient: Fraction, number: Fraction) -> Fraction | None:
-    """The coefficient after one more exact operand; None once it stops being a sensible number."""
-    if op == "+":
-        result = coefficient + number
-    elif op == "-":
-        result = coefficient - number
-    elif op == "*":
-        result = coefficient * number
-    elif number != 0:
-        result = coefficient / number
-    else:
-        return None  # a division by zero: refused on its own
-    if max(result.numerator.bit_length(), result.denominator.bit_length()) > _LARGEST_EXACT_BITS:
-        return None
-    return result

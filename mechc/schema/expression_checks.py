@@ -24,7 +24,8 @@ from typing import Any
 
 from ..errors import Diagnostic
 from ..expr import Expression
-from ..expr.finiteness import DEFAULTS, Problem, Value, check_finite
+from ..expr.constant_value import DEFAULTS, Problem, Value
+from ..expr.finiteness import check_finite
 from ..expr.limits import EXPRESSION_SIZE_VARIABLE, MAX_NESTING, expression_size_budget
 from ..expr.size import LEAF, PRODUCT, VARYING_LEAF, Measure, measure, names_by_weight
 from .expressions import ExpressionReader
