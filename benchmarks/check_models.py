@@ -10,7 +10,19 @@ filled by a previous run (the first, not timed); **cold** on a new, empty ``MECH
 The per-model split (compile = load to kernels ready, simulate = the run, total = the
 model in its worker) comes from ``--json``. Goal (issue 11): warm <= 15 s for all models,
 and -j 2 at least 1.7x faster than -j 1, on this 2-core machine.
+
+**The bound on a warm -j 2.** Every process that checks a model must first start an
+interpreter and import the libraries a check needs (numpy, llvmlite, pyarrow, PyYAML): the
+*floor*, measured here as the least of 5 wall times of a process that does only that. With
+W the model work of a warm run (the sum of the per-model totals of ``-j 2``, whose workers
+import before their first model; two processes loading the same modules make it no smaller
+than ``-j 1``'s), no process-parallel checker, even one whose own start cost nothing, can beat ``(floor + W) / (floor + W / 2)``
+on 2 cores (Amdahl); the table prints it beside the measured figure and mechc's own start
+(``-j 1`` wall time minus W). The processes run with bytecode files written and read, as
+an installed mechc does (pip compiles them at install; ``PYTHONDONTWRITEBYTECODE`` is
+dropped from their environment).
 """
+
 
 from __future__ import annotations
 
@@ -25,10 +37,11 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
+FLOOR_IMPORTS = "import numpy, llvmlite.binding, pyarrow.parquet, pyarrow.dataset, yaml"
 
 
 def _run(jobs: int, cache: str, report: Path) -> float:
-    environment = {**os.environ, "MECHC_CACHE_DIR": cache, "PYTHONPATH": str(ROOT)}
+    environment = {**_environment(), "MECHC_CACHE_DIR": cache, "PYTHONPATH": str(ROOT)}
     started = time.perf_counter()
     done = subprocess.run([sys.executable, "-m", "mechc", "check", "-j", str(jobs), "models/", "--json", str(report)],
                           cwd=ROOT, env=environment, capture_output=True, text=True)  # fmt: skip
@@ -36,6 +49,20 @@ def _run(jobs: int, cache: str, report: Path) -> float:
     if done.returncode != 0:
         raise SystemExit(f"mechc check failed ({done.returncode}):\n{done.stdout[-2000:]}\n{done.stderr[-2000:]}")
     return seconds
+
+
+def _environment() -> dict:
+    return {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
+
+
+def _floor() -> float:
+    """Least of 5 wall times of a process that only imports what every model's check needs."""
+    times = []
+    for _ in range(5):
+        started = time.perf_counter()
+        subprocess.run([sys.executable, "-c", FLOOR_IMPORTS], check=True, env=_environment())
+        times.append(time.perf_counter() - started)
+    return min(times)
 
 
 def main() -> None:
@@ -55,15 +82,24 @@ def main() -> None:
         for jobs in (1, 2):
             runs = [_run(jobs, str(cold), report) for _ in range(args.repeat)]
             figures[f"warm_j{jobs}"] = {"least": min(runs), "median": statistics.median(runs), "runs": runs}
-        figures["per_model_warm"] = _split(report)
-    figures["speedup_warm"] = figures["warm_j1"]["least"] / figures["warm_j2"]["least"]
-    print(f"cold -j 2: {figures['cold_j2']:.1f} s" + (f", cold -j 1: {figures['cold_j1']:.1f} s" if args.cold_j1 else ""))
+            figures[f"per_model_warm_j{jobs}"] = _split(report)
+    figures["floor"] = _floor()
+    work = sum(m["total"] for m in figures["per_model_warm_j2"].values())  # imports done before the first model
+    one, two = figures["warm_j1"]["least"], figures["warm_j2"]["least"]
+    figures["speedup_warm"] = one / two
+    figures["work"] = work
+    figures["bound_warm"] = (figures["floor"] + work) / (figures["floor"] + work / 2)
+    print(f"cold -j 2: {figures['cold_j2']:.1f} s" + (f", cold -j 1: {figures['cold_j1']:.1f} s, speed-up "
+          f"{figures['cold_j1'] / figures['cold_j2']:.2f}x" if args.cold_j1 else ""))  # fmt: skip
     for jobs in (1, 2):
         w = figures[f"warm_j{jobs}"]
-        print(f"warm -j {jobs}: least {w['least']:.1f} s, median {w['median']:.1f} s")
+        print(f"warm -j {jobs}: least {w['least']:.2f} s, median {w['median']:.2f} s")
     print(f"-j 2 speed-up (warm, least): {figures['speedup_warm']:.2f}x")
+    print(f"model work W {work:.2f} s; mechc's start and exit (warm -j 1 minus W) {one - work:.2f} s; floor of a process "
+          f"({FLOOR_IMPORTS.removeprefix('import ')}) {figures['floor']:.2f} s")  # fmt: skip
+    print(f"best -j 2 speed-up of any checker on 2 cores with W and the floor: {figures['bound_warm']:.2f}x")
     print("per model (warm, -j 2; compile / simulate / total s)   (cold total s)")
-    for name, warm in figures["per_model_warm"].items():
+    for name, warm in figures["per_model_warm_j2"].items():
         cold_total = figures["per_model_cold"].get(name, {}).get("total", float("nan"))
         print(f"  {name:40s} {warm.get('compile', 0):5.2f} {warm.get('simulate', 0):6.2f} {warm['total']:6.2f}"
               f"   ({cold_total:6.1f})")  # fmt: skip
