@@ -27,31 +27,13 @@ import hashlib
 import json
 import re
 from importlib import metadata
-from pathlib import Path
 
 from .. import __version__
+from .generator_digest import generator_digest
 from ..schema.runtime_fields import canonical_data, code_shaping_content
 
 CODEGEN_FORMAT = 2
-_PACKAGE = Path(__file__).resolve().parent.parent
 _TOOLCHAIN = ("symengine",)
-
-
-def generator_files() -> list[Path]:
-    """Every source file of the mechc package, in a fixed order."""
-    return sorted(p for p in _PACKAGE.rglob("*.py") if "__pycache__" not in p.parts)
-
-
-@functools.lru_cache(maxsize=1)
-def generator_digest() -> str:
-    """SHA-256 over the relative path and the bytes of every file of ``generator_files``."""
-    digest = hashlib.sha256()
-    for path in generator_files():
-        name = path.relative_to(_PACKAGE).as_posix().encode()
-        data = path.read_bytes()
-        digest.update(b"%d:%s%d:" % (len(name), name, len(data)))
-        digest.update(data)
-    return digest.hexdigest()
 
 
 @functools.lru_cache(maxsize=1)

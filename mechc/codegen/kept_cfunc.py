@@ -7,9 +7,9 @@ has no object code left to keep), its object code is written beside the generate
 ``<module>.<kernel>.native`` by ``object_cache.write_entry`` (private atomic write, SHA-256
 of the payload) and read back by ``object_cache.read_entry`` (trust checks; a truncated,
 edited or foreign file is removed with a warning and the kernel compiled again). Its key
-covers the module's SHA-256 (the whole model), the kernel's name, the source of this module
-and of what numba compiles the kernel with (``stack_array.py``, ``scalar_typing.py``,
-``lazy_jit.py``, ``kernel_abi.py``) and the toolchain (``native_loader.toolchain``). One
+covers the module's SHA-256 (the whole model), the kernel's name, mechc's own source
+(``generator_digest``: every file of the package, what numba compiles the kernel with among
+them: ``stack_array.py``, ``scalar_typing.py``, ``lazy_jit.py``) and the toolchain (``native_loader.toolchain``). One
 process compiles while others wait on the kernel's file lock (``file_lock.py``) and then
 load what it wrote.
 
@@ -24,7 +24,6 @@ numba, and a warm run of it imports numba.
 
 from __future__ import annotations
 
-import functools
 import hashlib
 import json
 import threading
@@ -38,19 +37,13 @@ _ALLOCATORS = ("NRT_Allocate", "NRT_MemInfo_alloc", "NRT_MemInfo_new", "NRT_MemI
                "NRT_adapt_ndarray_from_python", "NRT_meminfo_new_from_pyobject")  # fmt: skip
 
 
-@functools.lru_cache(maxsize=1)
-def _compiler_sources() -> str:
-    digest = hashlib.sha256()
-    for name in ("kept_cfunc.py", "stack_array.py", "scalar_typing.py", "lazy_jit.py", "kernel_abi.py"):
-        digest.update((_HERE / name).read_bytes())
-    return digest.hexdigest()
-
-
 def entry_key(module_sha256: str, kernel: str) -> str:
     """The key of a kept cfunc kernel's object code (see the module docstring)."""
     from .native_loader import toolchain
 
-    parts = [module_sha256, kernel, "numba cfunc", _compiler_sources(), list(toolchain())]
+    from .generator_digest import generator_digest
+
+    parts = [module_sha256, kernel, "numba cfunc", generator_digest(), list(toolchain())]
     return hashlib.sha256(json.dumps(parts).encode()).hexdigest()
 
 

@@ -11,8 +11,8 @@ beside the generated module as ``<module>.<kernel>.native``:
 
 written to a private temporary file and renamed into place (atomic: processes writing the
 same entry at once leave one whole file). ``key`` covers the module's text (its SHA-256,
-which covers the whole model), the kernel's name, the source of this module and of the
-translator, and the toolchain (``native_loader.toolchain``: the versions of numba and
+which covers the whole model), the kernel's name, mechc's own source (``generator_digest``:
+every file of the package, the translator among them), and the toolchain (``native_loader.toolchain``: the versions of numba and
 llvmlite, the host triple, CPU and features, the ``NUMBA_*`` settings). A file is loaded
 only if ``trust.file_problem`` accepts it and its key and checksum match; otherwise it is
 removed (with a warning) and the kernel compiled again. A cached kernel is loaded with
@@ -44,12 +44,10 @@ _HERE = Path(__file__).resolve().parent
 
 @functools.lru_cache(maxsize=1)
 def _toolchain() -> str:
+    from .generator_digest import generator_digest
     from .native_loader import toolchain
 
-    translator = hashlib.sha256()
-    for name in ("llvm_kernel.py", "object_cache.py", "kernel_abi.py", "native_loader.py"):
-        translator.update((_HERE / name).read_bytes())
-    return json.dumps([translator.hexdigest(), list(toolchain())])
+    return json.dumps([generator_digest(), list(toolchain())])
 
 
 def entry_key(module_sha256: str, kernel: str) -> str:

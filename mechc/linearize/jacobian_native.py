@@ -14,20 +14,8 @@ from __future__ import annotations
 
 import ast
 import functools
-import hashlib
 from pathlib import Path
 from types import ModuleType
-
-_HERE = Path(__file__).resolve().parent
-
-
-@functools.lru_cache(maxsize=1)
-def _translator_digest() -> str:
-    digest = hashlib.sha256()
-    for name in ("jacobian_ir.py", "jacobian_native.py"):
-        digest.update((_HERE / name).read_bytes())
-    return digest.hexdigest()
-
 
 @functools.lru_cache(maxsize=1)
 def signature():
@@ -63,7 +51,9 @@ def native_jacobian(module: ModuleType) -> tuple[object | None, str]:
     from ..codegen.object_cache import entry_key, entry_path, native_kernel
 
     width, columns = lanes(), int(module.N_STATE) + int(module.N_PARAM)
-    name = f"jacobian-simd{width}-{_translator_digest()[:16]}"
+    from ..codegen.generator_digest import generator_digest
+
+    name = f"jacobian-simd{width}-{generator_digest()[:16]}"
     kernel = native_kernel(entry_path(Path(path), "jacobian"), entry_key(digest, name), POINTERS,
                            lambda symbol: translate(function, symbol, columns, width, helpers=helpers))  # fmt: skip
     return kernel, ""

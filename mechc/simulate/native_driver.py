@@ -7,7 +7,8 @@ object code (``codegen/object_cache.py``: private atomic write, SHA-256 of the p
 truncated, edited or foreign file removed with a warning and compiled again), read and written
 by the same functions as the kept cfunc kernels' (``codegen/kept_cfunc.py``). Its key
 covers the whole text of the driver module (hence every driver, step and helper), the
-entry's name and C signature, this module and the toolchain (``native_loader.toolchain``:
+entry's name and C signature, mechc's own source (``generator_digest``: every file of the
+package, so also the typing extensions and flags numba compiles the drivers with) and the toolchain (``native_loader.toolchain``:
 numba and llvmlite versions, host triple, CPU name and features, ``NUMBA_*`` settings).
 Every later process loads it with llvmlite alone (``codegen/native_loader.py``).
 """
@@ -19,7 +20,6 @@ import json
 from dataclasses import dataclass, field
 from pathlib import Path
 
-_HERE = Path(__file__).resolve().parent
 
 
 @dataclass(frozen=True)
@@ -41,8 +41,9 @@ def module_name(source: str) -> str:
 def entry_key(source: str, name: str, kind: str) -> str:
     from ..codegen.native_loader import toolchain
 
-    parts = [hashlib.sha256(source.encode()).hexdigest(), name, kind,
-             hashlib.sha256((_HERE / "native_driver.py").read_bytes()).hexdigest(), list(toolchain())]  # fmt: skip
+    from ..codegen.generator_digest import generator_digest
+
+    parts = [hashlib.sha256(source.encode()).hexdigest(), name, kind, generator_digest(), list(toolchain())]
     return hashlib.sha256(json.dumps(parts).encode()).hexdigest()
 
 
