@@ -46,7 +46,7 @@ def _toolchain() -> str:
     from .native_loader import toolchain
 
     translator = hashlib.sha256()
-    for name in ("llvm_kernel.py", "object_cache.py", "kernel_abi.py", "native_loader.py"):
+    for name in ("llvm_kernel.py", "llvm_expressions.py", "object_cache.py", "kernel_abi.py", "native_loader.py"):
         translator.update((_HERE / name).read_bytes())
     return json.dumps([translator.hexdigest(), list(toolchain())])
 

@@ -31,7 +31,8 @@ from __future__ import annotations
 import ast
 import functools
 
-from ..codegen.llvm_kernel import FLOAT, INT, Unsupported, Translator
+from ..codegen.llvm_expressions import FLOAT, INT, Unsupported
+from ..codegen.llvm_kernel import Translator
 
 POINTERS = 5  # x, p, wanted, value, out
 _VECTOR, _MASK = "vector", "mask"
