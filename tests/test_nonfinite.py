@@ -122,7 +122,8 @@ def test_a_definition_is_reported_once_where_it_is_defined():
 
 
 def _printed(expr):
-    from mechc.codegen.printer import PythonPrinter, bounded_statements
+    from mechc.codegen.printer import PythonPrinter
+    from mechc.codegen.statement_bounds import bounded_statements
 
     x = se.Symbol("x")
     statements, (result,) = bounded_statements(*se.cse([expr]))

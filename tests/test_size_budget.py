@@ -181,7 +181,8 @@ def test_expressions_deeper_than_python_parses_are_split_into_statements():
     # of 1/(1 + x*f) print 900 brackets deep unsplit (Python refuses more than 200).
     import symengine as se
 
-    from mechc.codegen.printer import MAX_STATEMENT_BRACKETS, PythonPrinter, bounded_statements
+    from mechc.codegen.printer import PythonPrinter
+    from mechc.codegen.statement_bounds import MAX_STATEMENT_BRACKETS, bounded_statements
 
     x = se.Symbol("x")
     deep = x

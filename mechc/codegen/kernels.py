@@ -24,7 +24,7 @@ from ..system.internal_symbols import internal_symbol
 from .directional_derivative import forward_derivative
 from .partial_sums import running_sums
 from .pose_kernel import body_poses_source
-from .printer import PythonPrinter, bounded_statements
+from .printer import PythonPrinter
 from .solve_helpers import (
     HELPERS,
     KERNEL_DECORATOR,
@@ -33,6 +33,7 @@ from .solve_helpers import (
     SINGULAR_CONSTRAINTS,
     SINGULAR_MASS_MATRIX,
 )
+from .statement_bounds import bounded_statements
 
 OBSERVED_ENERGY_NAMES = ("T", "V", "E", "H", "power", "power_residual")
 

@@ -6,32 +6,21 @@ emits ``math`` functions and conditional expressions, which numba compiles to
 machine code; the array dialect emits numpy ufuncs and ``np.where``, evaluating
 one expression over every stored row of a trajectory at once.
 
-Every value symengine can produce either prints as a finite float or is refused
-with a :class:`~mechc.errors.ModelError` ("while generating code: ..."): NaN,
-±∞, complex infinity ``zoo`` and complex numbers (``I``) have no place in the
-equations of a real mechanical system, and a kernel that computes them at every
-step is a broken model, not a result. Validation refuses every constant source
-of them in the model text; what reaches the printer comes from simplification
-(``1/(x - x)`` is ``zoo``) or differentiation.
-
-Source that Python cannot compile is never produced: sums and products of many
-terms are printed as balanced groups of at most ``CHUNK`` operands (CPython's
-compiler recurses once per operand of ``a + b + c + ...`` and fails beyond
-about a thousand), and :func:`bounded_statements` splits an expression whose
-printed nesting could exceed the parser's limits (200 nested brackets) into
-several statements. Printing recurses once per level of an expression, which
-``bounded_statements`` bounds too.
+Every constant prints as a finite float or is refused with a located ModelError
+(:mod:`mechc.codegen.real_constant`: NaN, ±∞, ``zoo``, complex numbers). Source that
+Python cannot compile is never produced: long sums and products print as bracketed
+groups (:mod:`mechc.codegen.operand_groups`), and
+:func:`~mechc.codegen.statement_bounds.bounded_statements` (re-exported here) splits
+what would nest beyond the parser's limits into several statements.
 """
-
 from __future__ import annotations
 
-import math
-from fractions import Fraction
-
-import symengine as se
-
 from ..errors import Diagnostic, ModelError
-from ..system.internal_symbols import internal_symbol
+from .operand_groups import joined, signed_sum
+from .real_constant import real_constant
+from .statement_bounds import bounded_statements
+
+__all__ = ["PythonPrinter", "python_source", "real_constant", "bounded_statements"]  # the last two: re-exported
 
 _MATH_FUNCTIONS = {
     "sin": "math.sin",
@@ -65,30 +54,6 @@ _RELATIONS = {"StrictLessThan": "<", "LessThan": "<=", "Equality": "==", "Unequa
 _BOOLEANS = ("And", "Or")
 _LARGEST_UNROLLED_POWER = 4
 
-CHUNK = 16
-"""Operands of one flat sum or product in the source; more are grouped in brackets."""
-
-MAX_STATEMENT_BRACKETS = 100
-"""Nested brackets of one printed statement (CPython refuses more than 200)."""
-
-MAX_STATEMENT_DEPTH = 400
-"""Nesting of the syntax tree of one printed statement (CPython's compiler fails near 3000)."""
-
-MAX_PIECEWISE_BRANCHES = 32
-"""Branches of one printed conditional; a longer ``Piecewise`` is split into nested ones."""
-
-_HINT = (
-    "validation refuses constants like this in the model text, so it comes from simplification "
-    "or differentiation: look for a division by an expression that cancels, such as `1/(x - x)`, "
-    "or a power or root of a quantity that is negative or zero"
-)
-_SPECIAL_VALUES = {
-    "NaN": "an undefined value (NaN, e.g. 0/0 or 0*oo)",
-    "Infinity": "an infinite value (oo)",
-    "NegativeInfinity": "an infinite value (-oo)",
-    "ComplexInfinity": "complex infinity (zoo), the value of a division by zero such as 1/(x - x)",
-}
-
 
 _TABLE_PREFIX = "mechc_table_"  # system/table_lookup.HELPER_PREFIX: a call to a table's helper
 
@@ -102,49 +67,6 @@ def _table_in(expr) -> str | None:
             return node.get_name()[len(_TABLE_PREFIX):]
         stack.extend(node.args)
     return None
-
-
-def _refuse(what: str) -> ModelError:
-    return ModelError(Diagnostic(f"while generating code: the equations contain {what}", None, _HINT))
-
-
-def real_constant(expr) -> float:
-    """The float value of a constant symengine expression; ModelError if it is not a finite real."""
-    kind = type(expr).__name__
-    if kind in _SPECIAL_VALUES:
-        raise _refuse(_SPECIAL_VALUES[kind])
-    for special in (se.zoo, se.nan, se.oo, -se.oo):
-        if expr.has(special):
-            raise _refuse(f"{_SPECIAL_VALUES[type(special).__name__]} in `{_shown(expr)}`")
-    if expr.is_Rational:  # exactly, correctly rounded: symengine divides rounded numerator and denominator
-        numerator, denominator = expr.get_num_den()
-        try:
-            return float(Fraction(int(numerator), int(denominator)))
-        except OverflowError:
-            raise _refuse(f"a constant beyond the float range (`{_shown(expr)}`)") from None
-    for evaluate in (float, lambda e: float(e.n(113))):  # doubles (correctly rounded), then MPFR where
-        try:  # a huge rational part overflows doubles: (64 + 49/10**325)*pi is NaN in doubles
-            real = evaluate(expr)
-        except (RuntimeError, TypeError, ValueError, OverflowError):
-            real = math.nan
-        if math.isfinite(real):
-            return real
-    try:  # NaN from float() may be a complex value (acos(2)): tell them apart
-        value = complex(expr)
-    except (RuntimeError, TypeError, ValueError, OverflowError):
-        raise _refuse(f"a constant that has no float value (`{_shown(expr)}`)") from None
-    if math.isnan(value.real) or math.isnan(value.imag):
-        raise _refuse(f"{_SPECIAL_VALUES['NaN']} (`{_shown(expr)}`)")
-    if value.imag != 0.0:
-        raise _refuse(f"a complex number (`{_shown(expr)}`), e.g. the root or logarithm of a negative constant")
-    if not math.isfinite(value.real):
-        raise _refuse(f"a constant beyond the float range (`{_shown(expr)}`)")
-    return value.real
-
-
-def _shown(expr, limit: int = 60) -> str:
-    text = str(expr) if se.count_ops(expr) < 40 else f"{type(expr).__name__}(...)"
-    return text if len(text) <= limit else text[: limit - 3] + "..."
 
 
 class PythonPrinter:
@@ -179,7 +101,7 @@ class PythonPrinter:
                 joiner = " & " if kind == "And" else " | "
             else:
                 joiner = " and " if kind == "And" else " or "
-            return "(" + _joined([self._print(a) for a in expr.args], joiner) + ")"
+            return "(" + joined([self._print(a) for a in expr.args], joiner) + ")"
         if kind == "Not":
             operand = self._print(expr.args[0])
             return f"np.logical_not({operand})" if self.arrays else f"(not {operand})"
@@ -241,7 +163,7 @@ class PythonPrinter:
         for term in expr.args:
             coefficient, rest = _split_sign(term)
             terms.append((coefficient < 0, self._print(rest)))
-        return _sum(terms)
+        return signed_sum(terms)
 
     def _mul(self, expr) -> str:
         numerator, denominator = [], []
@@ -251,10 +173,10 @@ class PythonPrinter:
                 denominator.append(self._pow(base, -exponent))
             else:
                 numerator.append(self._print(factor))
-        top = _joined(numerator, "*") if numerator else "1.0"
+        top = joined(numerator, "*") if numerator else "1.0"
         if not denominator:
             return f"({top})"
-        return f"({top}/({_joined(denominator, '*')}))"
+        return f"({top}/({joined(denominator, '*')}))"
 
     def _pow(self, base, exponent) -> str:
         if type(base).__name__ == "Exp1":
@@ -271,29 +193,6 @@ class PythonPrinter:
             return f"({self._print(base)}**{value!r})"
         return f"({self._print(base)}**{self._print(exponent)})"
 
-
-def _joined(pieces: list[str], joiner: str) -> str:
-    """``a*b*c`` for few pieces; balanced bracketed groups of at most ``CHUNK`` for many."""
-    while len(pieces) > CHUNK:
-        pieces = ["(" + joiner.join(pieces[i : i + CHUNK]) + ")" for i in range(0, len(pieces), CHUNK)]
-    return joiner.join(pieces)
-
-
-def _sum(terms: list[tuple[bool, str]]) -> str:
-    """``(a - b + c)`` from (negative, text) pairs; balanced groups of at most ``CHUNK`` for many."""
-    while len(terms) > CHUNK:
-        terms = [(False, _flat_sum(terms[i : i + CHUNK])) for i in range(0, len(terms), CHUNK)]
-    return _flat_sum(terms)
-
-
-def _flat_sum(terms: list[tuple[bool, str]]) -> str:
-    text = ""
-    for negative, piece in terms:
-        if not text:
-            text = f"-{piece}" if negative else piece
-        else:
-            text += f" - {piece}" if negative else f" + {piece}"
-    return f"({text})"
 
 
 def _is_negative_number(expr) -> bool:
@@ -315,115 +214,3 @@ def python_source(expr, names: dict, *, arrays: bool = False) -> str:
     """One expression as Python source; ``names`` maps every free symbol to a source name."""
     return PythonPrinter(names, arrays=arrays)(expr)
 
-
-# Splitting deep expressions into statements --------------------------------------------------
-
-
-def _levels(count: int) -> int:
-    """How many levels of bracketed groups ``_joined`` and ``_sum`` print for ``count`` operands."""
-    levels = 1
-    while count > CHUNK:
-        count = -(-count // CHUNK)
-        levels += 1
-    return levels
-
-
-def _weight(expr, args) -> tuple[int, int]:
-    """(brackets, syntax depth) that printing ``expr`` itself adds around its operands: upper bounds."""
-    kind = type(expr).__name__
-    if kind in ("Add", "Mul", "And", "Or"):
-        levels = _levels(len(args))
-        # A sum prints as a left-nested chain of up to CHUNK operators per group level; a product
-        # may add a quotient, a sign, a power's own brackets and an unrolled power of its factors.
-        return 2 * levels + 4, CHUNK * levels + 8
-    if kind == "Piecewise":  # a chain of conditionals, or of nested np.where(...) for arrays
-        return len(args) // 2 + 3, len(args) + 4
-    return 3, 6
-
-
-def _heights(expr) -> dict:
-    """(brackets, depth) of the printed source of every distinct subexpression, without recursion."""
-    heights: dict = {}
-    stack = [(expr, False)]
-    while stack:
-        node, expanded = stack.pop()
-        if node in heights:
-            continue
-        args = node.args
-        if not args:
-            heights[node] = (0, 2)  # a name, or a number (a negative one is a unary minus)
-        elif expanded:
-            brackets, depth = _weight(node, args)
-            heights[node] = (
-                brackets + max(heights[a][0] for a in args),
-                depth + max(heights[a][1] for a in args),
-            )
-        else:
-            stack.append((node, True))
-            stack.extend((a, False) for a in args if a not in heights)
-    return heights
-
-
-def _too_high(height: tuple[int, int], fraction: float = 1.0) -> bool:
-    return height[0] > fraction * MAX_STATEMENT_BRACKETS or height[1] > fraction * MAX_STATEMENT_DEPTH
-
-
-def _nested_piecewise(pairs: list):
-    """The same conditional as ``Piecewise(*pairs)``, as nested ones of at most MAX_PIECEWISE_BRANCHES."""
-    inner = se.Piecewise(*pairs[-MAX_PIECEWISE_BRANCHES:])
-    pairs = pairs[:-MAX_PIECEWISE_BRANCHES]
-    while pairs:  # Piecewise(head..., (inner, True)): inner applies where no branch of head does
-        head, pairs = pairs[-(MAX_PIECEWISE_BRANCHES - 1) :], pairs[: -(MAX_PIECEWISE_BRANCHES - 1)]
-        inner = se.Piecewise(*head, (inner, se.true))
-    return inner
-
-
-def _short_piecewise(expr):
-    """``expr`` with every Piecewise of more than MAX_PIECEWISE_BRANCHES branches nested (same value)."""
-    long = {}
-    stack, seen = [expr], set()
-    while stack:
-        node = stack.pop()
-        if node in seen:
-            continue
-        seen.add(node)
-        args = node.args
-        if type(node).__name__ == "Piecewise" and len(args) > 2 * MAX_PIECEWISE_BRANCHES:
-            long[node] = _nested_piecewise(list(zip(args[0::2], args[1::2])))
-        stack.extend(args)
-    return expr.xreplace(long) if long else expr
-
-
-def _split(expr, hoisted: list):
-    """``expr`` with deep subexpressions replaced by new symbols appended to ``hoisted``."""
-    expr = _short_piecewise(expr)
-    while True:
-        heights = _heights(expr)
-        if not _too_high(heights[expr]):
-            return expr
-        # The lowest subexpressions past half the limits: none contains another, and each is
-        # printable as a statement of its own (its operands are below half, its own weight small).
-        cut = {}
-        for node, height in heights.items():
-            if _too_high(height, 0.5) and not any(_too_high(heights[a], 0.5) for a in node.args):
-                cut[node] = internal_symbol("hoisted", str(len(hoisted) + len(cut)))
-        for node, symbol in cut.items():
-            hoisted.append((symbol, node))
-        expr = expr.xreplace(cut)
-
-
-def bounded_statements(replacements, reduced) -> tuple[list, list]:
-    """Split common-subexpression output so that every printed statement compiles.
-
-    ``replacements`` is a list of (symbol, expression) assigned in order and
-    ``reduced`` the final expressions (what ``symengine.cse`` returns). Deep
-    subexpressions become further (symbol, expression) pairs placed before the
-    statement that uses them, so that no statement nests more than
-    ``MAX_STATEMENT_BRACKETS`` brackets or ``MAX_STATEMENT_DEPTH`` levels of syntax.
-    Shallow input (every shipped model) is returned unchanged.
-    """
-    statements: list = []
-    for symbol, expression in replacements:
-        statements.append((symbol, _split(expression, statements)))
-    results = [_split(expression, statements) for expression in reduced]
-    return statements, results

@@ -15,7 +15,8 @@ import itertools
 
 import symengine as se
 
-from ..codegen.printer import PythonPrinter, bounded_statements
+from ..codegen.printer import PythonPrinter
+from ..codegen.statement_bounds import bounded_statements
 from ..errors import Diagnostic, ModelError
 from .derivative import derivative
 
