@@ -55,11 +55,14 @@ eom = timed("derive", lambda: derive(system, location=model.location))
 from mechc.derive.size_budget import check_derived_size
 timed("budget", lambda: check_derived_size(eom, model))
 from mechc.codegen import kernels as K
+from mechc.codegen.kernel_writer import KernelWriter
+from mechc.codegen.observe_kernel import observe_source
 from mechc.codegen.pose_kernel import body_poses_source
-timed("source rhs", lambda: K._rhs(eom, K._KernelWriter(eom)))
-timed("source observe", lambda: K._observe(eom, K._KernelWriter(eom)))
-timed("source mass_matrix", lambda: K._mass_matrix(eom, K._KernelWriter(eom, arrays=True)))
-timed("source body_poses", lambda: body_poses_source(eom, K._KernelWriter(eom, arrays=True, rows=True)))
+from mechc.codegen.rhs_kernel import rhs_source
+timed("source rhs", lambda: rhs_source(eom, KernelWriter(eom)))
+timed("source observe", lambda: observe_source(eom, KernelWriter(eom)))
+timed("source mass_matrix", lambda: K._mass_matrix(eom, KernelWriter(eom, arrays=True)))
+timed("source body_poses", lambda: body_poses_source(eom, KernelWriter(eom, arrays=True, rows=True)))
 from mechc.codegen.generate import generate
 compiled = timed("generate", lambda: generate(eom, model, cache_dir=work / "cache"))
 

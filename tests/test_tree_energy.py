@@ -16,7 +16,8 @@ import pytest
 import symengine as se
 
 from benchmarks.n_link_bodies import n_link_bodies_yaml
-from mechc.codegen.kernels import _KernelWriter, _observe
+from mechc.codegen.kernel_writer import KernelWriter
+from mechc.codegen.observe_kernel import observe_source
 from mechc.pipeline import compile_model, derive_model, load_model
 from mechc.schema import validate
 from mechc.source import load_source_text
@@ -81,7 +82,7 @@ def test_a_tree_with_a_hand_written_kinetic_energy_keeps_the_expanded_form():
 
 def _operations(n: int) -> int:
     eom = derive_model(_model(n_link_bodies_yaml(n)))
-    tree = ast.parse(_observe(eom, _KernelWriter(eom)))
+    tree = ast.parse(observe_source(eom, KernelWriter(eom)))
     return sum(isinstance(node, (ast.BinOp, ast.UnaryOp, ast.Call)) for node in ast.walk(tree))
 
 

@@ -15,7 +15,8 @@ import pytest
 
 from .conftest import MODELS, ROOT
 
-SYMBOLIC = ("symengine", "sympy", "mechc.system", "mechc.derive", "mechc.kinematics", "mechc.codegen.kernels")
+SYMBOLIC = ("symengine", "sympy", "mechc.system", "mechc.derive", "mechc.kinematics", "mechc.codegen.kernels",
+            "mechc.codegen.kernel_writer", "mechc.codegen.rhs_kernel", "mechc.codegen.observe_kernel")
 COMPILERS = ("numba", "scipy")
 
 

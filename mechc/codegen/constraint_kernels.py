@@ -22,7 +22,8 @@ initial state (``mechc.check.constraints``).
 from __future__ import annotations
 
 from ..derive import EquationsOfMotion
-from .kernels import KERNEL_DECORATOR, _KernelWriter, _quietly
+from .kernel_writer import KernelWriter, quietly
+from .solve_helpers import KERNEL_DECORATOR
 
 PROJECTION_ITERATIONS = 6
 # Stop Gauss–Newton when every holonomic residual is below this (relative to 1 + |q|).
@@ -133,7 +134,7 @@ def _residuals(eom: EquationsOfMotion, suffix: str, arrays: bool, decorator: str
     """``constraint_residuals(t, x, p, position, velocity)``: φ of the position rows, g of the velocity rows."""
     layout = eom.layout
     position, velocity = layout.position_rows, layout.velocity_rows
-    lines, results = _KernelWriter(eom, arrays=arrays).body([r.residual for r in position + velocity])
+    lines, results = KernelWriter(eom, arrays=arrays).body([r.residual for r in position + velocity])
     body = list(lines)
     body += [f"    position[{a}] = {value}" for a, value in enumerate(results[: len(position)])]
     body += [f"    velocity[{k}] = {value}" for k, value in enumerate(results[len(position) :])]
@@ -145,11 +146,11 @@ def _jacobian(eom: EquationsOfMotion, kernel: str, rows, width: int, suffix: str
     """``constraint_jacobian(t, x, p, out)``: G = ∂g/∂v of the velocity rows (eqs. 4.4, 4.88), m × nv;
     ``position_jacobian(t, x, p, out)``: ∂φ/∂q of the position rows, h × nq."""
     entries = [row.jacobian[i] for row in rows for i in range(width)]
-    lines, results = _KernelWriter(eom, arrays=arrays).body(entries)
+    lines, results = KernelWriter(eom, arrays=arrays).body(entries)
     body = list(lines) + [f"    out[{e // width}, {e % width}] = {value}" for e, value in enumerate(results)]
     return _function(f"{kernel}{suffix}(t, x, p, out)", body, arrays, decorator)
 def _function(signature: str, body: list[str], arrays: bool, decorator: str | None) -> str:
     if arrays:  # plain numpy, for the checks at the initial state: inf and NaN are reported there
-        body = _quietly(body)
+        body = quietly(body)
     head = [decorator] if decorator else []
     return "\n".join(head + [f"def {signature}:", *body, "    return None"])

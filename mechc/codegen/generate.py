@@ -29,7 +29,9 @@ def module_source(eom, digest: str, *, warnings_for: str | None = None) -> str:
     leaves out: a warm start from another file or after an edit outside the key
     derives again instead of showing stale places).
     """
-    from .kernels import kernel_sources, observed_names, rate_count  # symengine: only on a cache miss
+    from .kernels import kernel_sources  # symengine: only on a cache miss
+    from .observe_kernel import observed_names
+    from .rhs_kernel import rate_count
     from .structure_kernels import structure_constants, structure_kernel_names, structure_kernel_sources
 
     names = observed_names(eom)

@@ -16,7 +16,7 @@ a stand-in that returns ``NO_STRUCTURE``.
 from __future__ import annotations
 
 from ..derive import EquationsOfMotion
-from .kernels import _KernelWriter
+from .kernel_writer import KernelWriter
 
 NO_STRUCTURE = 7
 
@@ -44,7 +44,7 @@ def structure_kernel_names(eom: EquationsOfMotion) -> tuple[str, ...]:
 
 
 def _gradient(eom: EquationsOfMotion) -> str:
-    lines, results = _KernelWriter(eom).body(list(eom.structure.gradient))
+    lines, results = KernelWriter(eom).body(list(eom.structure.gradient))
     body = lines + [f"    out[{i}] = {value}" for i, value in enumerate(results)]
     return "\n".join(["def hamiltonian_gradient(t, x, p, out):", *body, "    return 0"])
 
@@ -53,7 +53,7 @@ def _structure(eom: EquationsOfMotion) -> str:
     s = eom.structure
     N = len(eom.state)
     entries = [s.structure[i][j] for i in range(N) for j in range(N)] + list(s.forcing)
-    lines, results = _KernelWriter(eom).body(entries)
+    lines, results = KernelWriter(eom).body(entries)
     body = list(lines)
     body += [f"    out[{i * N + j}] = {results[i * N + j]}" for i in range(N) for j in range(N)]
     body += [f"    out[{N * N + i}] = {value}" for i, value in enumerate(results[N * N :])]
@@ -67,7 +67,7 @@ def _initial_momenta(eom: EquationsOfMotion) -> str:
     if not eom.initial_momenta:
         return "\n".join(header + ["    return None"])
     n = len(eom.coordinate_names)
-    writer = _KernelWriter(eom)
+    writer = KernelWriter(eom)
     # The momenta expressions use the rate symbols q_dot; load them from x[n + i].
     import symengine as se
 
