@@ -12,8 +12,8 @@ beside the generated module as ``<module>.<kernel>.native``:
 written to a private temporary file and renamed into place (atomic: processes writing the
 same entry at once leave one whole file). ``key`` covers the module's text (its SHA-256,
 which covers the whole model), the kernel's name, mechc's own source (``generator_digest``:
-every file of the package, the translator among them), and the toolchain (``native_loader.toolchain``: the versions of numba and
-llvmlite, the host triple, CPU and features, the ``NUMBA_*`` settings). A file is loaded
+every file of the package, the translator among them), and the toolchain
+(``native_loader.toolchain``: the versions of numba and llvmlite, the host triple, CPU and features, the ``NUMBA_*`` settings). A file is loaded
 only if ``trust.file_problem`` accepts it and its key and checksum match; otherwise it is
 removed (with a warning) and the kernel compiled again. A cached kernel is loaded with
 llvmlite alone (``native_loader.py``): a warm run imports no numba. The integrator drivers'
@@ -39,7 +39,6 @@ MAGIC = b"MECHC-NATIVE 2 "
 MAX_OBJECT_BYTES = 512 * 1024 * 1024
 _LOCK = threading.RLock()
 _LOADED: dict[str, object] = {}  # symbol -> MachineCode: each kernel linked once per process
-_HERE = Path(__file__).resolve().parent
 
 
 @functools.lru_cache(maxsize=1)
