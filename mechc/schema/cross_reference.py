@@ -20,9 +20,10 @@ from .expression_checks import ExpressionChecks, parameter_defaults
 from .expressions import ExpressionReader
 from .dynamics import Constraint, Dynamics, assemble_dynamics, refuse_combinations
 from .hamiltonian_sections import read_hamiltonian_sections, visible_names
+from .bodies_section import read_mechanism
 from .initial_values import InitialValues, read_initial_values
 from .mass_properties import refuse_impossible_mass_properties
-from .mechanism import Mechanism, has_spherical_joint, read_mechanism
+from .mechanism import Mechanism, has_spherical_joint
 from .navigation import read_navigation
 from .names import KIND, NAMED_SECTIONS, RATE_SUFFIX, article, did_you_mean, name_problem, rate_name
 from .constraints import read_constraints
