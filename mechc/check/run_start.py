@@ -67,7 +67,7 @@ def check_mass_properties(compiled, parameters: np.ndarray, x0: np.ndarray) -> N
 def check_vehicle_mass(compiled, parameters: np.ndarray) -> None:
     """A located ``ModelError`` when the vehicle's mass properties are impossible at this run's ``parameters``."""
     from ..schema.mass_properties import numeric_values
-    from ..schema.vehicle_section import vehicle_mass_problems
+    from ..schema.vehicle_mass import vehicle_mass_problems
 
     model = compiled.model
     known = dict(zip(compiled.parameter_names, (float(v) for v in parameters)))

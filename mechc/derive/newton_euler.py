@@ -29,7 +29,7 @@ from ..kinematics import quaternion
 from ..kinematics.vehicle_matrices import (
     added_mass_coriolis, euler_kinematics, is_skew_symmetric, restrict, rigid_body_coriolis, rigid_body_mass,
 )  # fmt: skip
-from ..schema.vehicle_section import EULER, QUATERNION, VELOCITIES
+from ..schema.vehicle_states import EULER, QUATERNION, VELOCITIES
 from ..system.internal_symbols import internal_symbol
 from ..system.rigid_bodies import euler_singularity_stops
 from ..system.vehicle_system import VehicleSystem

@@ -24,7 +24,7 @@ from typing import Any, Sequence
 import symengine as se
 
 from ..kinematics._linear import cross
-from ..schema.vehicle_section import AXES, VELOCITIES
+from ..schema.vehicle_states import AXES, VELOCITIES
 
 ZERO = se.Integer(0)
 

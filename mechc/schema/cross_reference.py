@@ -30,7 +30,8 @@ from .constraints import read_constraints
 from .stop_conditions import read_stop_conditions
 from .sweep_section import check_sweep_section
 from .tables import read_tables
-from .vehicle_section import read_vehicle, refuse_vehicle_name_collisions, vehicle_names
+from .vehicle_section import read_vehicle
+from .vehicle_states import refuse_vehicle_name_collisions, vehicle_names
 from .valid_model import StopCondition
 
 

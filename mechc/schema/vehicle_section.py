@@ -1,22 +1,12 @@
 """The `vehicle:` section read and checked: states, DOF set, force blocks, and its mass at numbers.
 
 A vehicle's state is η (NED position and attitude) and ν (body-fixed velocities), named as in
-the notes' Table 2.1 and Example 8:
-
-=========================  ===========================================  ====================
-DOF (velocities)           η                                            name
-=========================  ===========================================  ====================
-u, v, w, p, q, r           x, y, z and qw, qx, qy, qz (or phi, theta,   6-DOF
-                           psi with ``attitude: euler``)
-u, v, p, r                 x, y, phi, psi (w = q = 0, z = θ = 0)        4-DOF (Example 8)
-u, v, r                    x, y, psi                                    3-DOF horizontal
-=========================  ===========================================  ====================
-
-Every state is a name in expressions; with a quaternion attitude, `phi`, `theta` and `psi` are
-also names (the ZYX angles of q, eq. 2.64), as they are logged. The mass properties and M_A are
+the notes' Table 2.1 and Example 8 (``vehicle_states.py``); its actuators are first-order lags
+(``vehicle_actuators.py``). The mass properties and M_A are
 constants (parameters and definitions of parameters only) and are checked at the default
-parameters: m > 0, I_C physical (triangle inequality, 6-DOF), M_RB (3.79) on the DOF and the
-symmetric part of M_RB + M_A positive definite. Pure Python: `mechc validate` stays light.
+parameters (``vehicle_mass.py``): m > 0, I_C physical (triangle inequality, 6-DOF), M_RB (3.79)
+on the DOF and the symmetric part of M_RB + M_A positive definite. Pure Python: `mechc validate`
+stays light.
 """
 
 from __future__ import annotations
@@ -28,47 +18,21 @@ from typing import Any
 from ..errors import Diagnostic
 from ..expr import Expression
 from .expressions import ExpressionReader
-from .mass_properties import _evaluate, _to_centre_of_mass, inertia_problem, numeric_values, parameter_defaults
-from .names import KIND, NAMED_SECTIONS, article, name_problem
+from .vehicle_actuators import Actuator, read_actuators, refuse_impossible_actuators
+from .vehicle_mass import refuse_impossible_vehicle_mass
+from .vehicle_states import AXES, AXIS_OF, DOF_SETS, VELOCITIES, initial_names, vehicle_dof, vehicle_positions
 
-VELOCITIES = ("u", "v", "w", "p", "q", "r")
-AXES = ("X", "Y", "Z", "K", "M", "N")
-AXIS_OF = dict(zip(AXES, VELOCITIES))
-EULER = ("phi", "theta", "psi")
-QUATERNION = ("qw", "qx", "qy", "qz")
-DOF_SETS: dict[tuple[str, ...], tuple[str, tuple[str, ...]]] = {
-    VELOCITIES: ("6-DOF", ("x", "y", "z")),
-    ("u", "v", "p", "r"): ("4-DOF surge-sway-roll-yaw", ("x", "y", "phi", "psi")),
-    ("u", "v", "r"): ("3-DOF horizontal", ("x", "y", "psi")),
-}
+# The names this module defined before they moved, still importable from here (the documented entry point).
+from .vehicle_mass import vehicle_mass_problems as vehicle_mass_problems
+from .vehicle_states import (EULER as EULER, FLOW_NAMES as FLOW_NAMES, QUATERNION as QUATERNION,
+                             STATE_MEANING as STATE_MEANING, actuator_names as actuator_names,
+                             refuse_vehicle_name_collisions as refuse_vehicle_name_collisions,
+                             vehicle_names as vehicle_names)  # fmt: skip
+
 # |cos θ| below this stops a 6-DOF Euler-angle vehicle (the value of the bodies' free joint).
 EULER_SINGULARITY_COS = 1e-3
-STATE_MEANING = {
-    "x": "the north position", "y": "the east position", "z": "the down position", "phi": "the roll angle",
-    "theta": "the pitch angle", "psi": "the yaw angle", "u": "the surge speed", "v": "the sway speed",
-    "w": "the heave speed", "p": "the roll rate", "q": "the pitch rate", "r": "the yaw rate",
-    "qw": "a quaternion component", "qx": "a quaternion component", "qy": "a quaternion component",
-    "qz": "a quaternion component",
-}  # fmt: skip
-
-FLOW_NAMES = {
-    "u_r": "the surge speed relative to the flow", "v_r": "the sway speed relative to the flow",
-    "w_r": "the heave speed relative to the flow", "V_T": "the speed relative to the flow",
-    "alpha": "the angle of attack", "beta": "the sideslip angle", "qbar": "the dynamic pressure",
-}  # fmt: skip
 
 Matrix = tuple[tuple[Expression, ...], ...]
-
-
-@dataclass(frozen=True)
-class Actuator:
-    """δ̇ = clip((clip(command, limits) − δ) / time_constant, ±rate_limit) (``vehicle_spec.ActuatorSpec``)."""
-
-    name: str
-    command: Expression
-    time_constant: Expression
-    limits: tuple[Expression, Expression] | None = None
-    rate_limit: Expression | None = None
 
 
 @dataclass(frozen=True)
@@ -121,81 +85,13 @@ def _mapping(data: Any, key: str) -> dict:
     return value if isinstance(value, dict) else {}
 
 
-def _dof(raw: dict) -> tuple[str, ...] | None:
-    dof = raw.get("dof", list(VELOCITIES))
-    if not isinstance(dof, list) or not all(isinstance(d, str) for d in dof):
-        return None
-    ordered = tuple(d for d in VELOCITIES if d in dof)
-    return ordered if ordered in DOF_SETS and len(ordered) == len(dof) else None
-
-
-def vehicle_positions(raw: dict) -> tuple[str, ...] | None:
-    """The names of η for the raw section, or None for an unsupported DOF set."""
-    dof = _dof(raw)
-    if dof is None:
-        return None
-    positions = DOF_SETS[dof][1]
-    if dof == VELOCITIES:
-        positions += QUATERNION if raw.get("attitude", "quaternion") == "quaternion" else EULER
-    return positions
-
-
-def vehicle_names(data: dict) -> dict[str, str]:
-    """Every name a vehicle adds to the expressions: state (and derived angle) -> what it is; {} without one."""
-    raw = data.get("vehicle")
-    if not isinstance(raw, dict):
-        return {}
-    positions = vehicle_positions(raw) or DOF_SETS[VELOCITIES][1] + EULER
-    dof = _dof(raw) or VELOCITIES
-    names = {n: STATE_MEANING[n] for n in positions + dof}
-    if QUATERNION[0] in positions:
-        names.update({n: STATE_MEANING[n] + " (of the quaternion)" for n in EULER})
-    if isinstance(raw.get("flow"), dict):
-        names.update(FLOW_NAMES)
-    names.update({str(a): "an actuator state" for a in _mapping(raw, "actuators") if str(a) not in names})
-    return names
-
-
-def actuator_names(data: dict) -> list[str]:
-    """The names of the vehicle's actuators (their states), in file order."""
-    return [str(a) for a in _mapping(_mapping(data, "vehicle"), "actuators")]
-
-
-def initial_names(raw: dict) -> tuple[str, ...]:
-    """The names the `initial:` mapping takes: η with Euler angles for a quaternion, then ν."""
-    positions = vehicle_positions(raw) or ()
-    if QUATERNION[0] in positions:
-        positions = positions[:3] + EULER
-    return positions + (_dof(raw) or ())
-
-
-def refuse_vehicle_name_collisions(reader: ExpressionReader, names: dict[str, set[str]]) -> None:
-    """A state of the vehicle cannot also be declared in a named section."""
-    states = vehicle_names(reader.source.data)
-    fixed = {k: v for k, v in states.items() if v != "an actuator state"}
-    for name in actuator_names(reader.source.data):
-        problem = name_problem(name)
-        if problem is None and name in fixed:
-            problem = (f"actuator `{name}` takes the name of {fixed[name]}", f"rename it, e.g. `{name}_actuator`")
-        if problem is not None:
-            reader.diagnostics.append(Diagnostic(problem[0], reader.source.key_span(("vehicle", "actuators", name)),
-                                                 problem[1]))  # fmt: skip
-    for section in NAMED_SECTIONS:
-        for name in sorted(names[section] & states.keys()):
-            reader.diagnostics.append(Diagnostic(
-                f"`{name}` is {states[name]} of the vehicle and cannot be declared as {article(KIND[section])}",
-                reader.source.key_span((section, name)),
-                f"rename the {KIND[section]}, e.g. `{name}_{KIND[section]}`",
-            ))  # fmt: skip
-
-
 def read_vehicle(reader: ExpressionReader, names: dict[str, set[str]], visible: set[str],
                  initial: dict[str, float], definitions: dict[str, Expression]) -> VehicleSection | None:  # fmt: skip
     """Parse and check the `vehicle:` section; None when a part it needs is missing or refused."""
     source = reader.source
     raw = source.data["vehicle"]
     before = len(reader.diagnostics)
-    dof = _dof(raw)
+    dof = vehicle_dof(raw)
     if dof is None:
         given = raw.get("dof")
         reader.diagnostics.append(Diagnostic(
@@ -307,26 +203,7 @@ def read_vehicle(reader: ExpressionReader, names: dict[str, set[str]], visible: 
         force = vector((*loc, "point_forces", name, "force"), spec.get("force"), visible)
         if position is not None and force is not None:
             points.append(PointForce(str(name), position, force))
-    actuators = []
-    for name, spec in _mapping(raw, "actuators").items():
-        spec = spec if isinstance(spec, dict) else {}
-        a_loc = (*loc, "actuators", name)
-        command = expression((*a_loc, "command"), spec.get("command"), visible)
-        time_constant = expression((*a_loc, "time_constant"), spec.get("time_constant"), constant)
-        limits = spec.get("limits")
-        bounds = None
-        if isinstance(limits, list):
-            if len(limits) != 2:
-                reader.diagnostics.append(Diagnostic(
-                    f"`limits` takes two values [lowest, highest], got {len(limits)}", source.span((*a_loc, "limits")),
-                    "write e.g. `limits: [-0.6, 0.6]`",
-                ))  # fmt: skip
-            else:
-                bounds = tuple(expression((*a_loc, "limits", k), c, constant) for k, c in enumerate(limits))
-                bounds = bounds if None not in bounds else None
-        rate = expression((*a_loc, "rate_limit"), spec.get("rate_limit"), constant)
-        if command is not None and time_constant is not None:
-            actuators.append(Actuator(str(name), command, time_constant, bounds, rate))
+    actuators = read_actuators(reader, _mapping(raw, "actuators"), expression, visible, constant)
     flow = _mapping(raw, "flow")
     density = expression((*loc, "flow", "density"), flow.get("density"), constant) if flow else None
     flow_velocity = vector((*loc, "flow", "velocity"), flow.get("velocity", [0.0, 0.0, 0.0]), constant) if flow else None
@@ -350,8 +227,8 @@ def read_vehicle(reader: ExpressionReader, names: dict[str, set[str]], visible: 
         metacentric_heights=(gm_t, gm_l) if gm_t is not None or gm_l is not None else None, point_forces=tuple(points), actuators=tuple(actuators),
         flow_density=density, flow_velocity=flow_velocity,
     )  # fmt: skip
-    _refuse_impossible_mass(reader, section, definitions)
-    _refuse_nonpositive(reader, section, definitions)
+    refuse_impossible_vehicle_mass(reader, section, definitions)
+    refuse_impossible_actuators(reader, section, definitions)
     _refuse_singular_start(reader, section)
     return section if len(reader.diagnostics) == before else None
 
@@ -377,98 +254,3 @@ def _refuse_singular_start(reader: ExpressionReader, section: VehicleSection) ->
             reader.source.span(("vehicle", "initial", "theta")),
             "use the default `attitude: quaternion`, or start away from theta = +-pi/2",
         ))  # fmt: skip
-
-
-def _refuse_nonpositive(reader: ExpressionReader, section: VehicleSection, definitions) -> None:
-    """An actuator's time constant and rate limit are > 0, its limits ordered, at the default parameters."""
-    values = numeric_values(parameter_defaults(reader.source.data), (definitions,))
-    for actuator in section.actuators:
-        loc = ("vehicle", "actuators", actuator.name)
-        for key, value in (("time_constant", actuator.time_constant), ("rate_limit", actuator.rate_limit)):
-            number = _evaluate(value, values) if value is not None else None
-            if number is not None and not number > 0:
-                reader.diagnostics.append(Diagnostic(
-                    f"the `{key}` of actuator `{actuator.name}` must be > 0, got {number:g}",
-                    reader.source.span((*loc, key)), "a first-order lag needs T > 0 (a rate limit, a positive rate)",
-                ))  # fmt: skip
-        if actuator.limits is not None:
-            low, high = (_evaluate(b, values) for b in actuator.limits)
-            if low is not None and high is not None and not low < high:
-                reader.diagnostics.append(Diagnostic(
-                    f"the `limits` of actuator `{actuator.name}` must be [lowest, highest] with lowest < highest, "
-                    f"got [{low:g}, {high:g}]", reader.source.span((*loc, "limits")), "swap them, or widen the range",
-                ))  # fmt: skip
-
-
-def _refuse_impossible_mass(reader: ExpressionReader, section: VehicleSection, definitions) -> None:
-    """Validation: ``vehicle_mass_problems`` at the default parameters, each at its field."""
-    values = numeric_values(parameter_defaults(reader.source.data), (definitions,))
-    for loc, message, hint in vehicle_mass_problems(section, values):
-        reader.diagnostics.append(Diagnostic(message, reader.source.span(loc), hint))
-
-
-def vehicle_mass_problems(section: VehicleSection, values) -> list[tuple[tuple, str, str]]:
-    """(loc, message, hint) when m ≤ 0, I_C is impossible (6-DOF), or M_RB or sym(M_RB + M_A) on the DOF is not
-    positive definite with the parameter (and definition) ``values``; [] when they hold or cannot be evaluated."""
-    number = lambda e: _evaluate(e, values)  # noqa: E731
-    loc = ("vehicle",)
-    m = number(section.mass)
-    r = [number(c) for c in section.centre_of_mass]
-    inertia = [[number(e) for e in row] for row in section.inertia]
-    if m is None or None in r or any(None in row for row in inertia):
-        return []  # depends on something without a value; reported elsewhere
-    if not m > 0:
-        return [((*loc, "mass"), f"the vehicle's mass must be > 0, got {m:g}", "give the mass in kg")]
-    if any(abs(inertia[i][j] - inertia[j][i]) > 1e-12 * (1 + abs(inertia[i][j])) for i in range(3) for j in range(3)):
-        return [((*loc, "inertia"), "the inertia matrix must be symmetric", "write I_xy in both (1, 2) and (2, 1), and so on")]
-    if section.inertia_about == "reference_point":
-        inertia_c, moved = _to_centre_of_mass(inertia, m, r)
-        inertia_b = inertia
-    else:
-        inertia_c, moved = inertia, 0.0
-        inertia_b = [[inertia[i][j] - m * (r[i] * r[j] - (sum(c * c for c in r) if i == j else 0.0))
-                      for j in range(3)] for i in range(3)]  # fmt: skip
-    if section.dof == VELOCITIES:
-        problem = inertia_problem(inertia_c, moved)
-        if problem is not None:
-            return [((*loc, "inertia"), "the vehicle's inertia about its centre of mass " + problem[0], problem[1])]
-    axes = [VELOCITIES.index(d) for d in section.dof]
-    rigid = _rigid_body_mass(m, r, inertia_b)
-    M = [[rigid[i][j] for j in axes] for i in axes]
-    if not _positive_definite(M):
-        return [((*loc, "inertia"),
-                 f"M_RB (eq. 3.79) on the DOF {', '.join(section.dof)} is not positive definite",
-                 "each moment about B of a DOF must exceed m times the squared offset of C from that axis: "
-                 "check the inertia and `centre_of_mass`")]  # fmt: skip
-    if section.added_mass is not None:
-        added = [[number(e) for e in row] for row in section.added_mass]
-        if any(None in row for row in added):
-            return []
-        total = [[M[i][j] + (added[i][j] + added[j][i]) / 2 for j in range(len(M))] for i in range(len(M))]
-        if not _positive_definite(total):
-            return [((*loc, "added_mass", "matrix"), "M_RB + M_A is not positive definite (its symmetric part)",
-                     "M_A = -[X_udot ...] has positive diagonal entries for a body in a fluid: check the signs")]
-    return []
-
-
-def _rigid_body_mass(m: float, r: list[float], inertia_b: list[list[float]]) -> list[list[float]]:
-    """M_RB (3.79) at numbers."""
-    S = [[0.0, -r[2], r[1]], [r[2], 0.0, -r[0]], [-r[1], r[0], 0.0]]
-    top = [[m if i == j else 0.0 for j in range(3)] + [-m * S[i][j] for j in range(3)] for i in range(3)]
-    bottom = [[m * S[i][j] for j in range(3)] + list(inertia_b[i]) for i in range(3)]
-    return top + bottom
-
-
-def _positive_definite(A: list[list[float]]) -> bool:
-    """Cholesky of a small symmetric matrix succeeds with pivots above round-off of its size."""
-    n = len(A)
-    scale = max((abs(x) for row in A for x in row), default=0.0)
-    L = [[0.0] * n for _ in range(n)]
-    for j in range(n):
-        d = A[j][j] - sum(L[j][k] ** 2 for k in range(j))
-        if not d > 1e-12 * scale:
-            return False
-        L[j][j] = math.sqrt(d)
-        for i in range(j + 1, n):
-            L[i][j] = (A[i][j] - sum(L[i][k] * L[j][k] for k in range(j))) / L[j][j]
-    return True

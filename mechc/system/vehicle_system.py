@@ -18,7 +18,7 @@ from ..expr.symbolic import to_symengine
 from ..kinematics import quaternion
 from ..kinematics.rotation import zyx
 from ..kinematics.vehicle_matrices import zyx_of_quaternion
-from ..schema.vehicle_section import EULER, QUATERNION, VELOCITIES
+from ..schema.vehicle_states import EULER, QUATERNION, VELOCITIES
 from .mechanical_system import StopExpression
 
 
