@@ -13,7 +13,7 @@ from typer.testing import CliRunner
 from mechc.cli import app
 from mechc.schema.integrators import INTEGRATORS, NAMES
 from mechc.schema.json_schema import SCHEMA_FILE_NAME
-from mechc.schema.model import SimulateSpec
+from mechc.schema.simulate_spec import SimulateSpec
 from mechc.schema.valid_model import SimulationSettings
 from mechc.simulate.integrators.names import registered_integrators
 

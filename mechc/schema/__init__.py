@@ -17,8 +17,8 @@ _WHERE = {
     "LagrangianSpec": "model",
     "ModelSpec": "model",
     "ParameterSpec": "model",
-    "SimulateSpec": "model",
-    "StopConditionSpec": "model",
+    "SimulateSpec": "simulate_spec",
+    "StopConditionSpec": "simulate_spec",
     "rate_name": "names",
     "validate": "validate",
     "Coordinate": "valid_model",
@@ -36,9 +36,9 @@ if TYPE_CHECKING:  # pragma: no cover
     from .model import LagrangianSpec as LagrangianSpec
     from .model import ModelSpec as ModelSpec
     from .model import ParameterSpec as ParameterSpec
-    from .model import SimulateSpec as SimulateSpec
-    from .model import StopConditionSpec as StopConditionSpec
     from .names import rate_name as rate_name
+    from .simulate_spec import SimulateSpec as SimulateSpec
+    from .simulate_spec import StopConditionSpec as StopConditionSpec
     from .valid_model import Coordinate as Coordinate
     from .valid_model import Parameter as Parameter
     from .valid_model import SimulationSettings as SimulationSettings

@@ -11,7 +11,7 @@ from typing import Annotated, Literal, Union
 
 from pydantic import Discriminator, Field, Tag
 
-from .model import Description, Expression, _Spec
+from .field_types import Description, Expression, _Spec
 
 _KINEMATIC = "Expressions of parameters, coordinates and `t` (no rates)."
 

@@ -12,7 +12,7 @@ from typing import Annotated, Literal, Union
 from pydantic import Discriminator, Field, Tag
 
 from ..summaries.spec import SummarySpec
-from .model import Description, Expression, Number, Positive, _Spec, _form
+from .field_types import Description, Expression, Number, Positive, _Spec, _form
 
 NonNegative = Annotated[float, Field(strict=True, allow_inf_nan=False, ge=0)]
 DEFAULT_POWER_RESIDUAL = 1e-6

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pydantic import Field
 
-from .model import _Spec
+from .field_types import _Spec
 
 
 class GeodeticOriginSpec(_Spec):

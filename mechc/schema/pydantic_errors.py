@@ -16,9 +16,9 @@ from pydantic import BaseModel, ValidationError
 from ..errors import Diagnostic
 from ..source import SourceDocument
 from .locate import dotted, missing_span, split_loc, subject
-from .model import (CoordinateSpec, LagrangianSpec, ModelSpec, OutputSpec, ParameterSpec, SimulateSpec,
-                    StopConditionSpec)
+from .model import CoordinateSpec, LagrangianSpec, ModelSpec, OutputSpec, ParameterSpec
 from .names import did_you_mean
+from .simulate_spec import SimulateSpec, StopConditionSpec
 
 _EXPECTED = {
     "float_type": "a number",

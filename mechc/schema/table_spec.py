@@ -11,7 +11,7 @@ from typing import Any, Literal, Union
 
 from pydantic import Field
 
-from .model import Description, Expression, _Spec
+from .field_types import Description, Expression, _Spec
 
 
 class TableSpec(_Spec):

@@ -10,7 +10,7 @@ from typing import Literal, Union
 
 from pydantic import Field
 
-from .model import Description, Expression, InitialValue, Matrix, _Spec
+from .field_types import Description, Expression, InitialValue, Matrix, _Spec
 
 VELOCITY = Literal["u", "v", "w", "p", "q", "r"]
 AXIS = Literal["X", "Y", "Z", "K", "M", "N"]

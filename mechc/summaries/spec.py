@@ -11,7 +11,7 @@ from typing import Annotated, Any
 
 from pydantic import Field, WithJsonSchema
 
-from ..schema.model import Expression, _Spec
+from ..schema.field_types import Expression, _Spec
 from .reductions import reduction_schema
 
 Reduction = Annotated[Any, WithJsonSchema(reduction_schema())]
