@@ -18,7 +18,7 @@ from .dependencies import find_cycles, topological_order
 from .derived_quantities import refuse_derived_quantity_names
 from .expression_checks import ExpressionChecks, parameter_defaults
 from .expressions import ExpressionReader
-from .dynamics import Constraint, Dynamics, assemble_dynamics, refuse_combinations
+from .dynamics import Constraint, Dynamics, assemble_dynamics
 from .hamiltonian_sections import read_hamiltonian_sections, visible_names
 from .bodies_section import read_mechanism
 from .initial_values import InitialValues, read_initial_values
@@ -27,6 +27,7 @@ from .mechanism import Mechanism, has_spherical_joint
 from .navigation import read_navigation
 from .names import KIND, NAMED_SECTIONS, RATE_SUFFIX, article, did_you_mean, name_problem, rate_name
 from .constraints import read_constraints
+from .section_combinations import refuse_combinations
 from .stop_conditions import read_stop_conditions
 from .sweep_section import check_sweep_section
 from .tables import read_tables

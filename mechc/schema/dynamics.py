@@ -21,7 +21,8 @@ kind                what it is                                                  
 Constraints are a field of the two Lagrangian kinds only, and a controller is the
 ``ida_pbc`` wrapper of its plant, so a combination the table refuses cannot be built:
 the wrappers check their plant at construction. The located error a user sees for each
-refused combination comes earlier, from ``refuse_combinations`` on the file's sections.
+refused combination comes earlier, from ``refuse_combinations`` on the file's sections
+(``section_combinations.py``).
 A Newton–Euler vehicle (state η, ν with η̇ = J(η) ν) is the ``vehicle`` spec and its row
 of the dispatch table.
 """
@@ -32,14 +33,14 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any, Literal, Union
 
-from ..errors import Diagnostic
 from ..expr import Expression
-from .expressions import ExpressionReader
-from .mechanism import has_spherical_joint
 from .hamiltonian_sections import HamiltonianSection, HamiltonianSections, IdaPbcSection, PortHamiltonianSection
+from .section_combinations import ENERGY_SOURCES, has_bodies
+
+# Defined in section_combinations.py, still importable from here (the documented entry point).
+from .section_combinations import refuse_combinations as refuse_combinations
 
 KINDS = ("lagrangian", "bodies", "hamiltonian", "legendre", "port_hamiltonian", "ida_pbc", "vehicle")
-ENERGY_SOURCES = ("lagrangian", "hamiltonian", "port_hamiltonian", "vehicle")
 
 
 @dataclass(frozen=True)
@@ -196,7 +197,7 @@ def assemble_dynamics(
         dynamics = Hamiltonian(sections.hamiltonian, dict(forces)) if sections.hamiltonian is not None else None
     else:
         energy = LagrangianEnergy(energies.get("kinetic"), energies.get("potential"), energies.get("L"))
-        if _has_bodies(data):
+        if has_bodies(data):
             dynamics = Bodies(mechanism, energy, dict(forces), constraints) if mechanism is not None else None
         else:
             dynamics = Lagrangian(energy, dict(forces), constraints)
@@ -205,120 +206,3 @@ def assemble_dynamics(
     if dynamics is not None and isinstance(data.get("controller"), dict):
         dynamics = IdaPbc(dynamics, sections.ida_pbc) if sections.ida_pbc is not None else None
     return dynamics
-
-
-def refuse_combinations(reader: ExpressionReader) -> bool:
-    """Report every combination of sections that no dynamics spec can hold; True when there is none.
-
-    The refusals: one energy source (`lagrangian`, `hamiltonian`, `port_hamiltonian`) and
-    coordinates except for `port_hamiltonian` (which has states); `bodies` derive a
-    Lagrangian; `formulation: hamiltonian` transforms a Lagrangian; constraints only on a
-    Lagrangian kind without controller or Legendre transform; a controller not on a
-    port-Hamiltonian model, and `H_d` only on a `hamiltonian` plant.
-    """
-    before = len(reader.diagnostics)
-    data = reader.source.data
-    given = [key for key in ENERGY_SOURCES if data.get(key) is not None]
-    _refuse_energy_sources(reader, given)
-    if data.get("formulation", "lagrange") == "hamiltonian" and "lagrangian" not in given and given:
-        reader.diagnostics.append(Diagnostic(
-            f"`formulation: hamiltonian` applies to a `lagrangian` model; this model has `{given[0]}`",
-            reader.source.span(("formulation",)),
-            "remove `formulation:` (a `hamiltonian` model is already in (q, p))",
-        ))  # fmt: skip
-    if isinstance(data.get("constraints"), list) and data["constraints"]:
-        _refuse_constraints(reader)
-    if isinstance(data.get("controller"), dict):
-        _refuse_controller(reader)
-    return len(reader.diagnostics) == before
-
-
-def _has_bodies(data: dict) -> bool:
-    return isinstance(data.get("bodies"), dict) and bool(data["bodies"])
-
-
-def _mapping(data: Any, key: str) -> dict:
-    value = data.get(key) if isinstance(data, dict) else None
-    return value if isinstance(value, dict) else {}
-
-
-def _refuse_energy_sources(reader: ExpressionReader, given: list[str]) -> None:
-    source, data = reader.source, reader.source.data
-    if given and given[0] != "lagrangian" and _has_bodies(data):
-        reader.diagnostics.append(Diagnostic(
-            f"`bodies` derive a Lagrangian; they do not combine with `{given[0]}`", source.key_span((given[0],)),
-            f"remove `{given[0]}`, or describe the system without `bodies`",
-        ))  # fmt: skip
-    if not given and not data.get("bodies"):
-        reader.diagnostics.append(Diagnostic(
-            "missing required field `lagrangian`", source.span(()),
-            "add `lagrangian:` with `kinetic:` and `potential:`, or with `L:` (or describe `bodies`)",
-        ))  # fmt: skip
-    for extra in given[1:]:
-        reader.diagnostics.append(Diagnostic(
-            f"give one energy source: `{given[0]}` or `{extra}`, not both", source.key_span((extra,)),
-            "a model has exactly one of `lagrangian`, `hamiltonian`, `port_hamiltonian` and `vehicle`",
-        ))  # fmt: skip
-    if "vehicle" in given:
-        if "coordinates" in data:
-            reader.diagnostics.append(Diagnostic(
-                "a vehicle model has the states η and ν of its `vehicle:` section, not `coordinates`",
-                source.key_span(("coordinates",)), "remove `coordinates:`; give initial values in `vehicle: initial:`",
-            ))  # fmt: skip
-    elif "port_hamiltonian" in given:
-        if _mapping(data, "coordinates"):
-            reader.diagnostics.append(Diagnostic(
-                "a port-Hamiltonian model has `states`, not `coordinates`", source.key_span(("coordinates",)),
-                "move the coordinates into `port_hamiltonian: states:` with their initial values",
-            ))  # fmt: skip
-    elif "coordinates" not in data and not has_spherical_joint(data):
-        reader.diagnostics.append(Diagnostic(
-            "missing required field `coordinates`", source.span(()),
-            "add e.g. `coordinates: {x: {initial: 0.0, rate: 0.0}}`",
-        ))  # fmt: skip
-
-
-_WITHOUT_CONSTRAINTS = {
-    "hamiltonian": "a `hamiltonian` model",
-    "port_hamiltonian": "a `port_hamiltonian` model",
-    "controller": "a `controller`",
-    "vehicle": "a `vehicle`",
-}
-
-
-def _refuse_constraints(reader: ExpressionReader) -> None:
-    """Constraints enter through the multipliers of Lagrange's equations (4.87) only."""
-    data = reader.source.data
-    present = [what for key, what in _WITHOUT_CONSTRAINTS.items() if data.get(key) is not None]
-    if data.get("formulation") == "hamiltonian":
-        present.append("`formulation: hamiltonian`")
-    for what in present:
-        reader.diagnostics.append(Diagnostic(
-            f"constraints work with Lagrangian models only; they cannot be combined with {what}",
-            reader.source.key_span(("constraints",)),
-            "eliminate the constraints with independent coordinates, or model the system with `lagrangian` "
-            "(or `bodies`) without a controller",
-        ))  # fmt: skip
-
-
-def _refuse_controller(reader: ExpressionReader) -> None:
-    """IDA-PBC is written for the mechanical form (4.190); `H_d` replaces the whole H of a `hamiltonian` plant."""
-    source, data = reader.source, reader.source.data
-    if data.get("port_hamiltonian") is not None:
-        reader.diagnostics.append(Diagnostic(
-            "IDA-PBC here is for the mechanical form (4.190): give the plant as `hamiltonian` or `lagrangian`",
-            source.key_span(("controller",)), "write the plant with coordinates and `hamiltonian: H:`",
-        ))  # fmt: skip
-        return
-    if data.get("vehicle") is not None:
-        reader.diagnostics.append(Diagnostic(
-            "IDA-PBC is not available for a `vehicle`", source.key_span(("controller",)),
-            "write the control law in `vehicle: forces:` (or `point_forces:`)",
-        ))  # fmt: skip
-        return
-    loc = ("controller", "ida_pbc")
-    if _mapping(_mapping(data, "controller"), "ida_pbc").get("H_d") is not None and data.get("hamiltonian") is None:
-        reader.diagnostics.append(Diagnostic(
-            "`H_d` needs a `hamiltonian` plant; a `lagrangian` plant takes `V_d`", source.key_span((*loc, "H_d")),
-            "write `V_d:` (the desired potential energy)",
-        ))  # fmt: skip
