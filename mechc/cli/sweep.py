@@ -12,6 +12,7 @@ from ..errors import MechcError
 from ..schema.integrators import help_text as integrator_help
 from ._report import StageTimer, console, fail, print_warnings
 from ._signals import interrupted_exit_code
+from .run_progress import RunProgress
 
 RRD_RUNS = 10
 """Runs overlaid in --out-rrd unless --rrd-runs chooses them: the first ten."""
@@ -189,7 +190,7 @@ def _execute(session, timer, out_console, out, trajectories, out_rrd, rrd_runs, 
     wants = (lambda k: (dataset is not None and (keep_set is None or k in keep_set)) or k in chosen_rrd)
     interrupted = False
     with timer.stage("sweep", f"running {plan.runs:,} runs") as stage:
-        progress = _Progress(out_console, plan.runs, quiet)
+        progress = RunProgress(out_console, plan.runs, quiet)
         if dask is not None:
             from ..sweep.distributed import client_for, run_on_dask
 
@@ -255,37 +256,6 @@ def _metadata(session) -> dict[str, str]:
     compiled = session.compiled
     return {"mechc_version": __version__, "model": compiled.name, "content_hash": compiled.content_hash,
             "sweep": json.dumps(session.description, sort_keys=True, default=str)}  # fmt: skip
-
-
-class _Progress:
-    """A rich progress bar on stderr with runs/s and the time left (silent with --quiet or off a terminal)."""
-
-    def __init__(self, out_console, total: int, quiet: bool):
-        self.total = total
-        self.bar = None
-        if not quiet:
-            from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
-
-            from ._report import error_console
-
-            self.bar = Progress(TextColumn("runs"), BarColumn(), MofNCompleteColumn(),
-                                TextColumn("{task.fields[rate]} runs/s"),
-                                TimeRemainingColumn(), console=error_console(), transient=True)  # fmt: skip
-            self.task = self.bar.add_task("runs", total=total, rate="-")
-
-    def __enter__(self):
-        if self.bar is not None:
-            self.bar.start()
-        return self
-
-    def __exit__(self, *exc) -> None:
-        if self.bar is not None:
-            self.bar.stop()
-
-    def update(self, done: int, total: int) -> None:
-        if self.bar is not None:
-            speed = self.bar.tasks[0].speed
-            self.bar.update(self.task, completed=done, rate=f"{speed:,.0f}" if speed else "-")
 
 
 def _summary(out, table, written, interrupted) -> None:
