@@ -9,8 +9,8 @@ of the payload) and read back by ``object_cache.read_entry`` (trust checks; a tr
 edited or foreign file is removed with a warning and the kernel compiled again). Its key
 covers the module's SHA-256 (the whole model), the kernel's name, mechc's own source
 (``generator_digest``: every file of the package, what numba compiles the kernel with among
-them: ``stack_array.py``, ``scalar_typing.py``, ``lazy_jit.py``) and the toolchain (``native_loader.toolchain``). One
-process compiles while others wait on the kernel's file lock (``file_lock.py``) and then
+them: ``stack_array.py``, ``scalar_typing.py``, ``lazy_jit.py``) and the toolchain
+(``native_loader.toolchain``). One process compiles while others wait on the kernel's file lock (``file_lock.py``) and then
 load what it wrote.
 
 Only machine code that allocates nothing is kept: it must call none of numba's runtime
@@ -29,7 +29,6 @@ import json
 import threading
 from pathlib import Path
 
-_HERE = Path(__file__).resolve().parent
 _LOCK = threading.Lock()
 _LOADED: dict[str, object] = {}  # key -> MachineCode: each kept kernel linked once per process
 # numba's runtime functions that allocate (they need its memory system, which only numba initialises).
@@ -39,9 +38,8 @@ _ALLOCATORS = ("NRT_Allocate", "NRT_MemInfo_alloc", "NRT_MemInfo_new", "NRT_MemI
 
 def entry_key(module_sha256: str, kernel: str) -> str:
     """The key of a kept cfunc kernel's object code (see the module docstring)."""
-    from .native_loader import toolchain
-
     from .generator_digest import generator_digest
+    from .native_loader import toolchain
 
     parts = [module_sha256, kernel, "numba cfunc", generator_digest(), list(toolchain())]
     return hashlib.sha256(json.dumps(parts).encode()).hexdigest()

@@ -31,7 +31,6 @@ import time
 from pathlib import Path
 from types import ModuleType
 
-
 from .kernel_abi import KERNEL_NAMES, OBSERVE_KERNEL, signature_of
 from .kernel_calls import KernelCalls
 from .llvm_kernel import Unsupported, check, translate

@@ -13,11 +13,12 @@ written to a private temporary file and renamed into place (atomic: processes wr
 same entry at once leave one whole file). ``key`` covers the module's text (its SHA-256,
 which covers the whole model), the kernel's name, mechc's own source (``generator_digest``:
 every file of the package, the translator among them), and the toolchain
-(``native_loader.toolchain``: the versions of numba and llvmlite, the host triple, CPU and features, the ``NUMBA_*`` settings). A file is loaded
-only if ``trust.file_problem`` accepts it and its key and checksum match; otherwise it is
-removed (with a warning) and the kernel compiled again. A cached kernel is loaded with
-llvmlite alone (``native_loader.py``): a warm run imports no numba. The integrator drivers'
-entry points are kept in the same format (``mechc.simulate.native_driver``).
+(``native_loader.toolchain``: the versions of numba and llvmlite, the host triple, CPU and
+features, the ``NUMBA_*`` settings). A file is loaded only if ``trust.file_problem`` accepts
+it and its key and checksum match; otherwise it is removed (with a warning) and the kernel
+compiled again. A cached kernel is loaded with llvmlite alone (``native_loader.py``): a warm
+run imports no numba. The integrator drivers' entry points are kept in the same format
+(``mechc.simulate.native_driver``).
 """
 
 from __future__ import annotations

@@ -8,8 +8,9 @@ truncated, edited or foreign file removed with a warning and compiled again), re
 by the same functions as the kept cfunc kernels' (``codegen/kept_cfunc.py``). Its key
 covers the whole text of the driver module (hence every driver, step and helper), the
 entry's name and C signature, mechc's own source (``generator_digest``: every file of the
-package, so also the typing extensions and flags numba compiles the drivers with) and the toolchain (``native_loader.toolchain``:
-numba and llvmlite versions, host triple, CPU name and features, ``NUMBA_*`` settings).
+package, so also the typing extensions and flags numba compiles the drivers with) and the
+toolchain (``native_loader.toolchain``: numba and llvmlite versions, host triple, CPU name and
+features, ``NUMBA_*`` settings).
 Every later process loads it with llvmlite alone (``codegen/native_loader.py``).
 """
 
