@@ -14,9 +14,9 @@ and -j 2 at least 1.7x faster than -j 1, on this 2-core machine.
 **The bound on a warm -j 2.** Every process that checks a model must first start an
 interpreter and import the libraries a check needs (numpy, llvmlite, pyarrow, PyYAML): the
 *floor*, measured here as the least of 5 wall times of a process that does only that. With
-W the model work of a warm run (the sum of the per-model totals of ``-j 2``, whose workers
-import before their first model; two processes loading the same modules make it no smaller
-than ``-j 1``'s), no process-parallel checker, even one whose own start cost nothing, can beat ``(floor + W) / (floor + W / 2)``
+W the model work of a warm run (the sum of the per-model CPU seconds of ``-j 2``, whose
+workers import before their first model; two processes loading the same modules make it no
+smaller than ``-j 1``'s; CPU seconds, which waiting for a busy core does not inflate), no process-parallel checker, even one whose own start cost nothing, can beat ``(floor + W) / (floor + W / 2)``
 on 2 cores (Amdahl); the table prints it beside the measured figure and mechc's own start
 (``-j 1`` wall time minus W). The processes run with bytecode files written and read, as
 an installed mechc does (pip compiles them at install; ``PYTHONDONTWRITEBYTECODE`` is
@@ -84,7 +84,7 @@ def main() -> None:
             figures[f"warm_j{jobs}"] = {"least": min(runs), "median": statistics.median(runs), "runs": runs}
             figures[f"per_model_warm_j{jobs}"] = _split(report)
     figures["floor"] = _floor()
-    work = sum(m["total"] for m in figures["per_model_warm_j2"].values())  # imports done before the first model
+    work = sum(m["cpu"] for m in figures["per_model_warm_j2"].values())  # imports done before the first model
     one, two = figures["warm_j1"]["least"], figures["warm_j2"]["least"]
     figures["speedup_warm"] = one / two
     figures["work"] = work
