@@ -35,8 +35,12 @@ class EntryPoint:
 
 
 def module_name(source: str) -> str:
-    """The driver module's name: ``mechc_drivers_<first 20 hex digits of the SHA-256 of its text>``."""
-    return f"mechc_drivers_{hashlib.sha256(source.encode()).hexdigest()[:20]}"
+    """The driver module's name: ``mechc_drivers_<first 20 hex digits of the SHA-256 of its text and of
+    mechc's own source>``. Another mechc (an upgrade, an edit) names its drivers and their entries' files
+    differently, so it never meets this one's as foreign files (a warning each) and both stay usable."""
+    from ..codegen.generator_digest import generator_digest
+
+    return f"mechc_drivers_{hashlib.sha256((source + generator_digest()).encode()).hexdigest()[:20]}"
 
 
 def entry_key(source: str, name: str, kind: str) -> str:
