@@ -15,6 +15,7 @@ index, and a pattern covers the whole subtree below it.
 
 from __future__ import annotations
 
+import functools
 from typing import Any
 
 from pydantic import BaseModel
@@ -101,7 +102,19 @@ def runtime_fields(data: dict[str, Any]) -> tuple[tuple[str, ...], ...]:
 
 def is_runtime(path: tuple, patterns: tuple[tuple[str, ...], ...]) -> bool:
     """Whether the field at ``path`` lies under one of ``patterns``."""
-    return any(_covers(pattern, path) for pattern in patterns)
+    if not path:
+        return any(_covers(pattern, path) for pattern in patterns)
+    by_section = _by_first_step(patterns)
+    return any(_covers(pattern, path) for pattern in (*by_section.get(path[0], ()), *by_section.get("*", ())))
+
+
+@functools.lru_cache(maxsize=8)
+def _by_first_step(patterns: tuple[tuple[str, ...], ...]) -> dict[str, tuple[tuple[str, ...], ...]]:
+    """``patterns`` grouped by their first step: a field is tested only against its section's (and ``*``'s)."""
+    groups: dict[str, list[tuple[str, ...]]] = {}
+    for pattern in patterns:
+        groups.setdefault(pattern[0] if pattern else "*", []).append(pattern)
+    return {first: tuple(group) for first, group in groups.items()}
 
 
 def code_shaping_content(data: dict[str, Any]) -> dict[str, Any]:
