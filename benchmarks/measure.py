@@ -191,10 +191,10 @@ def cold(path: Path, cache_dir: Path, duration: float, repeats: int) -> dict:
 
 def _numba_cache_misses(compiled) -> list[str]:
     """The kernels and drivers that numba compiled in this process instead of loading from its cache."""
-    from mechc.simulate.driver_module import driver_module
+    from mechc.simulate.driver_module import _ENTRIES
 
     kernels = [n for n in ("rhs", "observe") if compiled.kernels.native(n).cache_hits == 0]
-    drivers = [n for n in ("rk4_driver", "dopri5_driver") if sum(getattr(driver_module(), n).stats.cache_misses.values())]
+    drivers = [n for n in ("rk4_driver", "dopri5_driver") if n + "_c" in _ENTRIES and not _ENTRIES[n + "_c"].from_cache]
     return kernels + drivers
 
 

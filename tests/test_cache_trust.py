@@ -37,10 +37,14 @@ run = compiled.simulate(integrator=sys.argv[2], duration=0.5, dt=0.1)
 from mechc.simulate.driver_module import entry_point
 entry = entry_point(sys.argv[2] + "_driver_c")  # from mechc's object cache, or compiled through numba here
 numba_used = "numba" in sys.modules
-driver_hits = 0
-if numba_used:
+driver_hits = driver_misses = 0
+if numba_used:  # the driver's steps and helpers: numba functions of the driver module, cache=True
+    from numba.core.registry import CPUDispatcher
     from mechc.simulate.driver_module import driver_module
-    driver_hits = sum(getattr(driver_module(), sys.argv[2] + "_driver").stats.cache_hits.values())
+    module = driver_module()
+    functions = [f for f in vars(module).values() if isinstance(f, CPUDispatcher) and f.py_func.__module__ == module.__name__]
+    driver_hits = sum(sum(f.stats.cache_hits.values()) for f in functions)
+    driver_misses = sum(sum(f.stats.cache_misses.values()) for f in functions)
 print(json.dumps({
     "warm": warm,
     "module": compiled.module.__file__,
@@ -49,7 +53,8 @@ print(json.dumps({
     "theta_end": float(run.column("theta")[-1]),
     "cache_hits": compiled.kernels.machine("rhs").cache_hits,  # the model's machine code from the cache
     "driver_from_cache": int(entry.from_cache),  # the driver's entry point from mechc's object cache
-    "driver_cache_hits": driver_hits,  # numba's cache hits of the driver, when the entry was compiled here
+    "driver_cache_hits": driver_hits,  # numba's cache hits of the driver's helpers, when its entry was compiled here
+    "driver_cache_misses": driver_misses,  # ... and what numba compiled of them instead
     "numba": numba_used,
 }))
 """
@@ -302,9 +307,10 @@ def _through_numba(cache):
 
 
 def _numba_files(cache, suffix):
-    """numba's files of the rk4 driver (the model's straight-line kernels are not numba's: object_cache.py)."""
-    files = sorted((cache / "__pycache__").glob(f"mechc_drivers_*.rk4_driver-*{suffix}"))
-    assert files, f"no {suffix} file of the rk4 driver"
+    """numba's files of the rk4 driver: of its step and helpers, which the entry calls (the model's
+    straight-line kernels are not numba's: object_cache.py; the entry is mechc's: native_driver.py)."""
+    files = sorted((cache / "__pycache__").glob(f"mechc_drivers_*-*{suffix}"))
+    assert any(".rk4_step-" in file.name for file in files), f"no {suffix} file of the rk4 step"
     return files
 
 
@@ -327,9 +333,9 @@ def test_a_planted_numba_file_is_never_loaded(warm_cache, tmp_path, suffix, how)
     assert not marker.exists(), "numba unpickled a planted file"
     assert "removed numba's cached file" in stderr and how in stderr
     assert result["rows"] == 6 and result["theta_end"] == warm_cache[1]["theta_end"]
-    assert result["driver_cache_hits"] == 0, "recompiled"
+    assert result["driver_cache_hits"] == 0 and result["driver_cache_misses"] > 0, "recompiled"
     again, _ = _probe(_through_numba(cache))
-    assert again["driver_cache_hits"] == 1
+    assert again["driver_cache_hits"] > 0 and again["driver_cache_misses"] == 0
 
 
 def test_the_planted_pickle_of_the_tests_would_run_if_trusted(warm_cache, tmp_path):
@@ -349,7 +355,7 @@ def test_group_writable_numba_files_in_a_private_directory_are_kept(warm_cache, 
     for index in _numba_files(cache, ".nbi"):
         os.chmod(index, 0o664)
     result, stderr = _probe(cache)
-    assert result["driver_cache_hits"] == 1 and "removed" not in stderr
+    assert result["driver_cache_hits"] > 0 and result["driver_cache_misses"] == 0 and "removed" not in stderr
 
 
 def test_a_planted_pycache_link_is_replaced_by_a_private_directory(warm_cache, tmp_path):
@@ -372,10 +378,10 @@ def test_numba_files_under_numba_cache_dir_are_checked_too(tmp_path):
     cache = tmp_path / "cache"
     _probe(cache, **settings)
     assert not list((cache / "__pycache__").glob("*.nbi"))
-    indexes = sorted(numba_dir.rglob("mechc_drivers_*.rk4_driver-*.nbi"))
-    assert indexes
+    indexes = sorted(numba_dir.rglob("mechc_drivers_*-*.nbi"))
+    assert any(".rk4_step-" in index.name for index in indexes)
     warm, _ = _probe(_through_numba(cache), **settings)
-    assert warm["driver_cache_hits"] == 1
+    assert warm["driver_cache_hits"] > 0 and warm["driver_cache_misses"] == 0
     marker = tmp_path / "pickle_ran"
     for planted in indexes:
         planted.write_bytes(pickle.dumps(_Planted(str(marker))))

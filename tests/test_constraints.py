@@ -276,7 +276,6 @@ def test_cli_refuses_a_violated_initial_state_and_projects_it_on_request(tmp_pat
 
 def _driver_signatures() -> int:
     """How many machine-code versions the drivers have in this process (one each: model-independent)."""
-    from mechc.simulate.driver_module import driver_module
+    from mechc.simulate.driver_module import compiled_versions
 
-    module = driver_module()
-    return sum(len(getattr(module, name).signatures) for name in dir(module) if name.endswith("_driver"))
+    return compiled_versions()

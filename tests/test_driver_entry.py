@@ -9,12 +9,13 @@ first-class function call with a null address, which the drivers never take.
 
 from __future__ import annotations
 
+import functools
 import re
 
 import numpy as np
 import pytest
 
-from mechc.simulate.driver_entry import KINDS, driver_parameters, pack
+from mechc.simulate.driver_entry import KINDS, driver_parameters, entry_source, pack
 from mechc.simulate.integrators.names import registered_integrators
 
 # Declared by every entry: numba's cfunc wrapper reports an exception of the function it wraps
@@ -30,11 +31,17 @@ EXCEPTION_PATH = {
 MATH = {"sqrt", "pow", "log10", "floor", "fabs"}
 
 
-@pytest.mark.parametrize("integrator", registered_integrators(), ids=lambda cls: cls.name)
-def test_an_entry_point_declares_no_allocation_and_no_reshape(integrator):
+@functools.lru_cache(maxsize=None)
+def _compiled(name: str):
+    """The entry point ``name`` compiled through numba in this process (whatever mechc's object cache holds)."""
     from mechc.simulate.driver_module import _compiled_cfunc
 
-    text = _compiled_cfunc(integrator.DRIVER + "_c").inspect_llvm()
+    return _compiled_cfunc(name)
+
+
+@pytest.mark.parametrize("integrator", registered_integrators(), ids=lambda cls: cls.name)
+def test_an_entry_point_declares_no_allocation_and_no_reshape(integrator):
+    text = _compiled(integrator.DRIVER + "_c").inspect_llvm()
     declared = {name for name in re.findall(r'^declare [^@]*@"?([\w.$]+)', text, re.M) if not name.startswith("llvm.")}
     assert not declared - EXCEPTION_PATH - MATH, f"{integrator.name}: {sorted(declared - EXCEPTION_PATH - MATH)}"
 
@@ -59,3 +66,59 @@ def test_pack_refuses_an_array_the_machine_code_would_misread():
         pack(("xs",), (np.zeros((3, 2)).T,))
     with pytest.raises(TypeError, match="1-D int64"):
         pack(("event_dir",), (np.zeros(2),))
+
+
+@pytest.mark.parametrize("integrator", registered_integrators(), ids=lambda cls: cls.name)
+def test_every_function_an_entry_calls_is_compiled_once(integrator):
+    """One signature per step and helper: no call passes a literal (numba compiled ``write_row`` for
+    ``Literal[int](0)`` and again for int64, ``rk4_step`` for ``Literal[bool](True)`` and for bool)."""
+    from numba.core.registry import CPUDispatcher
+
+    from mechc.codegen.lazy_jit import materialize
+    from mechc.simulate.driver_module import driver_module
+
+    _compiled(integrator.DRIVER + "_c")
+    module = materialize(driver_module())
+    for name, function in vars(module).items():
+        if isinstance(function, CPUDispatcher) and function.py_func.__module__ == module.__name__:
+            assert len(function.signatures) <= 1, f"{name}: {function.signatures}"
+
+
+def test_the_entry_is_the_driver_itself_under_its_parameters():
+    source = (
+        "@njit\n"
+        "def step(x):\n"
+        "    return 1\n\n\n"
+        "@njit\n"
+        "def demo_driver(rhs, x0, xs, h, max_steps):\n"
+        '    """Docstring."""\n'
+        "    xs[0, 0] = step(x0) * h\n"
+        "    # a comment\n"
+        "    rhs(h, address(x0), address(x0), address(x0))\n"
+    )
+    text = entry_source(source, "demo_driver")
+    assert text.startswith("@njit\ndef step(x):\n    return 1\n")  # the rest of the source stays
+    assert "def demo_driver(" not in text and "Docstring" not in text
+    entry = text[text.index("def demo_driver_c(words, numbers):") :].splitlines()
+    assert entry[2:] == [
+        "    rhs = kernel_at(words[0])",
+        "    x0 = carray(float_pointer(words[1]), (words[2],))",
+        "    xs = carray(float_pointer(words[3]), (words[4], words[5]))",
+        "    h = numbers[0]",
+        "    max_steps = words[6]",
+        "    xs[0, 0] = step(x0) * h",
+        "    # a comment",
+        "    rhs(h, address(x0), address(x0), address(x0))",
+        "    return 0",
+    ]
+    words, numbers = pack(("rhs", "x0", "xs", "h", "max_steps"), (7, np.zeros(2), np.zeros((3, 4)), 0.5, 9))
+    assert words.tolist()[2] == 2 and words.tolist()[4:] == [3, 4, 9] and numbers.tolist()[0] == 0.5
+
+
+def test_a_driver_that_returns_or_takes_the_entry_names_is_refused():
+    with pytest.raises(ValueError, match="must not return"):
+        entry_source("def demo_driver(h):\n    if h:\n        return\n    h = 1\n", "demo_driver")
+    with pytest.raises(ValueError, match="`words` and `numbers`"):
+        entry_source("def demo_driver(h):\n    words = h\n", "demo_driver")
+    with pytest.raises(ValueError, match="defines no `other_driver`"):
+        entry_source("def demo_driver(h):\n    h = 1\n", "other_driver")

@@ -50,7 +50,7 @@ def test_every_integrator_has_its_driver_in_the_driver_module():
 
     source = driver_module_source()
     for cls in registered_integrators():
-        assert re.search(rf"^def {cls.DRIVER}\(", source, re.M), cls.DRIVER
+        assert re.search(rf"^def {cls.DRIVER}_c\(words, numbers\):", source, re.M), cls.DRIVER
 
 
 def test_readme_integrator_table_lists_the_registered_names():

@@ -167,7 +167,6 @@ def test_damped_pendulum_energy_rate_matches_supplied_power(compiled_models):
 
 def _driver_signatures() -> int:
     """How many machine-code versions the drivers have in this process (one each: model-independent)."""
-    from mechc.simulate.driver_module import driver_module
+    from mechc.simulate.driver_module import compiled_versions
 
-    module = driver_module()
-    return sum(len(getattr(module, name).signatures) for name in dir(module) if name.endswith("_driver"))
+    return compiled_versions()

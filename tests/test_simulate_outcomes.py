@@ -97,14 +97,14 @@ def test_finished_run_matches_the_oscillator_and_its_energy(model):
 
 
 def test_parameter_override_changes_the_result_without_recompiling(model):
-    from mechc.simulate.driver_module import driver_module
+    from mechc.simulate.driver_module import compiled_versions
 
     simulate(model)  # compile (or load) once
-    signatures = len(driver_module().rk4_driver.signatures)
+    signatures = compiled_versions()
     slow, fast = simulate(model, parameters={"omega": 1.0}), simulate(model, parameters={"omega": 3.0})
     np.testing.assert_allclose(slow.column("q"), np.cos(slow.times), atol=1e-8)
     np.testing.assert_allclose(fast.column("q"), np.cos(3.0 * fast.times), atol=1e-6)
-    assert len(driver_module().rk4_driver.signatures) == signatures
+    assert compiled_versions() == signatures
     assert model.kernels.compile_seconds.keys() == {"rhs", "events", "observe"}  # each compiled once
 
 

@@ -9,13 +9,17 @@ import numpy as np
 from .conftest import MODELS
 
 
-def test_drivers_are_compiled_without_the_gil():
-    from mechc.simulate.driver_module import driver_module
+def test_drivers_run_without_the_gil():
+    """Each driver is machine code (its C entry point) called through a ctypes CFUNCTYPE function, which
+    releases the GIL for the call (a PYFUNCTYPE one would hold it)."""
+    import ctypes
+
+    from mechc.simulate.driver_module import entry_point
     from mechc.simulate.integrators.names import registered_integrators
 
-    module = driver_module()
     for cls in registered_integrators():
-        assert getattr(module, cls.DRIVER).targetoptions.get("nogil") is True, cls.DRIVER
+        function = entry_point(cls.DRIVER + "_c").function
+        assert not type(function)._flags_ & ctypes._FUNCFLAG_PYTHONAPI, cls.DRIVER
 
 
 def test_two_models_in_two_threads_give_the_runs_they_give_alone():

@@ -1,6 +1,6 @@
 """The C entry point of an integrator driver: machine code called with raw pointers, no numba at run time.
 
-Every driver of the driver module (``mechc.simulate.driver_module``) gets a companion
+Every driver of the driver module (``mechc.simulate.driver_module``) is compiled as
 ``<driver>_c``, a ``numba.cfunc`` of the C signature
 
     int64 <driver>_c(int64 *words, float64 *numbers)
@@ -8,10 +8,14 @@ Every driver of the driver module (``mechc.simulate.driver_module``) gets a comp
 ``words`` holds, in the order of the driver's parameters, each kernel's machine-code address
 (``kernel`` / ``observe``, the KERNEL/OBSERVE signatures of ``codegen/kernel_abi.py``), each
 array's data pointer followed by its shape (``f1``/``i1``: 1-D float64/int64, ``f2``: 2-D
-float64) and each integer; ``numbers`` holds the float arguments. The entry builds
-``carray`` views of the buffers (no reference counting: their meminfo is NULL), turns each
-address into a numba first-class function (an intrinsic: inttoptr, no Python object) and
-calls the driver itself: one implementation of every integrator, however it is reached.
+float64) and each integer; ``numbers`` holds the float arguments. The entry is the driver's
+own text (:func:`entry_source`) under a prologue that binds each parameter: ``carray`` views
+of the buffers (no reference counting: their meminfo is NULL), each address as a numba
+first-class function (an intrinsic: inttoptr, no Python object), each number. So there is
+one implementation of every integrator, typed, lowered and optimised once, in the entry; a
+driver that were a numba function of its own, called by the entry, would be compiled twice
+over (its own machine code, never run, then again inside the entry: measured, 20 % of
+a driver's compile), and numba's IR inlining of it costs more than it saves.
 The drivers allocate nothing (their scratch is the ``work`` buffer Python passes) and raise
 nothing (``error_model="numpy"``), so the entry's machine code needs none of numba's
 runtime and ``mechc.simulate.native_driver`` can run it from its object code alone.
@@ -98,34 +102,52 @@ def driver_parameters(source: str, driver: str) -> tuple[str, ...]:
     raise ValueError(f"the driver source defines no `{driver}`")
 
 
-def entry_source(driver: str, parameters: tuple[str, ...]) -> str:
-    """The text of ``<driver>_c`` (see the module docstring): a plain function, which
-    ``driver_module`` compiles as ``cfunc(ENTRY)`` when a run first needs it (a decorator
-    would compile every driver when the module is imported)."""
+def entry_source(source: str, driver: str) -> str:
+    """``source`` (an integrator's ``DRIVER_SOURCE``) with ``def driver(...)`` made its C entry ``<driver>_c``.
+
+    The entry is a plain function, which ``driver_module`` compiles as ``cfunc(ENTRY)`` when a run
+    first needs it (a decorator would compile every driver when the module is imported): the
+    prologue binds every parameter from ``words`` and ``numbers`` (module docstring), then the
+    driver's body follows as written, then ``return 0``. So a driver must not ``return`` (nor
+    name ``words`` or ``numbers``); its decorator line goes, the rest of ``source`` stays.
+    """
+    lines = source.splitlines()
+    node = next((n for n in ast.parse(source).body if isinstance(n, ast.FunctionDef) and n.name == driver), None)
+    if node is None:
+        raise ValueError(f"the driver source defines no `{driver}`")
+    if any(isinstance(inner, ast.Return) for inner in ast.walk(node)):
+        raise ValueError(f"`{driver}` must not return: its entry point returns 0 after the driver's last line")
+    if any(isinstance(inner, ast.Name) and inner.id in ("words", "numbers") for inner in ast.walk(node)):
+        raise ValueError(f"`{driver}` must not use the names `words` and `numbers`: they are its entry's parameters")
+    body = node.body
+    if isinstance(body[0], ast.Expr) and isinstance(body[0].value, ast.Constant) and len(body) > 1:
+        body = body[1:]  # the docstring
     word = number = 0
-    arguments = []
-    for name in parameters:
+    prologue = []
+    for name in (a.arg for a in node.args.args):
         kind = KINDS[name]
         if kind in ("kernel", "observe"):
-            arguments.append(f"{kind}_at(words[{word}])")
+            value = f"{kind}_at(words[{word}])"
             word += 1
         elif kind in ("f1", "i1"):
             pointer = "float_pointer" if kind == "f1" else "int_pointer"
-            arguments.append(f"carray({pointer}(words[{word}]), (words[{word + 1}],))")
+            value = f"carray({pointer}(words[{word}]), (words[{word + 1}],))"
             word += 2
         elif kind == "f2":
-            arguments.append(f"carray(float_pointer(words[{word}]), (words[{word + 1}], words[{word + 2}]))")
+            value = f"carray(float_pointer(words[{word}]), (words[{word + 1}], words[{word + 2}]))"
             word += 3
         elif kind == "i":
-            arguments.append(f"words[{word}]")
+            value = f"words[{word}]"
             word += 1
         else:
-            arguments.append(f"numbers[{number}]")
+            value = f"numbers[{number}]"
             number += 1
-    call = ",\n        ".join(arguments)
-    return (f"def {driver}{ENTRY_SUFFIX}(words, numbers):\n"
-            f'    """C entry point of `{driver}` (mechc/simulate/driver_entry.py)."""\n'
-            f"    {driver}(\n        {call},\n    )\n    return 0\n")  # fmt: skip
+        prologue.append(f"    {name} = {value}")
+    first = node.decorator_list[0].lineno if node.decorator_list else node.lineno
+    entry = [f"def {driver}{ENTRY_SUFFIX}(words, numbers):",
+             f'    """C entry point of `{driver}` (mechc/simulate/driver_entry.py): its parameters, then its body."""',
+             *prologue, *lines[body[0].lineno - 1 : node.end_lineno], "    return 0"]  # fmt: skip
+    return "\n".join(lines[: first - 1] + entry + lines[node.end_lineno :]) + "\n"
 
 
 def pack(parameters: tuple[str, ...], arguments: tuple) -> tuple[np.ndarray, np.ndarray]:

@@ -5,12 +5,24 @@ The module's text is assembled from the real Python of ``mechc/simulate/integrat
 solve of the code generator), written into mechc's cache directory under the SHA-256 of
 that text (``mechc_drivers_<digest>.py``, through the cache's own ``write_module`` and
 ``import_module_file``) and imported when something is to be compiled. Its drivers take the
-model's kernels as numba first-class functions (:mod:`mechc.codegen.kernel_abi`); each has a
-C entry point (:mod:`.driver_entry`) that numba compiles once, on the first run of the
-installation, and whose object code mechc keeps (:mod:`.native_driver`): every later model
+model's kernels as numba first-class functions (:mod:`mechc.codegen.kernel_abi`); each is
+compiled as its C entry point (:mod:`.driver_entry`), once, on the first run of the
+installation, and mechc keeps its object code (:mod:`.native_driver`): every later model
 and process loads it without numba and calls it through ctypes, so the first run of a new
 model compiles only that model's kernels. Any change to a driver, step or helper changes the
 text, hence the module, hence the cache entries.
+
+What that first compile costs is mostly numba's per-function work (typing, lowering, LLVM
+optimisation and machine code for every function it compiles, then all of it again, linked,
+in the entry), so the module keeps it to one pass per function: the steps and helpers are
+numba functions (``cache=True``: a helper another driver compiled is loaded from numba's
+cache) without the CPython and C wrappers numba would add for calls from Python
+(``no_cpython_wrapper``, ``no_cfunc_wrapper``: they are called from the entries only);
+the short ones the loop calls every step are inlined by LLVM (``forceinline``: numba's own
+IR inlining re-types the callee at every call site, which costs more than a separate
+compile); and a helper is never called with a literal argument (``int(0)``, not ``0``),
+which numba would compile a second time for. Measured on an empty cache, CPU s per driver
+(``benchmarks/driver_compile.py``): rk4 3.2 -> 1.6, dopri5 5.0 -> 3.1, the five 20.6 -> FIXME.
 
 LLVM's loop vectorizer is switched off while a driver compiles: on the short loops over
 a state of a few entries its run-time checks cost more than they save (measured, RK4 on
@@ -79,7 +91,7 @@ def driver_module_source() -> str:
     parts = [HEADER, SOLVE_GENERAL.strip("\n"), njit_source(*SHARED_HELPERS, inline=INLINED), njit_source(*NEWTON_HELPERS)]
     parts.append(ENTRY_HELPERS)
     for cls in registered_integrators():
-        parts += [cls.DRIVER_SOURCE, entry_source(cls.DRIVER, driver_parameters(cls.DRIVER_SOURCE, cls.DRIVER))]
+        parts.append(entry_source(cls.DRIVER_SOURCE, cls.DRIVER))
     return "\n\n".join(part.strip("\n") for part in parts) + "\n"
 
 
@@ -170,7 +182,7 @@ def _compiled_cfunc(name: str):
         numba.config.LOOP_VECTORIZE = 0
         try:
             # Not cached by numba (mechc keeps its object code; a cfunc numba loads from its own cache
-            # has none left to keep); the drivers it calls are, so a rebuilt entry costs only its wrapper.
+            # has none left to keep); the steps and helpers it calls are, so a rebuilt entry reuses them.
             return numba.cfunc(signature, error_model="numpy")(getattr(module, name))
         finally:
             numba.config.LOOP_VECTORIZE = saved
@@ -195,6 +207,18 @@ def is_driver_cached(name: str) -> bool:
 
     entry = name + ENTRY_SUFFIX
     return entry in _ENTRIES or native_driver.is_cached(driver_module_source(), entry, SIGNATURES.get(entry, "ENTRY"))
+
+
+def compiled_versions() -> int:
+    """How many machine-code versions the driver module has in this process: its entry points and every
+    signature of its numba functions. Model-independent: once a driver ran, no other model adds one."""
+    from numba.core.registry import CPUDispatcher
+
+    from ..codegen.lazy_jit import materialize
+
+    module = materialize(driver_module())
+    functions = [v for v in vars(module).values() if isinstance(v, CPUDispatcher) and v.py_func.__module__ == module.__name__]
+    return len(_ENTRIES) + sum(len(function.signatures) for function in functions)
 
 
 def absent_kernel() -> int:

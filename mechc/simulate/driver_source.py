@@ -24,7 +24,7 @@ import re
 import textwrap
 from collections.abc import Callable, Collection, Mapping
 
-DRIVER_DECORATOR = '@njit(cache=True, nogil=True, error_model="numpy")'
+DRIVER_DECORATOR = '@njit(cache=True, nogil=True, error_model="numpy", no_cpython_wrapper=True, no_cfunc_wrapper=True)'
 
 
 def address(array):  # pragma: no cover - stand-in, see module docstring
@@ -36,7 +36,10 @@ def njit_source(*functions: Callable, rename: Mapping[str, str] | None = None, i
     """The source of ``functions``, each preceded by :data:`DRIVER_DECORATOR`, ready to paste.
 
     ``rename`` maps a function's name to the name it gets in the pasted text; the functions
-    named in ``inline`` get ``inline="always"`` (numba inlines them into their callers).
+    named in ``inline`` get ``forceinline=True`` (LLVM inlines them into their callers).
+    :data:`DRIVER_DECORATOR` leaves out the wrappers for calls from Python (and through a C
+    pointer): these functions are called only from the drivers' entries, so numba would
+    build, optimise and emit that code for nothing (``driver_module`` docstring).
     """
     rename = dict(rename or {})
     pieces = []
@@ -46,6 +49,6 @@ def njit_source(*functions: Callable, rename: Mapping[str, str] | None = None, i
             raise ValueError(f"{function.__name__} must be a plain function; njit_source adds the decorator")
         new_name = rename.get(function.__name__, function.__name__)
         text = re.sub(rf"^def {function.__name__}\(", f"def {new_name}(", text, count=1)
-        decorator = DRIVER_DECORATOR.replace(")", ', inline="always")') if function.__name__ in inline else DRIVER_DECORATOR
+        decorator = DRIVER_DECORATOR.replace(")", ", forceinline=True)") if function.__name__ in inline else DRIVER_DECORATOR
         pieces.append(decorator + "\n" + text)
     return "\n\n".join(pieces) + "\n"

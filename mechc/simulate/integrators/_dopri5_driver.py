@@ -237,12 +237,13 @@ def dopri5_driver(rhs, events, project, observe, x0, p, t_out, rtol, atol, h0, m
     g_try = work[at + 2 * n_event : at + 3 * n_event]
     g_lo = work[at + 3 * n_event : at + 4 * n_event]
     observing = obs.shape[1] > 0
-    rows = write_row(ts, xs, 0, t, x)
+    # int(0), not 0: numba would compile a helper for the literal 0 (Literal[int](0)) and again for int64.
+    rows = write_row(ts, xs, int(0), t, x)
     if observing:
-        observe_row(rhs, observe, obs, 0, t, x, p, rates)
+        observe_row(rhs, observe, obs, int(0), t, x, p, rates)
     status = 0
     steps = 0
-    rejected = 0
+    rejected = int(0)
     event_index = -1
     bad_variable = -1
     trial_bad = -1

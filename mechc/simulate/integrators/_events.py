@@ -127,5 +127,6 @@ def write_info(info, status, rows, steps, rejected, event_index, bad_variable, t
 
 SHARED_HELPERS = (first_crossing, first_non_finite, failure_status, failure_status_rows, copy_into, interrupted, write_row,
                   observe_row, observe_row_with_rates, write_info)  # fmt: skip
-# Pasted with inline="always": a call per step of these costs more than they do (measured, RK4 at 4 states).
+# Pasted with forceinline=True (LLVM inlines them): a call per step of these costs more than they do
+# (measured, RK4 at 4 states).
 INLINED = ("first_non_finite", "interrupted", "copy_into")

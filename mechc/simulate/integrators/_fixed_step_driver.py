@@ -118,8 +118,9 @@ def fixed_step_driver(rhs, events, project, gradient, structure, observe, x0, p,
     g_try = work[at + 2 * n_event : at + 3 * n_event]
     observing = obs.shape[1] > 0
     t = t_out[0]
-    rows = write_row(ts, xs, 0, t, x)
-    known = observing and observe_row(rhs, observe, obs, 0, t, x, p, W[0])
+    # int(0), not 0: numba would compile a helper for the literal 0 (Literal[int](0)) and again for int64.
+    rows = write_row(ts, xs, int(0), t, x)
+    known = observing and observe_row(rhs, observe, obs, int(0), t, x, p, W[0])
     status = 0
     steps = 0
     event_index = -1
@@ -165,6 +166,7 @@ def fixed_step_driver(rhs, events, project, gradient, structure, observe, x0, p,
                 # Bisect on the fraction theta of the step, each trial a fresh step of
                 # theta*step from the step's start (whose f(t, x) is W[0] by now), until t
                 # is known to ~1e-13 relative.
+                start_known = bool(True)  # a bool, not the literal True: the step is compiled once (see int(0))
                 lo = 0.0
                 hi = 1.0
                 for _ in range(200):
@@ -172,7 +174,7 @@ def fixed_step_driver(rhs, events, project, gradient, structure, observe, x0, p,
                         break
                     mid = 0.5 * (lo + hi)
                     code = _fs_step(rhs, gradient, structure, t, x, p, mid * step, tol, n_coordinate, W, A, S, x_try,
-                                    True)  # fmt: skip
+                                    start_known)  # fmt: skip
                     crossed = False
                     if code == 0:
                         events(t + mid * step, address(x_try), address(p), address(g_try))
@@ -182,7 +184,7 @@ def fixed_step_driver(rhs, events, project, gradient, structure, observe, x0, p,
                     else:
                         lo = mid
                 if hi < 1.0:
-                    _fs_step(rhs, gradient, structure, t, x, p, hi * step, tol, n_coordinate, W, A, S, x_new, True)
+                    _fs_step(rhs, gradient, structure, t, x, p, hi * step, tol, n_coordinate, W, A, S, x_new, start_known)
                     t_new = t + hi * step
                     events(t_new, address(x_new), address(p), address(g_new))
                     event_index = max(first_crossing(g_old, g_new, event_dir), 0)
@@ -206,14 +208,15 @@ def fixed_step_driver(rhs, events, project, gradient, structure, observe, x0, p,
         rows = write_row(ts, xs, rows, t, x)
         if observing:
             observe_row(rhs, observe, obs, rows - 1, t, x, p, W[0])
-    write_info(info, status, rows, steps, 0, event_index, bad_variable, t, step)
+    write_info(info, status, rows, steps, int(0), event_index, bad_variable, t, step)
 
 
 def fixed_step_driver_source(name: str, step, *, inline_step: bool = False) -> str:
     """``step`` and the fixed-step driver around it, named ``<name>_step`` and ``<name>_driver``.
 
-    ``inline_step``: numba inlines the step into the driver (for a short explicit step, whose
-    call would cost a tenth of it at a few states: RK4 at 4 states, 0.252 -> 0.240 µs). The
+    ``inline_step``: LLVM inlines the step into the driver (``forceinline``: for a short explicit
+    step, whose call would cost a tenth of it at a few states: RK4 at 4 states, 0.252 -> 0.240 µs;
+    numba's IR inlining of it, at the driver's three calls, cost 0.4 s of its compile). The
     Newton helpers and the shared pieces are pasted once for all methods (see
     ``mechc.simulate.driver_module``).
     """
