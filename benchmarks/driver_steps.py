@@ -2,7 +2,7 @@
 
     python benchmarks/driver_steps.py                          # this tree only, 3 rounds
     python benchmarks/driver_steps.py --against /work/main     # this tree and /work/main, alternated
-    python benchmarks/driver_steps.py --rounds 5 --models models/pendulum_hamiltonian.yaml
+    python benchmarks/driver_steps.py --rounds 5 --models models/pendulum_hamiltonian.yaml --integrators rk4,dopri5
 
 The drivers' machine code is the same for every model, so a change to a driver shows on
 a small model, where the model's kernels cost least. Each round runs one process per tree
@@ -44,8 +44,9 @@ if getattr(module, "SEPARABLE", False):
     chosen["stormer_verlet"] = {"step": 1e-3}
 if getattr(module, "HAS_STRUCTURE", False):
     chosen["discrete_gradient"] = {"step": 1e-3}
+wanted = sys.argv[2].split(",") if len(sys.argv) > 2 and sys.argv[2] else list(chosen)
 result = {}
-for name, settings in chosen.items():
+for name, settings in ((n, s) for n, s in chosen.items() if n in wanted):
     integrator = integrator_from_name(name, **settings)
     for observe in (False, True):
         least = float("inf")
@@ -58,10 +59,10 @@ print(json.dumps(result))
 """
 
 
-def _run(tree: Path, model: str, cache: Path) -> dict:
+def _run(tree: Path, model: str, cache: Path, integrators: str) -> dict:
     env = dict(os.environ, MECHC_CACHE_DIR=str(cache), PYTHONPATH=str(tree))
-    done = subprocess.run([sys.executable, "-c", SCRIPT, str(ROOT / model)], cwd=tree, env=env, capture_output=True,
-                          text=True)  # fmt: skip
+    done = subprocess.run([sys.executable, "-c", SCRIPT, str(ROOT / model), integrators], cwd=tree, env=env,
+                          capture_output=True, text=True)  # fmt: skip
     if done.returncode != 0:
         raise RuntimeError(f"{tree}: {model} failed:\n{done.stderr[-3000:]}")
     return json.loads(done.stdout.strip().splitlines()[-1])
@@ -69,28 +70,30 @@ def _run(tree: Path, model: str, cache: Path) -> dict:
 
 def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--against", type=Path, help="another mechc tree (e.g. /work/main), run alternately")
+    parser.add_argument("--against", type=Path, action="append", default=[],
+                        help="another mechc tree (e.g. /work/main), run alternately; may be repeated")
+    parser.add_argument("--integrators", default="", help="comma-separated integrator names (default: all it takes)")
     parser.add_argument("--rounds", type=int, default=3)
     parser.add_argument("--models", default=",".join(MODELS))
     args = parser.parse_args(argv)
-    trees = [ROOT] + ([args.against.resolve()] if args.against else [])
+    trees = [ROOT] + [tree.resolve() for tree in args.against]
     print(f"load average {os.getloadavg()[0]:.2f}", file=sys.stderr)
     with tempfile.TemporaryDirectory(prefix="mechc-driver-steps-") as scratch:
         for model in [m.strip() for m in args.models.split(",") if m.strip()]:
             best: list[dict] = [{} for _ in trees]
             caches = [Path(scratch) / f"{k}-{Path(model).stem}" for k in range(len(trees))]
             for tree, cache in zip(trees, caches):
-                _run(tree, model, cache)  # prime: compile the model and the drivers
+                _run(tree, model, cache, args.integrators)  # prime: compile the model and the drivers
             for _ in range(args.rounds):
                 for k, (tree, cache) in enumerate(zip(trees, caches)):
-                    for key, value in _run(tree, model, cache).items():
+                    for key, value in _run(tree, model, cache, args.integrators).items():
                         best[k][key] = min(best[k].get(key, float("inf")), value)
             print(f"{model} (µs/step, least of {args.rounds} rounds)")
-            header = "  ".join(f"{str(tree):>24s}" for tree in trees) + ("     ratio" if len(trees) > 1 else "")
+            header = "  ".join(f"{str(tree)[-24:]:>24s}" for tree in trees) + ("  ratio to 2nd" if len(trees) > 1 else "")
             print(f"  {'integrator':22s} {header}")
             for key in best[0]:
                 cells = "  ".join(f"{b[key]:24.4f}" for b in best)
-                ratio = f"  {best[0][key] / best[1][key]:8.3f}" if len(trees) > 1 else ""
+                ratio = f"  {best[0][key] / best[1][key]:13.3f}" if len(trees) > 1 else ""
                 print(f"  {key:22s} {cells}{ratio}", flush=True)
 
 

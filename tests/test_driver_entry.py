@@ -21,9 +21,10 @@ from mechc.simulate.integrators.names import registered_integrators
 # Declared by every entry: numba's cfunc wrapper reports an exception of the function it wraps
 # (GIL, PyErr_*, the exception's pickled description), and a call of a first-class function whose
 # address is null asks Python for one (PyImport_ImportModule ... PyLong_AsVoidPtr). Neither happens:
-# the drivers raise nothing (error_model="numpy") and every kernel address is a real one.
+# the drivers raise nothing (error_model="numpy") and every kernel address is a real one. Nothing of
+# numba's runtime (NRT_*): the entries and what they call are compiled without it (_nrt=False).
 EXCEPTION_PATH = {
-    "NRT_MemInfo_call_dtor", "NRT_Free", "numba_gil_ensure", "numba_gil_release", "numba_do_raise",
+    "numba_gil_ensure", "numba_gil_release", "numba_do_raise",
     "numba_unpickle", "numba_runtime_build_excinfo_struct", "Py_DecRef", "PyErr_Clear", "PyErr_SetNone",
     "PyErr_SetString", "PyErr_WriteUnraisable", "PyImport_ImportModule", "PyObject_GetAttrString",
     "PyObject_CallFunctionObjArgs", "PyLong_AsVoidPtr", "PyUnicode_FromString", "PyBytes_FromStringAndSize",
@@ -102,8 +103,8 @@ def test_the_entry_is_the_driver_itself_under_its_parameters():
     entry = text[text.index("def demo_driver_c(words, numbers):") :].splitlines()
     assert entry[2:] == [
         "    rhs = kernel_at(words[0])",
-        "    x0 = carray(float_pointer(words[1]), (words[2],))",
-        "    xs = carray(float_pointer(words[3]), (words[4], words[5]))",
+        "    x0 = float_vector(words[1], words[2])",
+        "    xs = float_matrix(words[3], words[4], words[5])",
         "    h = numbers[0]",
         "    max_steps = words[6]",
         "    xs[0, 0] = step(x0) * h",

@@ -71,26 +71,42 @@ def _function_at(signature, address):
 
 
 @intrinsic
-def float_pointer(typingctx, address):
-    """``address`` (int64) as a float64*."""
-    return _pointer_at(types.float64, address)
+def float_vector(typingctx, address, size):
+    """The C-contiguous float64 array of ``size`` entries at ``address`` (int64 each)."""
+    return _array_at(types.float64, address, size)
 
 
 @intrinsic
-def int_pointer(typingctx, address):
-    """``address`` (int64) as an int64*."""
-    return _pointer_at(types.int64, address)
+def int_vector(typingctx, address, size):
+    """The C-contiguous int64 array of ``size`` entries at ``address`` (int64 each)."""
+    return _array_at(types.int64, address, size)
 
 
-def _pointer_at(dtype, address):
-    if address != types.int64:
+@intrinsic
+def float_matrix(typingctx, address, rows, columns):
+    """The C-contiguous (``rows``, ``columns``) float64 array at ``address`` (int64 each)."""
+    return _array_at(types.float64, address, rows, columns)
+
+
+def _array_at(dtype, address, *sizes):
+    """A view of the memory at ``address``, as ``carray`` makes it: no meminfo (nothing counts references)."""
+    if address != types.int64 or any(size != types.int64 for size in sizes):
         return None
-    pointer = types.CPointer(dtype)
+    array = types.Array(dtype, len(sizes), "C")
 
     def codegen(context, builder, sig, arguments):
-        return builder.inttoptr(arguments[0], context.get_value_type(pointer))
+        view = context.make_array(array)(context, builder)
+        itemsize = context.get_abi_sizeof(context.get_data_type(dtype))
+        strides = []
+        stride = cgutils.intp_t(itemsize)
+        for size in reversed(arguments[1:]):
+            strides.insert(0, stride)
+            stride = builder.mul(stride, size)
+        data = builder.inttoptr(arguments[0], context.get_data_type(dtype).as_pointer())
+        populate_array(view, data=data, shape=list(arguments[1:]), strides=strides, itemsize=itemsize, meminfo=None)
+        return view._getvalue()
 
-    return pointer(address), codegen
+    return array(address, *sizes), codegen
 '''
 
 
@@ -130,11 +146,10 @@ def entry_source(source: str, driver: str) -> str:
             value = f"{kind}_at(words[{word}])"
             word += 1
         elif kind in ("f1", "i1"):
-            pointer = "float_pointer" if kind == "f1" else "int_pointer"
-            value = f"carray({pointer}(words[{word}]), (words[{word + 1}],))"
+            value = f"{'float' if kind == 'f1' else 'int'}_vector(words[{word}], words[{word + 1}])"
             word += 2
         elif kind == "f2":
-            value = f"carray(float_pointer(words[{word}]), (words[{word + 1}], words[{word + 2}]))"
+            value = f"float_matrix(words[{word}], words[{word + 1}], words[{word + 2}])"
             word += 3
         elif kind == "i":
             value = f"words[{word}]"

@@ -49,9 +49,10 @@ NO_STRUCTURE = 7
 ENTRY_SIGNATURE = "types.int64(types.CPointer(types.int64), types.CPointer(types.float64))"
 _LOCK = threading.Lock()
 
-HEADER = GENERATED_HEADER + f'''from numba import carray, cfunc, types
+HEADER = GENERATED_HEADER + f'''from numba import types
 from numba.core import cgutils
 from numba.extending import intrinsic
+from numba.np.arrayobj import populate_array
 
 # The integrator drivers of every model (mechc/simulate/driver_module.py).
 
@@ -183,7 +184,7 @@ def _compiled_cfunc(name: str):
         try:
             # Not cached by numba (mechc keeps its object code; a cfunc numba loads from its own cache
             # has none left to keep); the steps and helpers it calls are, so a rebuilt entry reuses them.
-            return numba.cfunc(signature, error_model="numpy")(getattr(module, name))
+            return numba.cfunc(signature, error_model="numpy", _nrt=False)(getattr(module, name))
         finally:
             numba.config.LOOP_VECTORIZE = saved
 

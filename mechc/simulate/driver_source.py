@@ -24,7 +24,7 @@ import re
 import textwrap
 from collections.abc import Callable, Collection, Mapping
 
-DRIVER_DECORATOR = '@njit(cache=True, nogil=True, error_model="numpy", no_cpython_wrapper=True, no_cfunc_wrapper=True)'
+DRIVER_DECORATOR = '@njit(cache=True, nogil=True, error_model="numpy", no_cpython_wrapper=True, no_cfunc_wrapper=True, _nrt=False)'
 
 
 def address(array):  # pragma: no cover - stand-in, see module docstring
