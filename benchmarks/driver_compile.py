@@ -4,6 +4,7 @@
     python benchmarks/driver_compile.py --repeat 3       # least of 3 processes per driver
     python benchmarks/driver_compile.py --shared         # also: the 5 in turn on ONE installation
     python benchmarks/driver_compile.py --drivers rk4_driver,dopri5_driver --split 12
+    python benchmarks/driver_compile.py --tree /work/main   # another mechc tree (the script stays this one)
 
 *alone*: every driver in a new process on empty ``MECHC_CACHE_DIR`` and ``NUMBA_CACHE_DIR``
 directories (the first run of an installation that uses that integrator). The process imports
@@ -71,11 +72,11 @@ print(json.dumps({"cpu_s": cpu, "split": split}))
 """
 
 
-def compile_once(driver: str, mechc_cache: Path, numba_cache: Path) -> dict:
+def compile_once(driver: str, mechc_cache: Path, numba_cache: Path, tree: Path = ROOT) -> dict:
     """One new process compiling ``driver``'s entry on the given cache directories (JSON of SCRIPT)."""
     env = dict(os.environ, MECHC_CACHE_DIR=str(mechc_cache), NUMBA_CACHE_DIR=str(numba_cache),
-               PYTHONPATH=os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH", "")]))  # fmt: skip
-    done = subprocess.run([sys.executable, "-c", SCRIPT, driver], cwd=ROOT, env=env, capture_output=True, text=True)
+               PYTHONPATH=os.pathsep.join([str(tree), os.environ.get("PYTHONPATH", "")]))  # fmt: skip
+    done = subprocess.run([sys.executable, "-c", SCRIPT, driver], cwd=tree, env=env, capture_output=True, text=True)
     if done.returncode != 0:
         raise RuntimeError(f"compiling {driver} failed:\n{done.stderr[-3000:]}")
     return json.loads(done.stdout.strip().splitlines()[-1])
@@ -99,16 +100,17 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--repeat", type=int, default=1, help="processes per driver alone (the least is shown)")
     parser.add_argument("--shared", action="store_true", help="also compile them in turn on one installation")
     parser.add_argument("--split", type=int, default=8, help="functions shown per driver (0: none)")
+    parser.add_argument("--tree", type=Path, default=ROOT, help="the mechc tree to measure (default: this one)")
     args = parser.parse_args(argv)
     drivers = [name.strip() for name in args.drivers.split(",") if name.strip()]
-    print(f"load average {os.getloadavg()[0]:.2f}; CPU s of entry_point('<driver>_c') in a new process",
+    print(f"{args.tree}: load average {os.getloadavg()[0]:.2f}; CPU s of entry_point('<driver>_c') in a new process",
           file=sys.stderr)  # fmt: skip
     total = 0.0
     with tempfile.TemporaryDirectory(prefix="mechc-driver-compile-") as scratch:
         work = Path(scratch)
         print("alone (empty caches each):")
         for driver in drivers:
-            runs = [compile_once(driver, work / f"{driver}{k}" / "mechc", work / f"{driver}{k}" / "numba")
+            runs = [compile_once(driver, work / f"{driver}{k}" / "mechc", work / f"{driver}{k}" / "numba", args.tree)
                     for k in range(args.repeat)]  # fmt: skip
             best = min(runs, key=lambda run: run["cpu_s"])
             total += best["cpu_s"]
@@ -121,7 +123,7 @@ def main(argv: list[str] | None = None) -> None:
             print("shared (one installation, in turn):")
             shared_total = 0.0
             for driver in drivers:
-                run = compile_once(driver, work / "shared" / "mechc", work / "shared" / "numba")
+                run = compile_once(driver, work / "shared" / "mechc", work / "shared" / "numba", args.tree)
                 shared_total += run["cpu_s"]
                 print(f"  {driver:26s} {run['cpu_s']:6.2f} CPU s", flush=True)
             print(f"  {'sum':26s} {shared_total:6.2f} CPU s")
