@@ -9,9 +9,11 @@ Every driver of the driver module (``mechc.simulate.driver_module``) is compiled
 (``kernel`` / ``observe``, the KERNEL/OBSERVE signatures of ``codegen/kernel_abi.py``), each
 array's data pointer followed by its shape (``f1``/``i1``: 1-D float64/int64, ``f2``: 2-D
 float64) and each integer; ``numbers`` holds the float arguments. The entry is the driver's
-own text (:func:`entry_source`) under a prologue that binds each parameter: ``carray`` views
-of the buffers (no reference counting: their meminfo is NULL), each address as a numba
-first-class function (an intrinsic: inttoptr, no Python object), each number. So there is
+own text (:func:`entry_source`) under a prologue that binds each parameter: views of the
+buffers (``float_vector`` ...: ``carray``'s views, made by intrinsics since the entries are
+compiled without numba's runtime; their meminfo is NULL, nothing counts references), each
+address as a numba first-class function (an intrinsic: inttoptr, no Python object), each
+number. So there is
 one implementation of every integrator, typed, lowered and optimised once, in the entry; a
 driver that were a numba function of its own, called by the entry, would be compiled twice
 over (its own machine code, never run, then again inside the entry: measured, 20 % of

@@ -12,17 +12,21 @@ and process loads it without numba and calls it through ctypes, so the first run
 model compiles only that model's kernels. Any change to a driver, step or helper changes the
 text, hence the module, hence the cache entries.
 
-What that first compile costs is mostly numba's per-function work (typing, lowering, LLVM
-optimisation and machine code for every function it compiles, then all of it again, linked,
-in the entry), so the module keeps it to one pass per function: the steps and helpers are
-numba functions (``cache=True``: a helper another driver compiled is loaded from numba's
+What that first compile costs is numba's per-function work (typing, lowering, LLVM
+optimisation and machine code for every function it compiles, then the optimisation and
+machine code of all of them again, linked, in the entry), so the module keeps it to one pass
+per function: the driver is its entry (no numba function of its own); the steps and helpers
+are numba functions (``cache=True``: a helper another driver compiled is loaded from numba's
 cache) without the CPython and C wrappers numba would add for calls from Python
-(``no_cpython_wrapper``, ``no_cfunc_wrapper``: they are called from the entries only);
-the short ones the loop calls every step are inlined by LLVM (``forceinline``: numba's own
-IR inlining re-types the callee at every call site, which costs more than a separate
-compile); and a helper is never called with a literal argument (``int(0)``, not ``0``),
-which numba would compile a second time for. Measured on an empty cache, CPU s per driver
-(``benchmarks/driver_compile.py``): rk4 3.2 -> 1.6, dopri5 5.0 -> 3.1, the five 20.6 -> FIXME.
+(``no_cpython_wrapper``, ``no_cfunc_wrapper``: only the entries call them) and without numba's
+runtime (``_nrt=False``: nothing allocates, so no reference counts are generated); the short
+ones the loop calls every step are inlined by LLVM (``forceinline``: numba's IR inlining
+re-types the callee at every call site, which costs more than a separate compile); and no
+helper is called with a literal argument (``int(0)``, not ``0``), which numba would compile a
+second version of it for. CPU s per driver on empty caches, each alone in a new process
+(``benchmarks/driver_compile.py``), before -> after: rk4 3.0 -> 1.4, stormer_verlet 3.0 -> 1.5,
+implicit_midpoint 4.1 -> 2.2, discrete_gradient 4.7 -> 2.5, dopri5 4.8 -> 2.8 (the five:
+19.6 -> 10.4; in turn on one installation, helpers shared: 16.9 -> 8.4), no step slower.
 
 LLVM's loop vectorizer is switched off while a driver compiles: on the short loops over
 a state of a few entries its run-time checks cost more than they save (measured, RK4 on
