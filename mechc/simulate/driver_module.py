@@ -5,12 +5,28 @@ The module's text is assembled from the real Python of ``mechc/simulate/integrat
 solve of the code generator), written into mechc's cache directory under the SHA-256 of
 that text (``mechc_drivers_<digest>.py``, through the cache's own ``write_module`` and
 ``import_module_file``) and imported when something is to be compiled. Its drivers take the
-model's kernels as numba first-class functions (:mod:`mechc.codegen.kernel_abi`); each has a
-C entry point (:mod:`.driver_entry`) that numba compiles once, on the first run of the
-installation, and whose object code mechc keeps (:mod:`.native_driver`): every later model
+model's kernels as numba first-class functions (:mod:`mechc.codegen.kernel_abi`); each is
+compiled as its C entry point (:mod:`.driver_entry`), once, on the first run of the
+installation, and mechc keeps its object code (:mod:`.native_driver`): every later model
 and process loads it without numba and calls it through ctypes, so the first run of a new
 model compiles only that model's kernels. Any change to a driver, step or helper changes the
 text, hence the module, hence the cache entries.
+
+What that first compile costs is numba's per-function work (typing, lowering, LLVM
+optimisation and machine code for every function it compiles, then the optimisation and
+machine code of all of them again, linked, in the entry), so the module keeps it to one pass
+per function: the driver is its entry (no numba function of its own); the steps and helpers
+are numba functions (``cache=True``: a helper another driver compiled is loaded from numba's
+cache) without the CPython and C wrappers numba would add for calls from Python
+(``no_cpython_wrapper``, ``no_cfunc_wrapper``: only the entries call them) and without numba's
+runtime (``_nrt=False``: nothing allocates, so no reference counts are generated); the short
+ones the loop calls every step are inlined by LLVM (``forceinline``: numba's IR inlining
+re-types the callee at every call site, which costs more than a separate compile); and no
+helper is called with a literal argument (``int(0)``, not ``0``), which numba would compile a
+second version of it for. CPU s per driver on empty caches, each alone in a new process
+(``benchmarks/driver_compile.py``), before -> after: rk4 3.0 -> 1.4, stormer_verlet 3.0 -> 1.5,
+implicit_midpoint 4.1 -> 2.2, discrete_gradient 4.7 -> 2.5, dopri5 4.8 -> 2.8 (the five:
+19.6 -> 10.4; in turn on one installation, helpers shared: 16.9 -> 8.4), no step slower.
 
 LLVM's loop vectorizer is switched off while a driver compiles: on the short loops over
 a state of a few entries its run-time checks cost more than they save (measured, RK4 on
@@ -37,9 +53,10 @@ NO_STRUCTURE = 7
 ENTRY_SIGNATURE = "types.int64(types.CPointer(types.int64), types.CPointer(types.float64))"
 _LOCK = threading.Lock()
 
-HEADER = GENERATED_HEADER + f'''from numba import carray, cfunc, types
+HEADER = GENERATED_HEADER + f'''from numba import types
 from numba.core import cgutils
 from numba.extending import intrinsic
+from numba.np.arrayobj import populate_array
 
 # The integrator drivers of every model (mechc/simulate/driver_module.py).
 
@@ -79,7 +96,7 @@ def driver_module_source() -> str:
     parts = [HEADER, SOLVE_GENERAL.strip("\n"), njit_source(*SHARED_HELPERS, inline=INLINED), njit_source(*NEWTON_HELPERS)]
     parts.append(ENTRY_HELPERS)
     for cls in registered_integrators():
-        parts += [cls.DRIVER_SOURCE, entry_source(cls.DRIVER, driver_parameters(cls.DRIVER_SOURCE, cls.DRIVER))]
+        parts.append(entry_source(cls.DRIVER_SOURCE, cls.DRIVER))
     return "\n\n".join(part.strip("\n") for part in parts) + "\n"
 
 
@@ -170,8 +187,8 @@ def _compiled_cfunc(name: str):
         numba.config.LOOP_VECTORIZE = 0
         try:
             # Not cached by numba (mechc keeps its object code; a cfunc numba loads from its own cache
-            # has none left to keep); the drivers it calls are, so a rebuilt entry costs only its wrapper.
-            return numba.cfunc(signature, error_model="numpy")(getattr(module, name))
+            # has none left to keep); the steps and helpers it calls are, so a rebuilt entry reuses them.
+            return numba.cfunc(signature, error_model="numpy", _nrt=False)(getattr(module, name))
         finally:
             numba.config.LOOP_VECTORIZE = saved
 
@@ -195,6 +212,18 @@ def is_driver_cached(name: str) -> bool:
 
     entry = name + ENTRY_SUFFIX
     return entry in _ENTRIES or native_driver.is_cached(driver_module_source(), entry, SIGNATURES.get(entry, "ENTRY"))
+
+
+def compiled_versions() -> int:
+    """How many machine-code versions the driver module has in this process: its entry points and every
+    signature of its numba functions. Model-independent: once a driver ran, no other model adds one."""
+    from numba.core.registry import CPUDispatcher
+
+    from ..codegen.lazy_jit import materialize
+
+    module = materialize(driver_module())
+    functions = [v for v in vars(module).values() if isinstance(v, CPUDispatcher) and v.py_func.__module__ == module.__name__]
+    return len(_ENTRIES) + sum(len(function.signatures) for function in functions)
 
 
 def absent_kernel() -> int:
