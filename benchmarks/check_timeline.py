@@ -77,8 +77,7 @@ def _install_deep() -> None:
         if name in driver_module._ENTRIES:
             return original_entry(name)
         started, cpu = time.perf_counter(), time.process_time()
-        kind = driver_module.SIGNATURES.get(name, "ENTRY")
-        how = ["load" if native_driver.is_cached(driver_module.driver_module_source(), name, kind) else "compile"]
+        how = ["load" if native_driver.is_cached(name) else "compile"]
 
         @contextlib.contextmanager
         def lock(driver):

@@ -341,24 +341,21 @@ def test_the_generator_digest_covers_every_module_of_mechc():
 
 def test_every_source_file_of_mechc_is_in_every_key_of_kept_machine_code(monkeypatch):
     """Edit any one file of the package (one byte more): the key of the generated module and of every kind of
-    object code mechc keeps changes - the drivers' entries (whose module is named by its own text alone),
-    the straight-line kernels' and the kept cfunc kernels' (the Jacobian's name takes the same digest). Derived from the package, not
-    from a hand-kept list of "the files that shape machine code", which forgot the typing extensions and
-    the compile flags of the drivers."""
+    object code mechc keeps changes - the drivers' entries and their module's name (its text is assembled
+    from these files), the straight-line kernels' and the kept cfunc kernels' (the Jacobian's name takes the
+    same digest). Derived from the package, not from a hand-kept list of "the files that shape machine code",
+    which forgot the typing extensions and the compile flags of the drivers."""
     from pathlib import Path
 
     from mechc.codegen import generator_digest as digest_module
     from mechc.codegen import kept_cfunc, object_cache
     from mechc.simulate import native_driver
-    from mechc.simulate.driver_module import driver_module_source
-
-    source = driver_module_source()
 
     def keys() -> tuple:
         digest_module.generator_digest.cache_clear()
         object_cache._toolchain.cache_clear()
-        return (digest_module.generator_digest(), native_driver.entry_key(source, "rk4_driver_c", "ENTRY"),
-                native_driver.module_name(source),  # so another mechc's driver files are never met as foreign
+        return (digest_module.generator_digest(), native_driver.entry_key("rk4_driver_c", "ENTRY"),
+                native_driver.module_name(),  # so another mechc's driver files are never met as foreign
                 object_cache.entry_key("m", "rhs"), kept_cfunc.entry_key("m", "project"))  # fmt: skip
 
     original = keys()

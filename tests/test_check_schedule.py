@@ -63,7 +63,7 @@ def test_the_driver_compile_lock_is_held_across_processes():
     from mechc.simulate.native_driver import module_name
 
     with driver_module._compile_lock("rk4_driver"):  # the lock of the current driver module (older ones may be there)
-        lock = Path(os.environ["MECHC_CACHE_DIR"]) / "locks" / f"{module_name(driver_module.driver_module_source())}.rk4_driver.lock"
+        lock = Path(os.environ["MECHC_CACHE_DIR"]) / "locks" / f"{module_name()}.rk4_driver.lock"
         assert _held(lock)
     assert not _held(lock)  # released
 

@@ -66,3 +66,19 @@ def test_a_warm_check_of_every_shipped_model_imports_neither_numba_nor_scipy():
     output, errors = _warm_modules(argv, COMPILERS, warm_up=["check", str(MODELS), "-j", "2"])
     assert "LOADED []" in output, output[-2000:]
     assert " 0 failed" in output and "warning" not in errors
+
+
+def test_a_warm_simulate_does_not_assemble_the_driver_module(tmp_path):
+    """The kept driver entries are found by a key of mechc's own digest (``native_driver``): a warm run reads
+    no integrator's source (``inspect.getsource`` of every step and helper) to build the driver module's text."""
+    argv = _simulate_argv("pendulum", tmp_path)
+    _warm_modules(argv, ())
+    code = (
+        "import inspect, sys\n"
+        "from mechc.cli import app\n"
+        "from mechc.simulate import driver_module\n"
+        f"try:\n    app({argv!r})\nexcept SystemExit as done:\n    assert not done.code, done.code\n"
+        "print('BUILT', driver_module.driver_module_source.cache_info().currsize)\n"
+    )
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, cwd=ROOT)
+    assert "BUILT 0" in done.stdout, done.stdout + done.stderr

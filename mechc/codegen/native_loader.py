@@ -18,7 +18,8 @@ package is not imported) and the addresses of their ``c_helpers`` registered wit
 under numba's names. C library and CPython symbols resolve from the process.
 
 :func:`toolchain` describes what the machine code depends on, without numba: the
-versions of numba and llvmlite, the host triple, CPU name and features as numba's
+Python implementation and version (``sys.implementation.cache_tag``; the exception objects
+and helpers linked in are that interpreter's), the versions of numba and llvmlite, the host triple, CPU name and features as numba's
 code generator chooses them (``NUMBA_CPU_NAME``/``NUMBA_CPU_FEATURES`` override them there)
 and every ``NUMBA_*`` setting of the environment.
 """
@@ -32,6 +33,7 @@ import importlib.metadata
 import importlib.util
 import json
 import os
+import sys
 import threading
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -70,7 +72,8 @@ def toolchain() -> tuple:
     except RuntimeError:  # pragma: no cover - a host LLVM cannot describe
         features = ""
     settings = sorted((k, v) for k, v in os.environ.items() if k.startswith("NUMBA_"))
-    return (importlib.metadata.version("numba"), llvmlite.__version__, ll.get_process_triple(), cpu, features, settings)
+    return (sys.implementation.cache_tag, importlib.metadata.version("numba"), llvmlite.__version__,
+            ll.get_process_triple(), cpu, features, settings)  # fmt: skip
 
 
 def toolchain_text() -> str:

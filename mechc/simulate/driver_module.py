@@ -107,8 +107,7 @@ def driver_module() -> ModuleType:
 
     from .native_driver import module_name
 
-    source = driver_module_source()
-    return load_generated_module(source, module_name=module_name(source))
+    return load_generated_module(driver_module_source(), module_name=module_name())
 
 
 def run_driver(name: str, *arguments) -> None:
@@ -160,13 +159,13 @@ def entry_point(name: str):
         with _LOCK:
             entry = _ENTRIES.get(name)
             if entry is None:
-                source, kind = driver_module_source(), SIGNATURES.get(name, "ENTRY")
-                entry = native_driver.load(source, name, kind)
+                kind = SIGNATURES.get(name, "ENTRY")
+                entry = native_driver.load(name, kind)
                 if entry is None:
                     with _compile_lock(name):  # one process compiles; the others wait, then load what it wrote
-                        entry = native_driver.load(source, name, kind)
+                        entry = native_driver.load(name, kind)
                         if entry is None:
-                            entry = native_driver.keep(source, name, kind, _compiled_cfunc(name))
+                            entry = native_driver.keep(name, kind, _compiled_cfunc(name))
                 _ENTRIES[name] = entry
     return entry
 
@@ -203,7 +202,7 @@ def _compile_lock(name: str):
     from ..codegen.file_lock import exclusive
     from .native_driver import module_name
 
-    return exclusive(cache_directory(), f"{module_name(driver_module_source())}.{name}")
+    return exclusive(cache_directory(), f"{module_name()}.{name}")
 
 
 def is_driver_cached(name: str) -> bool:
@@ -211,7 +210,7 @@ def is_driver_cached(name: str) -> bool:
     from . import native_driver
 
     entry = name + ENTRY_SUFFIX
-    return entry in _ENTRIES or native_driver.is_cached(driver_module_source(), entry, SIGNATURES.get(entry, "ENTRY"))
+    return entry in _ENTRIES or native_driver.is_cached(entry)
 
 
 def compiled_versions() -> int:

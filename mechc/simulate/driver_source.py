@@ -32,6 +32,21 @@ def address(array):  # pragma: no cover - stand-in, see module docstring
     raise NotImplementedError("address is defined by the driver module")
 
 
+class DriverText:
+    """An integrator's ``DRIVER_SOURCE``, assembled on first read (assign it unannotated: a dataclass reads
+    each annotated class attribute while it builds the class): reading the pieces' source
+    (``inspect.getsource``) costs milliseconds an integrator, which a warm run, loading the kept
+    entries by a key that needs no text (``native_driver``), never pays."""
+
+    def __init__(self, build: Callable[[], str]):
+        self._build, self._text = build, None
+
+    def __get__(self, instance, owner=None) -> str:
+        if self._text is None:
+            self._text = self._build()
+        return self._text
+
+
 def njit_source(*functions: Callable, rename: Mapping[str, str] | None = None, inline: Collection[str] = ()) -> str:
     """The source of ``functions``, each preceded by :data:`DRIVER_DECORATOR`, ready to paste.
 

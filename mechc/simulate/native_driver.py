@@ -6,12 +6,12 @@ its object code is written beside the driver module in mechc's cache directory a
 object code (``codegen/object_cache.py``: private atomic write, SHA-256 of the payload, a
 truncated, edited or foreign file removed with a warning and compiled again), read and written
 by the same functions as the kept cfunc kernels' (``codegen/kept_cfunc.py``). Its key
-covers the whole text of the driver module (hence every driver, step and helper), the
-entry's name and C signature, mechc's own source (``generator_digest``: every file of the
-package, so also the typing extensions and flags numba compiles the drivers with) and the
-toolchain (``native_loader.toolchain``: numba and llvmlite versions, host triple, CPU name and
-features, ``NUMBA_*`` settings).
-Every later process loads it with llvmlite alone (``codegen/native_loader.py``).
+covers mechc's own source (``generator_digest``: every file of the package, hence the whole
+text of the driver module, which is assembled from them, and the typing extensions and flags
+numba compiles the drivers with), the entry's name and C signature, and the toolchain
+(``native_loader.toolchain``: Python, numba and llvmlite versions, host triple, CPU name and
+features, ``NUMBA_*`` settings). Every later process loads it with llvmlite alone
+(``codegen/native_loader.py``), without assembling the driver module's text.
 """
 
 from __future__ import annotations
@@ -20,7 +20,6 @@ import hashlib
 import json
 from dataclasses import dataclass, field
 from pathlib import Path
-
 
 
 @dataclass(frozen=True)
@@ -34,49 +33,48 @@ class EntryPoint:
     keep: object = field(default=None, repr=False)  # the numba CFunc that owns the machine code, if compiled here
 
 
-def module_name(source: str) -> str:
-    """The driver module's name: ``mechc_drivers_<first 20 hex digits of the SHA-256 of its text and of
-    mechc's own source>``. Another mechc (an upgrade, an edit) names its drivers and their entries' files
-    differently, so it never meets this one's as foreign files (a warning each) and both stay usable."""
+def module_name() -> str:
+    """The driver module's name: ``mechc_drivers_<first 20 hex digits of mechc's own digest>``. Its text is
+    assembled from mechc's files alone, so the digest of every file (``generator_digest``) names it; another
+    mechc (an upgrade, an edit) names its drivers and their entries' files differently, never meets this
+    one's as foreign files (a warning each), and both stay usable. A warm run need not assemble the text."""
     from ..codegen.generator_digest import generator_digest
 
-    return f"mechc_drivers_{hashlib.sha256((source + generator_digest()).encode()).hexdigest()[:20]}"
+    return f"mechc_drivers_{generator_digest()[:20]}"
 
 
-def entry_key(source: str, name: str, kind: str) -> str:
+def entry_key(name: str, kind: str) -> str:
+    from ..codegen.generator_digest import generator_digest
     from ..codegen.native_loader import toolchain
 
-    from ..codegen.generator_digest import generator_digest
-
-    parts = [hashlib.sha256(source.encode()).hexdigest(), name, kind, generator_digest(), list(toolchain())]
-    return hashlib.sha256(json.dumps(parts).encode()).hexdigest()
+    return hashlib.sha256(json.dumps([generator_digest(), name, kind, list(toolchain())]).encode()).hexdigest()
 
 
-def entry_path(source: str, name: str) -> Path:
+def entry_path(name: str) -> Path:
     from ..codegen.cache_dir import cache_directory
 
-    return cache_directory() / f"{module_name(source)}.{name}.native"
+    return cache_directory() / f"{module_name()}.{name}.native"
 
 
-def is_cached(source: str, name: str, kind: str) -> bool:
+def is_cached(name: str) -> bool:
     """Whether the object code of ``name`` is in the cache (a hint for messages: it is checked when loaded)."""
-    return entry_path(source, name).is_file()
+    return entry_path(name).is_file()
 
 
-def load(source: str, name: str, kind: str) -> EntryPoint | None:
+def load(name: str, kind: str) -> EntryPoint | None:
     """Entry point ``name`` from its cached object code (no numba), or None when there is none usable."""
     from ..codegen.kept_cfunc import loaded_address
 
-    address = loaded_address(entry_path(source, name), entry_key(source, name, kind), "the driver")
+    address = loaded_address(entry_path(name), entry_key(name, kind), "the driver")
     return EntryPoint(name, address, _function(address, kind), True) if address else None
 
 
-def keep(source: str, name: str, kind: str, compiled) -> EntryPoint:
+def keep(name: str, kind: str, compiled) -> EntryPoint:
     """Entry point ``name`` from ``compiled`` (the numba CFunc just compiled or loaded by numba), its object
     code written to the cache for the next processes (``kept_cfunc.write_object_code``: unless it allocates)."""
     from ..codegen.kept_cfunc import write_object_code
 
-    write_object_code(entry_path(source, name), entry_key(source, name, kind), compiled, "the compiled driver")
+    write_object_code(entry_path(name), entry_key(name, kind), compiled, "the compiled driver")
     return EntryPoint(name, compiled.address, _function(compiled.address, kind), False, keep=compiled)
 
 

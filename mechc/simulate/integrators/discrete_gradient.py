@@ -17,12 +17,11 @@ import numpy as np
 
 from ...errors import SimulationError
 from ._buffers import LoopResult
+from ..driver_source import DriverText
 from ._fixed_step_driver import fixed_step_driver_source, run_fixed_step
 from ._structure_steps import discrete_gradient_step
 from ._validate import require_positive, require_range
 from .base import AbstractIntegrator
-
-DRIVER_SOURCE = fixed_step_driver_source("discrete_gradient", discrete_gradient_step)
 
 
 @final
@@ -35,7 +34,9 @@ class DiscreteGradient(AbstractIntegrator):
 
     name: ClassVar[str] = "discrete_gradient"
     DRIVER: ClassVar[str] = "discrete_gradient_driver"
-    DRIVER_SOURCE: ClassVar[str] = DRIVER_SOURCE
+    DRIVER_SOURCE = DriverText(
+        lambda: fixed_step_driver_source("discrete_gradient", discrete_gradient_step)
+    )
 
     def __post_init__(self) -> None:
         require_positive("DiscreteGradient", "step", self.step, example="0.001", optional=True)

@@ -17,20 +17,10 @@ from typing import ClassVar, final
 import numpy as np
 
 from . import _dopri5_driver
-from ..driver_source import njit_source
+from ..driver_source import DriverText, njit_source
 from ._buffers import LoopResult, allocate, loop_arguments, model_kernels, read_result
 from ._validate import require_positive, require_range
 from .base import AbstractIntegrator
-
-DRIVER_SOURCE = njit_source(
-    _dopri5_driver._dopri5_initial_step,
-    _dopri5_driver._dopri5_stages,
-    _dopri5_driver._dopri5_error,
-    _dopri5_driver._dopri5_dense_coefficients,
-    _dopri5_driver._dopri5_dense,
-    _dopri5_driver._dopri5_crossing,
-    _dopri5_driver.dopri5_driver,
-)
 
 
 @final
@@ -55,7 +45,15 @@ class Dopri5(AbstractIntegrator):
 
     name: ClassVar[str] = "dopri5"
     DRIVER: ClassVar[str] = "dopri5_driver"
-    DRIVER_SOURCE: ClassVar[str] = DRIVER_SOURCE
+    DRIVER_SOURCE = DriverText(lambda: njit_source(
+        _dopri5_driver._dopri5_initial_step,
+        _dopri5_driver._dopri5_stages,
+        _dopri5_driver._dopri5_error,
+        _dopri5_driver._dopri5_dense_coefficients,
+        _dopri5_driver._dopri5_dense,
+        _dopri5_driver._dopri5_crossing,
+        _dopri5_driver.dopri5_driver,
+    ))
 
     def __post_init__(self) -> None:
         require_positive("Dopri5", "rtol", self.rtol, example="1e-8")

@@ -16,12 +16,11 @@ from typing import ClassVar, final
 import numpy as np
 
 from ._buffers import LoopResult
+from ..driver_source import DriverText
 from ._fixed_step_driver import fixed_step_driver_source, run_fixed_step
 from ._structure_steps import implicit_midpoint_step
 from ._validate import require_positive, require_range
 from .base import AbstractIntegrator
-
-DRIVER_SOURCE = fixed_step_driver_source("implicit_midpoint", implicit_midpoint_step)
 
 
 @final
@@ -34,7 +33,9 @@ class ImplicitMidpoint(AbstractIntegrator):
 
     name: ClassVar[str] = "implicit_midpoint"
     DRIVER: ClassVar[str] = "implicit_midpoint_driver"
-    DRIVER_SOURCE: ClassVar[str] = DRIVER_SOURCE
+    DRIVER_SOURCE = DriverText(
+        lambda: fixed_step_driver_source("implicit_midpoint", implicit_midpoint_step)
+    )
 
     def __post_init__(self) -> None:
         require_positive("ImplicitMidpoint", "step", self.step, example="0.001", optional=True)

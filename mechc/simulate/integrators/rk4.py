@@ -15,12 +15,11 @@ from typing import ClassVar, final
 import numpy as np
 
 from ._buffers import LoopResult
+from ..driver_source import DriverText
 from ._fixed_step_driver import fixed_step_driver_source, run_fixed_step
 from ._rk4_step import rk4_step
 from ._validate import require_positive
 from .base import AbstractIntegrator
-
-DRIVER_SOURCE = fixed_step_driver_source("rk4", rk4_step, inline_step=True)
 
 
 @final
@@ -32,7 +31,7 @@ class RK4(AbstractIntegrator):
 
     name: ClassVar[str] = "rk4"
     DRIVER: ClassVar[str] = "rk4_driver"
-    DRIVER_SOURCE: ClassVar[str] = DRIVER_SOURCE
+    DRIVER_SOURCE = DriverText(lambda: fixed_step_driver_source("rk4", rk4_step, inline_step=True))
 
     def __post_init__(self) -> None:
         require_positive("RK4", "step", self.step, example="0.001", optional=True)

@@ -15,12 +15,11 @@ import numpy as np
 
 from ...errors import SimulationError
 from ._buffers import LoopResult
+from ..driver_source import DriverText
 from ._fixed_step_driver import fixed_step_driver_source, run_fixed_step
 from ._structure_steps import stormer_verlet_step
 from ._validate import require_positive
 from .base import AbstractIntegrator
-
-DRIVER_SOURCE = fixed_step_driver_source("stormer_verlet", stormer_verlet_step, inline_step=True)
 
 
 @final
@@ -32,7 +31,9 @@ class StormerVerlet(AbstractIntegrator):
 
     name: ClassVar[str] = "stormer_verlet"
     DRIVER: ClassVar[str] = "stormer_verlet_driver"
-    DRIVER_SOURCE: ClassVar[str] = DRIVER_SOURCE
+    DRIVER_SOURCE = DriverText(
+        lambda: fixed_step_driver_source("stormer_verlet", stormer_verlet_step, inline_step=True)
+    )
 
     def __post_init__(self) -> None:
         require_positive("StormerVerlet", "step", self.step, example="0.001", optional=True)
