@@ -3,7 +3,8 @@
 Coefficients, error norm, PI step-size control, initial step and dense output
 follow Hairer–Nørsett–Wanner I (II.4, II.5, II.6, Table 5.2) and their code DOPRI5.
 The model's kernels are first-class function arguments called with pointers
-(``address``); every size comes from the arrays.
+(``address``); every size comes from the arrays. One step (stages, error norm, first step) is
+``_dopri5_step.py``, the continuous extension and the stop conditions ``_dopri5_dense_output.py``.
 """
 
 from __future__ import annotations
@@ -11,6 +12,8 @@ from __future__ import annotations
 import math
 
 from ..driver_source import address
+from ._dopri5_dense_output import _dopri5_crossing, _dopri5_dense, _dopri5_dense_coefficients
+from ._dopri5_step import _dopri5_error, _dopri5_initial_step, _dopri5_stages
 from ._events import (
     copy_into,
     failure_status,
@@ -22,165 +25,6 @@ from ._events import (
     write_info,
     write_row,
 )
-
-
-def _dopri5_initial_step(rhs, t, x, p, f0, rtol, atol, h_max, x1, f1):
-    """Starting step from the sizes of x, f and an estimate of f' (HNW I, II.4, "Starting step size")."""
-    n = x.shape[0]
-    dnf = 0.0
-    dny = 0.0
-    for i in range(n):
-        sk = atol + rtol * abs(x[i])
-        dnf += (f0[i] / sk) ** 2
-        dny += (x[i] / sk) ** 2
-    h = 1e-6 if dnf <= 1e-10 or dny <= 1e-10 else 0.01 * math.sqrt(dny / dnf)
-    h = min(h, h_max)
-    for i in range(n):
-        x1[i] = x[i] + h * f0[i]
-    if rhs(t + h, address(x1), address(p), address(f1)) != 0:
-        return h
-    der2 = 0.0
-    for i in range(n):
-        sk = atol + rtol * abs(x[i])
-        der2 += ((f1[i] - f0[i]) / sk) ** 2
-    der12 = max(math.sqrt(der2) / h, math.sqrt(dnf))
-    if not math.isfinite(der12):
-        return h
-    h1 = max(1e-6, h * 1e-3) if der12 <= 1e-15 else (0.01 / der12) ** 0.2
-    return min(100.0 * h, h1, h_max)
-
-
-def _dopri5_stages(rhs, t, x, p, h, k1, k2, k3, k4, k5, k6, k7, stage, x_new):
-    """Stages 2..7 from k1 = f(t, x); x_new is the 5th-order solution, k7 = f(t + h, x_new) (FSAL)."""
-    n = x.shape[0]
-    for i in range(n):
-        stage[i] = x[i] + h * (1.0 / 5.0) * k1[i]
-    code = rhs(t + h / 5.0, address(stage), address(p), address(k2))
-    if code != 0:
-        return code
-    for i in range(n):
-        stage[i] = x[i] + h * (3.0 / 40.0 * k1[i] + 9.0 / 40.0 * k2[i])
-    code = rhs(t + 3.0 * h / 10.0, address(stage), address(p), address(k3))
-    if code != 0:
-        return code
-    for i in range(n):
-        stage[i] = x[i] + h * (44.0 / 45.0 * k1[i] - 56.0 / 15.0 * k2[i] + 32.0 / 9.0 * k3[i])
-    code = rhs(t + 4.0 * h / 5.0, address(stage), address(p), address(k4))
-    if code != 0:
-        return code
-    for i in range(n):
-        stage[i] = x[i] + h * (
-            19372.0 / 6561.0 * k1[i] - 25360.0 / 2187.0 * k2[i] + 64448.0 / 6561.0 * k3[i] - 212.0 / 729.0 * k4[i]
-        )
-    code = rhs(t + 8.0 * h / 9.0, address(stage), address(p), address(k5))
-    if code != 0:
-        return code
-    for i in range(n):
-        stage[i] = x[i] + h * (
-            9017.0 / 3168.0 * k1[i]
-            - 355.0 / 33.0 * k2[i]
-            + 46732.0 / 5247.0 * k3[i]
-            + 49.0 / 176.0 * k4[i]
-            - 5103.0 / 18656.0 * k5[i]
-        )
-    code = rhs(t + h, address(stage), address(p), address(k6))
-    if code != 0:
-        return code
-    for i in range(n):
-        x_new[i] = x[i] + h * (
-            35.0 / 384.0 * k1[i]
-            + 500.0 / 1113.0 * k3[i]
-            + 125.0 / 192.0 * k4[i]
-            - 2187.0 / 6784.0 * k5[i]
-            + 11.0 / 84.0 * k6[i]
-        )
-    return rhs(t + h, address(x_new), address(p), address(k7))
-
-
-def _dopri5_error(h, x, x_new, k1, k3, k4, k5, k6, k7, rtol, atol):
-    """RMS of the embedded error estimate scaled by atol + rtol max(|x|, |x_new|) (HNW I, eq. 4.11)."""
-    n = x.shape[0]
-    total = 0.0
-    for i in range(n):
-        estimate = h * (
-            71.0 / 57600.0 * k1[i]
-            - 71.0 / 16695.0 * k3[i]
-            + 71.0 / 1920.0 * k4[i]
-            - 17253.0 / 339200.0 * k5[i]
-            + 22.0 / 525.0 * k6[i]
-            - 1.0 / 40.0 * k7[i]
-        )
-        sk = atol + rtol * max(abs(x[i]), abs(x_new[i]))
-        total += (estimate / sk) ** 2
-    return math.sqrt(total / max(n, 1))
-
-
-def _dopri5_dense_coefficients(h, x, x_new, k1, k3, k4, k5, k6, k7, rcont):
-    """Coefficients of the 4th-order continuous extension over the accepted step (HNW I, II.6)."""
-    n = x.shape[0]
-    for i in range(n):
-        difference = x_new[i] - x[i]
-        bspl = h * k1[i] - difference
-        rcont[0, i] = x[i]
-        rcont[1, i] = difference
-        rcont[2, i] = bspl
-        rcont[3, i] = difference - h * k7[i] - bspl
-        rcont[4, i] = h * (
-            -12715105075.0 / 11282082432.0 * k1[i]
-            + 87487479700.0 / 32700410799.0 * k3[i]
-            - 10690763975.0 / 1880347072.0 * k4[i]
-            + 701980252875.0 / 199316789632.0 * k5[i]
-            - 1453857185.0 / 822651844.0 * k6[i]
-            + 69997945.0 / 29380423.0 * k7[i]
-        )
-
-
-def _dopri5_dense(rcont, theta, out):
-    """The state at t + theta h, 0 <= theta <= 1, from the dense-output coefficients."""
-    n = out.shape[0]
-    theta1 = 1.0 - theta
-    for i in range(n):
-        out[i] = rcont[0, i] + theta * (
-            rcont[1, i] + theta1 * (rcont[2, i] + theta * (rcont[3, i] + theta1 * rcont[4, i]))
-        )
-
-
-def _dopri5_crossing(events, rcont, t, h, t_new, p, g_old, g_new, event_dir, x_dense, g_lo, g_try):
-    """Fraction θ in (0, 1] of the accepted step where the first stop condition crosses zero, or -1.
-
-    g is also evaluated on the dense output at θ = 1/4, 1/2 and 3/4, so a step that spans two
-    crossings (g back at its starting sign: a spin through π/2 and 3π/2 in one step) still
-    stops at the first. The quarter where g first changes sign is bisected down to ~1e-13
-    relative in t; ``g_lo`` is left holding g at that quarter's start, the crossing's reference.
-    """
-    copy_into(g_lo, g_old)
-    lo = 0.0
-    hi = -1.0
-    for quarter in range(1, 5):
-        theta = 0.25 * quarter
-        if quarter < 4:
-            _dopri5_dense(rcont, theta, x_dense)
-            events(t + theta * h, address(x_dense), address(p), address(g_try))
-        else:
-            copy_into(g_try, g_new)
-        if first_crossing(g_lo, g_try, event_dir) >= 0:
-            hi = theta
-            break
-        lo = theta
-        copy_into(g_lo, g_try)
-    if hi < 0.0:
-        return -1.0
-    for _ in range(200):
-        if (hi - lo) * h <= 1e-13 * max(abs(t_new), h):
-            break
-        mid = 0.5 * (lo + hi)
-        _dopri5_dense(rcont, mid, x_dense)
-        events(t + mid * h, address(x_dense), address(p), address(g_try))
-        if first_crossing(g_lo, g_try, event_dir) >= 0:
-            hi = mid
-        else:
-            lo = mid
-    return hi
 
 
 def dopri5_workspace(n, n_rates, n_event):

@@ -16,7 +16,7 @@ from typing import ClassVar, final
 
 import numpy as np
 
-from . import _dopri5_driver
+from . import _dopri5_dense_output, _dopri5_driver, _dopri5_step
 from ..driver_source import DriverText, njit_source
 from ._buffers import LoopResult, allocate, loop_arguments, model_kernels, read_result
 from ._validate import require_positive, require_range
@@ -46,12 +46,12 @@ class Dopri5(AbstractIntegrator):
     name: ClassVar[str] = "dopri5"
     DRIVER: ClassVar[str] = "dopri5_driver"
     DRIVER_SOURCE = DriverText(lambda: njit_source(
-        _dopri5_driver._dopri5_initial_step,
-        _dopri5_driver._dopri5_stages,
-        _dopri5_driver._dopri5_error,
-        _dopri5_driver._dopri5_dense_coefficients,
-        _dopri5_driver._dopri5_dense,
-        _dopri5_driver._dopri5_crossing,
+        _dopri5_step._dopri5_initial_step,
+        _dopri5_step._dopri5_stages,
+        _dopri5_step._dopri5_error,
+        _dopri5_dense_output._dopri5_dense_coefficients,
+        _dopri5_dense_output._dopri5_dense,
+        _dopri5_dense_output._dopri5_crossing,
         _dopri5_driver.dopri5_driver,
     ))
 
