@@ -13,11 +13,10 @@ own text (:func:`entry_source`) under a prologue that binds each parameter: view
 buffers (``float_vector`` ...: ``carray``'s views, made by intrinsics since the entries are
 compiled without numba's runtime; their meminfo is NULL, nothing counts references), each
 address as a numba first-class function (an intrinsic: inttoptr, no Python object), each
-number. So there is
-one implementation of every integrator, typed, lowered and optimised once, in the entry; a
-driver that were a numba function of its own, called by the entry, would be compiled twice
-over (its own machine code, never run, then again inside the entry: measured, 20 % of
-a driver's compile), and numba's IR inlining of it costs more than it saves.
+number. So there is one implementation of every integrator, typed, lowered and optimised once,
+in the entry; a driver that were a numba function of its own, called by the entry, would be
+compiled twice over (its own machine code, never run, then again inside the entry: measured,
+20 % of a driver's compile), and numba's IR inlining of it costs more than it saves.
 The drivers allocate nothing (their scratch is the ``work`` buffer Python passes) and raise
 nothing (``error_model="numpy"``), so the entry's machine code needs none of numba's
 runtime and ``mechc.simulate.native_driver`` can run it from its object code alone.
