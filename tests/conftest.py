@@ -32,3 +32,12 @@ def compiled_models():
         return cache[name]
 
     return get
+
+
+def default_sigint() -> None:
+    """``preexec_fn`` of a subprocess a test sends Ctrl-C (SIGINT): SIGINT as at a terminal. A shell that
+    runs the suite in the background (``cmd &`` in a script) starts it with SIGINT ignored, and a Python
+    started so installs no ``KeyboardInterrupt`` handler: the test's Ctrl-C would never arrive."""
+    import signal
+
+    signal.signal(signal.SIGINT, signal.SIG_DFL)

@@ -18,7 +18,7 @@ import time
 import numpy as np
 import pytest
 
-from .conftest import MODELS, ROOT
+from .conftest import MODELS, ROOT, default_sigint
 
 IGNORED_SIGNAL_BOUND = 30.0  # seconds after the signal; an ignored one would take hours
 ENERGY_RTOL = 1e-6  # every loop here keeps H of the pendulum far better than this at steps of 1e-5 s
@@ -57,7 +57,8 @@ def _environment() -> dict[str, str]:
 
 def test_every_loop_stops_at_ctrl_c_and_the_api_returns_the_rows_so_far():
     done = subprocess.run([sys.executable, "-c", INTERRUPTED_RUNS, str(MODELS / "pendulum_hamiltonian.yaml")],
-                          capture_output=True, text=True, env=_environment(), timeout=900)  # fmt: skip
+                          capture_output=True, text=True, env=_environment(), timeout=900,
+                          preexec_fn=default_sigint)  # fmt: skip
     assert done.returncode == 0, done.stderr
     report = json.loads(done.stdout.strip().splitlines()[-1])
     assert set(report) == {"rk4", "dopri5", "implicit_midpoint", "stormer_verlet", "discrete_gradient"}
@@ -85,7 +86,7 @@ def test_cli_ctrl_c_writes_the_rows_computed_and_exits_130(tmp_path):
     command = [sys.executable, "-m", "mechc", "simulate", str(MODELS / "pendulum.yaml"), "--integrator", "rk4",
                "--step", "1e-6", "--duration", "1e4", "--dt", "0.1", "--max-steps", str(10**15), "--no-rrd", "--csv", str(csv)]  # fmt: skip
     process = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                               env=_environment(), cwd=tmp_path)  # fmt: skip
+                               env=_environment(), cwd=tmp_path, preexec_fn=default_sigint)  # fmt: skip
     _wait_for_line(process, "✓ compile", limit=600)
     time.sleep(1.0)
     process.send_signal(signal.SIGINT)
@@ -111,7 +112,8 @@ def test_check_stops_at_ctrl_c_and_exits_130(tmp_path):
                         .replace("  dt: 0.01\n", "  dt: 1.0\n  max_steps: 1000000000000000\n")
                         .replace("  rtol: 1.0e-10\n", "  rtol: 1.0e-13\n  max_step: 1.0e-6\n"))  # fmt: skip
     process = subprocess.Popen([sys.executable, "-m", "mechc", "check", str(long_run), str(MODELS / "pendulum.yaml")],
-                               stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=_environment())  # fmt: skip
+                               stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=_environment(),
+                               preexec_fn=default_sigint)  # fmt: skip
     time.sleep(10.0)  # compiled (cached) and running; an earlier signal also ends in 130
     process.send_signal(signal.SIGINT)
     try:

@@ -14,7 +14,7 @@ from typer.testing import CliRunner
 
 from mechc.cli import app
 
-from .conftest import MODELS, ROOT
+from .conftest import MODELS, ROOT, default_sigint
 
 IGNORED_SIGNAL_BOUND = 30.0  # seconds after Ctrl-C; a sweep that ignored it would run for hours
 
@@ -110,7 +110,7 @@ def test_ctrl_c_writes_every_finished_row_and_exits_130(tmp_path):
                "l=linspace:0.5,2.0,100000", "--integrator", "rk4", "--step", "1e-4", "--dt", "0.01", "--duration", "20",
                "--threads", "2", "--out", str(out)]  # fmt: skip
     process = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, cwd=tmp_path,
-                               env={**os.environ, "PYTHONPATH": str(ROOT)})  # fmt: skip
+                               env={**os.environ, "PYTHONPATH": str(ROOT)}, preexec_fn=default_sigint)  # fmt: skip
     started = time.monotonic()
     for line in process.stdout:
         if "✓ compile" in line:
