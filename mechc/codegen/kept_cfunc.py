@@ -10,14 +10,14 @@ edited or foreign file is removed with a warning and the kernel compiled again).
 covers the module's SHA-256 (the whole model), the kernel's name, mechc's own source
 (``generator_digest``: every file of the package, what numba compiles the kernel with among
 them: ``stack_array.py``, ``scalar_typing.py``, ``lazy_jit.py``) and the toolchain
-(``native_loader.toolchain``). One process compiles while others wait on the kernel's file lock (``file_lock.py``) and then
-load what it wrote.
+(``native_loader.toolchain``). One process compiles while others wait on the kernel's file
+lock (``file_lock.py``) and then load what it wrote.
 
 Only machine code that allocates nothing is kept: it must call none of numba's runtime
 allocators (``NRT_Allocate``, ``NRT_MemInfo_alloc*``: they need numba's memory system, which
-only numba initialises; the drivers' entries too refer only to ``NRT_Free`` and
-``NRT_MemInfo_call_dtor`` on paths the kernels never take). The generated ``project`` takes its scratch arrays from the
-stack (``stack_array.py``) for that. A kernel whose source allocates (``np.`` calls, e.g. the
+only numba initialises; the drivers' entries, compiled without numba's runtime, refer to none
+of it). The generated ``project`` takes its scratch arrays from the stack (``stack_array.py``)
+for that. A kernel whose source allocates (``np.`` calls, e.g. the
 ``rhs`` of a model whose mass matrix is too large to unroll) stays a numba CFunc cached by
 numba, and a warm run of it imports numba.
 """

@@ -2,15 +2,16 @@
 
 The module's text is assembled from the real Python of ``mechc/simulate/integrators``
 (each integrator's ``DRIVER_SOURCE``, the shared pieces, the Newton helpers and the LU
-solve of the code generator), written into mechc's cache directory under the SHA-256 of
-that text (``mechc_drivers_<digest>.py``, through the cache's own ``write_module`` and
-``import_module_file``) and imported when something is to be compiled. Its drivers take the
+solve of the code generator), written into mechc's cache directory under mechc's own digest
+(``mechc_drivers_<digest>.py``, ``native_driver.module_name``: every file of the package, which
+the text is assembled from; through the cache's own ``write_module`` and ``import_module_file``)
+and imported when something is to be compiled. Its drivers take the
 model's kernels as numba first-class functions (:mod:`mechc.codegen.kernel_abi`); each is
 compiled as its C entry point (:mod:`.driver_entry`), once, on the first run of the
 installation, and mechc keeps its object code (:mod:`.native_driver`): every later model
 and process loads it without numba and calls it through ctypes, so the first run of a new
-model compiles only that model's kernels. Any change to a driver, step or helper changes the
-text, hence the module, hence the cache entries.
+model compiles only that model's kernels. Any change to a driver, step or helper (to any file
+of mechc) changes the digest, hence the module, hence the cache entries.
 
 What that first compile costs is numba's per-function work (typing, lowering, LLVM
 optimisation and machine code for every function it compiles, then the optimisation and

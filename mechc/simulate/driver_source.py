@@ -11,7 +11,8 @@ machine code is the same for every model: numba compiles each once and caches it
 Why a written module rather than a package module with ``cache=True``: numba's cache
 entry of a function is keyed by the text of the file that defines it, not by the files
 of the functions it calls. One file holding every function the drivers call, named after
-the digest of its text, can never serve machine code of an older step or helper.
+mechc's own digest (which covers every file its text is assembled from), can never serve
+machine code of an older step or helper.
 
 ``address`` below is a stand-in so that the driver pieces import cleanly; the driver
 module defines the real one (a numba intrinsic).
