@@ -342,8 +342,8 @@ def test_the_generator_digest_covers_every_module_of_mechc():
 def test_every_source_file_of_mechc_is_in_every_key_of_kept_machine_code(monkeypatch):
     """Edit any one file of the package (one byte more): the key of the generated module and of every kind of
     object code mechc keeps changes - the drivers' entries and their module's name (its text is assembled
-    from these files), the straight-line kernels' and the kept cfunc kernels' (the Jacobian's name takes the
-    same digest). Derived from the package, not from a hand-kept list of "the files that shape machine code",
+    from these files), the straight-line kernels' and the kept cfunc kernels' (the Jacobian's is a
+    straight-line kernel's: ``object_cache.entry_key``). All go through ``object_cache.machine_code_key``. Derived from the package, not from a hand-kept list of "the files that shape machine code",
     which forgot the typing extensions and the compile flags of the drivers."""
     from pathlib import Path
 

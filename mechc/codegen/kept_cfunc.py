@@ -24,8 +24,6 @@ numba, and a warm run of it imports numba.
 
 from __future__ import annotations
 
-import hashlib
-import json
 import threading
 from pathlib import Path
 
@@ -38,11 +36,9 @@ _ALLOCATORS = ("NRT_Allocate", "NRT_MemInfo_alloc", "NRT_MemInfo_new", "NRT_MemI
 
 def entry_key(module_sha256: str, kernel: str) -> str:
     """The key of a kept cfunc kernel's object code (see the module docstring)."""
-    from .generator_digest import generator_digest
-    from .native_loader import toolchain
+    from .object_cache import machine_code_key
 
-    parts = [module_sha256, kernel, "numba cfunc", generator_digest(), list(toolchain())]
-    return hashlib.sha256(json.dumps(parts).encode()).hexdigest()
+    return machine_code_key(module_sha256, kernel, "numba cfunc")
 
 
 def allocates(object_code: bytes) -> bool:

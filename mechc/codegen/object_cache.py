@@ -50,9 +50,16 @@ def _toolchain() -> str:
     return json.dumps([generator_digest(), list(toolchain())])
 
 
+def machine_code_key(*parts: str) -> str:
+    """The key of kept machine code: ``parts`` (what it is compiled from: a module's SHA-256 and a kernel's
+    name, a driver entry and its signature ...), mechc's own source and the toolchain. Every kind of
+    machine code mechc keeps (kernels, kept cfuncs, drivers, the Jacobian) is keyed here."""
+    return hashlib.sha256(json.dumps([*parts, _toolchain()]).encode()).hexdigest()
+
+
 def entry_key(module_sha256: str, kernel: str) -> str:
     """The key of a kernel's object code (see the module docstring)."""
-    return hashlib.sha256(json.dumps([module_sha256, kernel, _toolchain()]).encode()).hexdigest()
+    return machine_code_key(module_sha256, kernel)
 
 
 def entry_path(module_file: Path, kernel: str) -> Path:

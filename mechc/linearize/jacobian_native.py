@@ -48,11 +48,10 @@ def native_jacobian(module: ModuleType) -> tuple[object | None, str]:
         check(function, helpers=helpers)
     except Unsupported as reason:
         return None, str(reason)
-    from ..codegen.generator_digest import generator_digest
     from ..codegen.object_cache import entry_key, entry_path, native_kernel
 
     width, columns = lanes(), int(module.N_STATE) + int(module.N_PARAM)
-    name = f"jacobian-simd{width}-{generator_digest()[:16]}"
+    name = f"jacobian-simd{width}"  # the key also covers mechc's own source (the translator) and the toolchain
     kernel = native_kernel(entry_path(Path(path), "jacobian"), entry_key(digest, name), POINTERS,
                            lambda symbol: translate(function, symbol, columns, width, helpers=helpers))  # fmt: skip
     return kernel, ""

@@ -16,8 +16,6 @@ features, ``NUMBA_*`` settings). Every later process loads it with llvmlite alon
 
 from __future__ import annotations
 
-import hashlib
-import json
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -44,10 +42,9 @@ def module_name() -> str:
 
 
 def entry_key(name: str, kind: str) -> str:
-    from ..codegen.generator_digest import generator_digest
-    from ..codegen.native_loader import toolchain
+    from ..codegen.object_cache import machine_code_key
 
-    return hashlib.sha256(json.dumps([generator_digest(), name, kind, list(toolchain())]).encode()).hexdigest()
+    return machine_code_key("driver entry", name, kind)
 
 
 def entry_path(name: str) -> Path:
