@@ -281,8 +281,8 @@ def refuse(*arguments, **keywords):
 native.check = native._function = refuse  # deciding the subset again would call these
 from mechc.pipeline import compile_model
 compiled = compile_model(sys.argv[1])
-rhs = compiled.kernels.machine("rhs")
-print(json.dumps({"hits": rhs.cache_hits, "decided": sorted(compiled.kernels._decided)}))
+kernel = compiled.kernels.machine(sys.argv[2] if len(sys.argv) > 2 else "rhs")
+print(json.dumps({"hits": kernel.cache_hits, "decided": sorted(compiled.kernels._decided)}))
 """
 
 
@@ -297,6 +297,23 @@ def test_a_kept_kernel_loads_by_its_key_without_reading_its_source(tmp_path):
     assert result.returncode == 0, result.stderr
     import json
 
+    assert json.loads(result.stdout.strip().splitlines()[-1]) == {"hits": 1, "decided": []}
+
+
+def test_a_kept_cfunc_kernel_loads_by_its_key_without_reading_its_source(tmp_path):
+    """Warm, the kept object code of ``project`` (a numba cfunc kept by mechc) is found by the key in its
+    file's header too: its source is not parsed, neither to try the straight-line subset nor to see that
+    it allocates nothing."""
+    import json
+
+    model, cache = ROOT / "models" / "pendulum_cartesian.yaml", tmp_path / "cache"
+    env = dict(os.environ, MECHC_CACHE_DIR=str(cache), PYTHONPATH=str(ROOT))
+    cold = subprocess.run([sys.executable, "-m", "mechc", "simulate", str(model), "--duration", "0.01", "--project", "--no-rrd", "-q"],
+                          capture_output=True, text=True, env=env, timeout=900)  # fmt: skip
+    assert cold.returncode == 0, cold.stderr
+    result = subprocess.run([sys.executable, "-c", WARM_SCRIPT, str(model), "project"], capture_output=True,
+                            text=True, env=env, timeout=600)  # fmt: skip
+    assert result.returncode == 0, result.stderr
     assert json.loads(result.stdout.strip().splitlines()[-1]) == {"hits": 1, "decided": []}
 
 

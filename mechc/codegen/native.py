@@ -76,7 +76,9 @@ class ModelKernels(KernelCalls):
                 compiled = self._native.get(name)
                 if compiled is None:
                     started = time.perf_counter()
-                    compiled = self._straight_line(name)
+                    compiled = self._kept(name)
+                    if compiled is None:
+                        compiled = self._straight_line(name)
                     if compiled is None:
                         compiled = self._kept_cfunc(name)
                     if compiled is None:
@@ -166,22 +168,36 @@ class ModelKernels(KernelCalls):
             return None
         return function, helpers
 
-    def _straight_line(self, name: str):
-        """The kernel compiled from LLVM IR (or loaded from its cached object code), or None outside the subset.
-
-        A kernel kept under this key was in the subset when it was written (the key covers the module's
-        text and the translator): it is loaded without reading the source again."""
+    def _kept(self, name: str):
+        """Kernel ``name`` from the machine code kept beside the module, of either kind, found by the key in
+        the file's header, without reading the kernel's source: a kernel kept under the straight-line key
+        was in the subset when it was written, one under the cfunc key allocated nothing (both keys cover
+        the module's text and mechc's own source). None when nothing usable is kept."""
         digest = getattr(self.module, "__mechc_sha256__", None)
         module_file = getattr(self.module, "__file__", None)
         if digest is None or module_file is None:
             return None
-        from .object_cache import entry_key, entry_path, kept_kernel, native_kernel, stored_key
+        from . import kept_cfunc
+        from .object_cache import entry_key, entry_path, kept_kernel, stored_key
+
+        path, pointers = entry_path(Path(module_file), name), 4 if name == OBSERVE_KERNEL else 3
+        stored = stored_key(path)
+        if stored is not None and stored == entry_key(digest, name):
+            return kept_kernel(path, stored, pointers)
+        if stored is not None and stored == kept_cfunc.entry_key(digest, name):
+            return kept_cfunc.load(path, stored, pointers)
+        return None
+
+    def _straight_line(self, name: str):
+        """The kernel compiled from LLVM IR (or loaded from its cached object code), or None outside the subset."""
+        digest = getattr(self.module, "__mechc_sha256__", None)
+        module_file = getattr(self.module, "__file__", None)
+        if digest is None or module_file is None:
+            return None
+        from .object_cache import entry_key, entry_path, native_kernel
 
         path, key = entry_path(Path(module_file), name), entry_key(digest, name)
         pointers = 4 if name == OBSERVE_KERNEL else 3
-        kept = kept_kernel(path, key, pointers) if stored_key(path) == key else None
-        if kept is not None:
-            return kept
         found = self._straight_line_source(name)
         if found is None:
             return None
