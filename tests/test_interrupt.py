@@ -124,3 +124,40 @@ def test_check_stops_at_ctrl_c_and_exits_130(tmp_path):
     assert process.returncode == 130, output
     assert "interrupted" in output.lower() and "the remaining models were not checked" in output
     assert "Traceback" not in output
+
+
+def _children(pid: int) -> list[int]:
+    """The processes whose parent is ``pid`` (from /proc)."""
+    found = []
+    for stat in os.listdir("/proc"):
+        if stat.isdigit():
+            try:
+                fields = open(f"/proc/{stat}/stat").read().rsplit(")", 1)[1].split()
+            except OSError:
+                continue
+            if int(fields[1]) == pid:
+                found.append(int(stat))
+    return found
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="the workers end with their parent on Linux")
+def test_check_workers_end_when_the_parent_is_killed(tmp_path):
+    """``mechc check -j 2`` killed outright (SIGKILL: no clean-up of its own) leaves no worker running its model."""
+    long_run = tmp_path / "long_pendulum.yaml"
+    long_run.write_text((MODELS / "pendulum.yaml").read_text().replace("  duration: 10.0\n", "  duration: 1.0e5\n")
+                        .replace("  dt: 0.01\n", "  dt: 1.0\n  max_steps: 1000000000000000\n")
+                        .replace("  rtol: 1.0e-10\n", "  rtol: 1.0e-13\n  max_step: 1.0e-6\n"))  # fmt: skip
+    command = [sys.executable, "-m", "mechc", "check", "-j", "2", str(long_run), str(MODELS / "pendulum.yaml")]
+    process = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=_environment())
+    time.sleep(10.0)  # the workers are running the models
+    workers = _children(process.pid)
+    assert len(workers) == 2, workers
+    process.kill()
+    process.wait()
+    deadline = time.monotonic() + IGNORED_SIGNAL_BOUND
+    while time.monotonic() < deadline and any(os.path.exists(f"/proc/{w}") for w in workers):
+        time.sleep(0.2)
+    left = [w for w in workers if os.path.exists(f"/proc/{w}")]
+    for worker in left:
+        os.kill(worker, signal.SIGKILL)
+    assert not left, "a worker outlived its killed parent"

@@ -102,7 +102,8 @@ def _start_workers(count: int):
     from concurrent.futures import ProcessPoolExecutor
 
     _import(name for name in _warm_imports() if not name.startswith(_AFTER_FORK))
-    pool = ProcessPoolExecutor(count, mp_context=multiprocessing.get_context("fork"), initializer=_worker_start)
+    pool = ProcessPoolExecutor(count, mp_context=multiprocessing.get_context("fork"), initializer=_worker_start,
+                               initargs=(os.getpid(),))  # fmt: skip
     pool.submit(int)  # with fork, the first submission starts every worker (`int()` does nothing)
     return pool
 
@@ -193,13 +194,30 @@ def _run_parallel(files: list[Path], options, pool, workers: int, done: dict, fi
     return [done[k] for k in sorted(done)]
 
 
-def _worker_start() -> None:
-    """A worker's start: ignore Ctrl-C between models; import the rest of ``WARM_IMPORTS`` while the
-    parent reads and orders the files."""
+def _worker_start(parent: int) -> None:
+    """A worker's start: ignore Ctrl-C between models; end with the parent; import the rest of
+    ``WARM_IMPORTS`` while the parent reads and orders the files."""
     import signal
 
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    _end_with(parent)
     _import(name for name in _warm_imports() if name.startswith(_AFTER_FORK))
+
+
+def _end_with(parent: int) -> None:
+    """Kill this worker when ``parent`` (the ``mechc check`` process) dies, however it dies: a parent killed
+    outright (SIGKILL, the OOM killer) would otherwise leave its workers running the models it had handed
+    out to the end (hours for a long run), then waiting for work forever. Nothing is lost: the results were
+    the parent's to report. Linux only (``prctl(PR_SET_PDEATHSIG)``); elsewhere nothing changes."""
+    import ctypes
+    import signal
+
+    try:
+        ctypes.CDLL(None, use_errno=True).prctl(1, int(signal.SIGKILL), 0, 0, 0)  # 1 = PR_SET_PDEATHSIG
+    except (AttributeError, OSError):  # not Linux
+        return
+    if os.getppid() != parent:  # the parent died before the request
+        os.kill(os.getpid(), signal.SIGKILL)
 
 
 def _check_in_worker(path: Path, options):
