@@ -69,7 +69,7 @@ def _install_deep() -> None:
 
     pipeline.compile_model = _timed("compile_model", pipeline.compile_model)
     runner._simulate = _timed("simulate", runner._simulate)
-    ModelKernels.native = _timed("kernel", ModelKernels.native, skip=lambda self, name: self.is_cached(name))
+    ModelKernels.machine = _timed("kernel", ModelKernels.machine, skip=lambda self, name: self.is_cached(name))
     original_entry, original_lock = driver_module.entry_point, driver_module._compile_lock
     from mechc.simulate import native_driver
 
@@ -129,10 +129,10 @@ def _install(launched: float) -> None:
 
     original_start = cli_check._worker_start
 
-    def worker_start():
+    def worker_start(*arguments):
         first[0] = True  # a forked worker pays its own imports
         _event(event="worker_start", at=time.perf_counter())
-        original_start()
+        original_start(*arguments)
 
     cli_check._worker_start = worker_start
     _event(event="parent_start", at=launched, imported=time.perf_counter())
