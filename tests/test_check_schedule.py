@@ -31,6 +31,51 @@ def test_the_estimate_reads_the_integrator_and_grows_with_the_text_and_the_bodie
     assert estimate("mechc: [unclosed\n") == (None, 0.0)
 
 
+def test_a_run_that_projects_costs_its_projection_kernel_more():
+    """A quaternion attitude (spherical joint, free joint with three coordinates) or constraints with
+    ``constraint_projection: true``: numba compiles the model's projection kernel (loops), 1 s."""
+    from mechc.regression.schedule import PROJECTION_COST
+
+    head = "mechc: 1\nname: m\nsimulate:\n  duration: 1.0\n"
+    euler = head + "bodies:\n  b: {joint: {type: free, coordinates: [x, y, z, a, b, c]}}\n"
+    free = head + "bodies:\n  b: {joint: {type: free, coordinates: [x, y, z]}}\n"
+    told = head + "bodies:\n  b: {joint: {type: free, attitude: quaternion, coordinates: [x, y, zz]}}\n"
+    spherical = head + "bodies:\n  b: {joint: {type: spherical}}\n"
+    constrained = "mechc: 1\nconstraints: [{expression: x}]\nsimulate:\n  constraint_projection: true\n"
+    plain = "mechc: 1\nconstraints: [{expression: x}]\nsimulate:\n  constraint_projection: false\n"
+    size = lambda text: len("".join(text.split())) * (1 + text.count("joint:"))  # noqa: E731
+    for text, projects in ((euler, False), (free, True), (told, True), (spherical, True), (constrained, True),
+                           (plain, False)):  # fmt: skip
+        assert estimate(text)[1] == size(text) + (PROJECTION_COST if projects else 0.0), text
+
+
+def test_an_energy_shaping_controller_costs_its_derivation_more():
+    from mechc.regression.schedule import CONTROLLER_COST
+
+    plain = "mechc: 1\nname: m\nhamiltonian: {expression: p**2/2}\n"
+    shaped = plain + "controller: {type: ida_pbc}\n"
+    assert estimate(shaped)[1] == len("".join(shaped.split())) + CONTROLLER_COST
+    assert estimate(plain)[1] == len("".join(plain.split()))
+
+
+def test_the_estimate_says_projection_for_exactly_the_shipped_models_whose_runs_project(compiled_models):
+    """The estimate reads the file; the run decides from the compiled model (``simulate.run``)."""
+    import yaml
+
+    from mechc.regression.schedule import _projects
+    from mechc.simulate.run import _has_attitudes
+
+    found = []
+    for path in sorted(MODELS.glob("*.yaml")):
+        compiled = compiled_models(path.stem)
+        runs_project = bool(compiled.settings.constraint_projection or _has_attitudes(compiled))
+        data = yaml.safe_load(path.read_text(encoding="utf-8"))
+        said = _projects(data.get("simulate", {}), data.get("bodies", {}), data)
+        assert said == (runs_project and compiled.kernels.has("project")), path.name
+        found += [path.stem] if said else []
+    assert found == ["free_rigid_body_quaternion", "heavy_top", "projectile_ned"]
+
+
 def test_drivers_first_the_most_used_first_each_by_its_cheapest_model_then_longest_first():
     found = [Job(0, "dopri5", 5.0), Job(1, "rk4", 9.0), Job(2, "dopri5", 1.0), Job(3, "dopri5", 7.0),
              Job(4, "rk4", 2.0), Job(5, None, 0.0), Job(6, "stormer_verlet", 3.0)]  # fmt: skip

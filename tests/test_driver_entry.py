@@ -123,3 +123,25 @@ def test_a_driver_that_returns_or_takes_the_entry_names_is_refused():
         entry_source("def demo_driver(h):\n    words = h\n", "demo_driver")
     with pytest.raises(ValueError, match="defines no `other_driver`"):
         entry_source("def demo_driver(h):\n    h = 1\n", "other_driver")
+
+
+def test_the_stand_ins_for_absent_kernels_compile_in_each_process_without_numba_files_or_locks(tmp_path):
+    """A run passes the drivers ``absent_kernel`` (returns NO_STRUCTURE = 7, the code a driver reports when a
+    Hamiltonian structure is asked of a model without one) and ``absent_observe`` (returns 0). They are
+    compiled from LLVM IR in the process: on an empty cache no numba is imported and nothing is written
+    (they were numba cfuncs under a compile lock, which every cold worker's first model waited on)."""
+    import subprocess
+    import sys
+
+    code = (
+        "import sys\n"
+        "from mechc.codegen.native_loader import c_function\n"
+        "from mechc.simulate.driver_module import NO_STRUCTURE, absent_kernel, absent_observe\n"
+        "x = (c_function(absent_kernel(), 3)(0.5, None, None, None), c_function(absent_observe(), 4)(0.5, None, None, None, None))\n"
+        "print('RESULT', x == (NO_STRUCTURE, 0), NO_STRUCTURE, absent_kernel() == absent_kernel(), 'numba' in sys.modules)\n"
+    )  # fmt: skip
+    cache = tmp_path / "cache"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True,
+                         env={**__import__("os").environ, "MECHC_CACHE_DIR": str(cache)}).stdout  # fmt: skip
+    assert "RESULT True 7 True False" in out
+    assert not cache.exists() or not [p for p in cache.rglob("*") if p.is_file()]

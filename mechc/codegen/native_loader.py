@@ -95,6 +95,23 @@ def load(object_code: bytes, symbol: str) -> int:
         return int(engine.get_function_address(symbol))
 
 
+def compile_ir(ir: str, symbol: str) -> int:
+    """Compile the LLVM IR module ``ir`` into the engine and return the address of its function ``symbol``:
+    for functions of a few instructions (the drivers' stand-ins for absent kernels), which LLVM compiles in
+    a millisecond, so nothing is cached and no numba is imported."""
+    with _LOCK:
+        engine = _engine()
+        import llvmlite.binding as ll
+
+        module = ll.parse_assembly(ir)
+        module.triple = ll.get_process_triple()
+        module.data_layout = str(engine.target_data)
+        module.verify()
+        engine.add_module(module)
+        engine.finalize_object()
+        return int(engine.get_function_address(symbol))
+
+
 def undefined_symbols(object_code: bytes) -> list[str]:
     """The symbols an ELF64 (little-endian) object file uses but does not define; [] for another format.
 

@@ -2,8 +2,8 @@
 
 On an empty cache most of a ``mechc check`` is numba compiling the integrator drivers, once
 per installation each (dopri5, rk4, implicit midpoint, Störmer-Verlet, discrete gradient:
-3-6 s of CPU apiece, 24 of the 36 CPU seconds of the 33 shipped models); the models' own
-kernels take 0.1-2.3 s each. A driver is compiled by one process at a time (the lock in
+1.4-2.8 s of CPU apiece alone, 10.4 of the 17-18 CPU seconds of the 33 shipped models); the
+models' own kernels take 0.03-0.3 s each, 1.1 s for a projection kernel. A driver is compiled by one process at a time (the lock in
 ``mechc.simulate.driver_module``): a second process that needs it waits, then loads it. So:
 
 1. **Drivers first.** For each integrator, the cheapest of its models (by the estimate below)
@@ -37,12 +37,24 @@ class Job:
     cost: float
 
 
+# What the numba cfunc of a projection kernel costs (loops over the constraint rows: not a straight-line
+# kernel), in the units of ``estimate``: 1.1 s of CPU for each of the three shipped models that compile one,
+# where 5,000 units of straight-line kernels take 0.2-0.3 s (measured, cold, benchmarks/check_timeline.py).
+PROJECTION_COST = 20_000.0
+# What deriving an energy-shaping controller costs (``controller:``: sympy solves the matching conditions),
+# likewise: 0.2-0.36 s for each of the three shipped models with one, the rest derive in 0.03-0.1 s.
+CONTROLLER_COST = 6_000.0
+
+
 def estimate(text: str) -> tuple[str | None, float]:
     """(integrator, cost) of the model in ``text``, read with a safe YAML loader (nothing validated).
 
     cost = characters outside comments and white space × (1 + number of bodies): a model's generated code
     grows with its expressions, and each body adds rotations composed down its chain (the
-    shipped models' cold kernel compiles rank so, aircraft and spherical pendulum first).
+    shipped models' cold kernel compiles rank so, aircraft and spherical pendulum first); plus
+    ``PROJECTION_COST`` when its run projects the state onto constraints after every step (a quaternion
+    attitude, or ``constraint_projection: true``), whose kernel numba compiles, and ``CONTROLLER_COST``
+    for an energy-shaping controller.
     """
     import yaml
 
@@ -57,7 +69,27 @@ def estimate(text: str) -> tuple[str | None, float]:
     simulate = data.get("simulate") if isinstance(data.get("simulate"), dict) else {}
     integrator = simulate.get("integrator", DEFAULT)
     bodies = data.get("bodies") if isinstance(data.get("bodies"), dict) else {}
-    return str(integrator), float(len("".join(_COMMENT.sub("", text).split()))) * (1 + len(bodies))
+    cost = float(len("".join(_COMMENT.sub("", text).split()))) * (1 + len(bodies))
+    cost += PROJECTION_COST if _projects(simulate, bodies, data) else 0.0
+    return str(integrator), cost + (CONTROLLER_COST if data.get("controller") else 0.0)
+
+
+def _projects(simulate: dict, bodies: dict, data: dict) -> bool:
+    """Whether a run of the model projects its state after every step (``simulate.run``): it has a quaternion
+    attitude (a `spherical` joint, or a `free` one with three coordinates or `attitude: quaternion`), or
+    constraints and ``constraint_projection: true``."""
+    switched_on = simulate.get("constraint_projection") is True and bool(data.get("constraints"))
+    return switched_on or any(map(_quaternion, bodies.values()))
+
+
+def _quaternion(body) -> bool:
+    joint = body.get("joint") if isinstance(body, dict) else None
+    if not isinstance(joint, dict):
+        return False
+    coordinates = joint.get("coordinates")
+    free_quaternion = joint.get("attitude") == "quaternion" or (joint.get("attitude") is None and
+                                                                 isinstance(coordinates, list) and len(coordinates) == 3)  # fmt: skip
+    return joint.get("type") == "spherical" or (joint.get("type") == "free" and free_quaternion)
 
 
 def jobs(files: list[Path], integrator: str | None = None) -> list[Job]:

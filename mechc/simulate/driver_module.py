@@ -76,16 +76,6 @@ def address(typingctx, array):
         return context.make_array(signature.args[0])(context, builder, value=arguments[0]).data
 
     return types.CPointer(types.float64)(array), codegen
-
-
-def absent_kernel(t, x, p, out):
-    """Stands for a kernel the model does not define (Python never lets a driver call it)."""
-    return {NO_STRUCTURE}
-
-
-def absent_observe(t, x, p, rates, out):
-    """Stands for ``observe`` in a run that stores no observed quantities."""
-    return 0
 '''
 
 
@@ -146,12 +136,10 @@ def driver_parameters_of(name: str) -> tuple[str, ...]:
 
 
 _ENTRIES: dict[str, object] = {}
-# The C signature of each compiled function of the driver module (the entries: ENTRY).
-SIGNATURES = {"absent_kernel": "KERNEL", "absent_observe": "OBSERVE"}
 
 
 def entry_point(name: str):
-    """The machine code of function ``name`` of the driver module (``rk4_driver_c``, ``absent_kernel``):
+    """The machine code of entry ``name`` of the driver module (``rk4_driver_c``):
     a :class:`~mechc.simulate.native_driver.EntryPoint`, loaded or compiled once per process."""
     entry = _ENTRIES.get(name)
     if entry is None:
@@ -160,7 +148,7 @@ def entry_point(name: str):
         with _LOCK:
             entry = _ENTRIES.get(name)
             if entry is None:
-                kind = SIGNATURES.get(name, "ENTRY")
+                kind = "ENTRY"
                 entry = native_driver.load(name, kind)
                 if entry is None:
                     with _compile_lock(name):  # one process compiles; the others wait, then load what it wrote
@@ -179,7 +167,7 @@ def _compiled_cfunc(name: str):
     from ..codegen.scalar_typing import install
 
     module = materialize(driver_module())
-    signature = getattr(module, SIGNATURES.get(name, "ENTRY"))
+    signature = module.ENTRY
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", numba.NumbaExperimentalFeatureWarning)  # first-class function types
         install()
@@ -226,11 +214,31 @@ def compiled_versions() -> int:
     return len(_ENTRIES) + sum(len(function.signatures) for function in functions)
 
 
+# The drivers' stand-ins for kernels a run does not have: int64 (float64, float64* × 3 or 4) returning
+# a constant. Two instructions of LLVM IR, compiled in each process (a millisecond: nothing cached, no
+# numba, no lock); they were numba cfuncs, whose compile lock the first model of every worker of a cold
+# ``mechc check -j N`` waited on while one of them imported numba (0.3-0.5 s, measured).
+_STAND_INS = {
+    "absent_kernel": (3, NO_STRUCTURE),  # a kernel the model does not define (never called by a driver)
+    "absent_observe": (4, 0),  # ``observe`` in a run that stores no observed quantities
+}
+
+
+@functools.lru_cache(maxsize=None)
+def _stand_in(name: str) -> int:
+    from ..codegen.native_loader import compile_ir
+
+    pointers, value = _STAND_INS[name]
+    symbol = f"mechc_{name}"
+    arguments = ", ".join(["double %t", *(f"double* %a{k}" for k in range(pointers))])
+    return compile_ir(f'define i64 @"{symbol}"({arguments}) {{\nentry:\n  ret i64 {value}\n}}\n', symbol)
+
+
 def absent_kernel() -> int:
     """The address of the stand-in for a kernel a model does not define (returns NO_STRUCTURE, never called by a driver)."""
-    return entry_point("absent_kernel").address
+    return _stand_in("absent_kernel")
 
 
 def absent_observe() -> int:
-    """The address of the stand-in for ``observe`` in a run without observed quantities."""
-    return entry_point("absent_observe").address
+    """The address of the stand-in for ``observe`` in a run without observed quantities (returns 0)."""
+    return _stand_in("absent_observe")
