@@ -37,7 +37,7 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-FLOOR_IMPORTS = "import numpy, llvmlite.binding, pyarrow.parquet, pyarrow.dataset, yaml"
+FLOOR_IMPORTS = "import numpy, llvmlite.binding, pyarrow.parquet, yaml"
 
 
 def _run(jobs: int, cache: str, report: Path) -> float:

@@ -24,7 +24,7 @@ PARABOLA_ABS = 1e-11
 # |Δh|/|h| and |ΔE|/|E| at rtol 1e-11 over 4 s with one flip of the spin: the local errors
 # of ~1200 steps add up (measured 8e-12 and 3e-14); the bound leaves a factor of ~100.
 CONSERVED_REL = 1e-9
-# The stop condition ends the run where cos θ = 1/1000 (rigid_bodies.EULER_SINGULARITY_COS).
+# The stop condition ends the run where cos θ = 1/1000 (kinematics/gimbal_lock.EULER_SINGULARITY_COS).
 SINGULARITY_COS = 1e-3
 
 

@@ -1,7 +1,7 @@
 """A warm ``mechc simulate`` (module and kernels cached) imports nothing symbolic, and no numba.
 
 On a cache hit nothing is derived, so symengine, sympy and the symbolic stages (``mechc.system``,
-``mechc.derive``, ``mechc.kinematics``) are not needed: not for the initial state, the checks at
+``mechc.derive``, the symbolic ``mechc.kinematics``) are not needed: not for the initial state, the checks at
 the initial state, the run, or writing a CSV with the bodies' pose columns. Importing them cost
 about 0.1 s of every warm start (symengine alone 30-60 ms).
 """
@@ -15,8 +15,11 @@ import pytest
 
 from .conftest import MODELS, ROOT
 
-SYMBOLIC = ("symengine", "sympy", "mechc.system", "mechc.derive", "mechc.kinematics", "mechc.codegen.kernels",
-            "mechc.codegen.kernel_writer", "mechc.codegen.rhs_kernel", "mechc.codegen.observe_kernel")
+# mechc.kinematics is loaded lazily: its numeric submodules (quaternion, gimbal_lock) are light.
+SYMBOLIC = ("symengine", "sympy", "mechc.system", "mechc.derive", "mechc.kinematics.tree", "mechc.kinematics.inertia",
+            "mechc.kinematics.rotation", "mechc.kinematics.rigid_body_energy", "mechc.kinematics.euler_rates",
+            "mechc.codegen.kernels", "mechc.codegen.kernel_writer", "mechc.codegen.rhs_kernel",
+            "mechc.codegen.observe_kernel")  # fmt: skip
 COMPILERS = ("numba", "scipy")
 
 
@@ -41,8 +44,11 @@ def _simulate_argv(name: str, tmp_path) -> list[str]:
             str(tmp_path / "run.csv"), "-q"]  # fmt: skip
 
 
-@pytest.mark.parametrize("name", ["double_pendulum_bodies", "pendulum", "planar_manipulator"])
+@pytest.mark.parametrize("name", ["double_pendulum_bodies", "pendulum", "planar_manipulator",
+                                  "free_rigid_body", "free_rigid_body_quaternion", "heavy_top"])  # fmt: skip
 def test_a_warm_simulate_imports_no_symbolic_stage(name, tmp_path):
+    """Free joints too: the start check at the Euler-angle singularity and a quaternion attitude's initial
+    state read numbers (``kinematics/gimbal_lock.py``, ``kinematics/quaternion.py``), not symengine."""
     output, _ = _warm_modules(_simulate_argv(name, tmp_path), SYMBOLIC)
     assert "LOADED []" in output
     assert (tmp_path / "run.csv").stat().st_size > 0
@@ -63,8 +69,9 @@ def test_a_warm_check_of_every_shipped_model_imports_neither_numba_nor_scipy():
     (``codegen/kept_cfunc.py``), so a warm ``mechc check models/`` (one process: ``-j 1``) loads every kernel
     and driver with llvmlite alone, and passes every check."""
     argv = ["check", str(MODELS), "-j", "1"]
-    output, errors = _warm_modules(argv, COMPILERS, warm_up=["check", str(MODELS), "-j", "2"])
-    assert "LOADED []" in output, output[-2000:]
+    output, errors = _warm_modules(argv, COMPILERS + SYMBOLIC + ("pyarrow.dataset",),
+                                   warm_up=["check", str(MODELS), "-j", "2"])  # fmt: skip
+    assert "LOADED []" in output, output[-2000:]  # nor symengine, nor pyarrow.dataset (55 ms, not needed to read a file)
     assert " 0 failed" in output and "warning" not in errors
 
 

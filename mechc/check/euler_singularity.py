@@ -3,7 +3,7 @@
 The body angular velocity of a free joint is ω^b = E_d(Θ) Θ̇ (2.85) with det E_d = cos θ, so
 its inverse (2.87) and the mass matrix M = … + E_dᵀ I_C E_d lose rank at θ = ±π/2: φ̇ and ψ̇
 turn the body about the same axis (gimbal lock). The run stops where |cos θ| falls to
-``EULER_SINGULARITY_COS`` (``system/rigid_bodies.py``); an initial state already below it
+``EULER_SINGULARITY_COS`` (``kinematics/gimbal_lock.py``); an initial state already below it
 would run straight into the singularity, so it is reported in the model file instead of as
 a singular mass matrix of "coordinates without inertia".
 """
@@ -26,9 +26,9 @@ def check_euler_angles(compiled, model, *, parameters=None, state=None) -> None:
     cos θ is read back from the first. A start inside the band would cross neither.
     """
     joints = [b for b in mechanism_of(model.dynamics).bodies if b.joint.kind == "free"]
-    if not joints:  # (then a warm start never imports the symbolic system, symengine with it)
+    if not joints:
         return
-    from ..system.rigid_bodies import EULER_SINGULARITY_COS, SINGULARITY_SUFFIX
+    from ..kinematics.gimbal_lock import EULER_SINGULARITY_COS, SINGULARITY_SUFFIX  # numbers: no symengine
 
     names = tuple(getattr(compiled.module, "EVENT_NAMES", ()))
     free = [b for b in joints if b.name + SINGULARITY_SUFFIX in names]

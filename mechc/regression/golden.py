@@ -95,7 +95,8 @@ def load(path: Path, model: Any, model_path: str) -> Reference:
     try:
         import pyarrow.parquet as pq
 
-        table = pq.read_table(path)
+        with pq.ParquetFile(path) as file:  # not pq.read_table, which imports pyarrow.dataset (55 ms)
+            table = file.read()
     except Exception as error:  # pyarrow raises several types for a damaged file
         raise ModelError(Diagnostic(f"cannot read the reference run `{path}`: {str(error)[:200]}", span,
                                     record_hint)) from None  # fmt: skip

@@ -35,10 +35,8 @@ WARM_IMPORTS = (
     "mechc.regression.read",
     "mechc.regression.golden",
     "mechc.log.body_columns",
-    "symengine",  # the body models (a third of the shipped ones) read their kinematics with it
     "llvmlite.binding",
     "pyarrow.parquet",
-    "pyarrow.dataset",
 )
 
 

@@ -8,8 +8,9 @@ models (0.25 s), so ``mechc check -j N`` forks its workers that much sooner.
 
 from __future__ import annotations
 
-import importlib
 from typing import TYPE_CHECKING
+
+from ..lazy_names import lazy_names
 
 _WHERE = {
     "FORMAT_VERSION": "model",
@@ -47,14 +48,4 @@ if TYPE_CHECKING:  # pragma: no cover
     from .validate import validate as validate
 
 
-def __getattr__(name: str):
-    """``mechc.schema.<name>``: imports the submodule that defines it, once."""
-    if name not in _WHERE:
-        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-    value = getattr(importlib.import_module(f".{_WHERE[name]}", __name__), name)
-    globals()[name] = value
-    return value
-
-
-def __dir__() -> list[str]:
-    return sorted(set(globals()) | set(_WHERE))
+__getattr__, __dir__ = lazy_names(__name__, _WHERE)

@@ -17,6 +17,7 @@ from typing import Any
 
 from ..errors import Diagnostic
 from ..expr import Expression
+from ..kinematics.gimbal_lock import EULER_SINGULARITY_COS as _GIMBAL_LOCK_COS
 from .expressions import ExpressionReader
 from .vehicle_actuators import Actuator, read_actuators, refuse_impossible_actuators
 from .vehicle_mass import refuse_impossible_vehicle_mass
@@ -30,7 +31,7 @@ from .vehicle_states import (EULER as EULER, FLOW_NAMES as FLOW_NAMES, QUATERNIO
                              vehicle_names as vehicle_names)  # fmt: skip
 
 # |cos θ| below this stops a 6-DOF Euler-angle vehicle (the value of the bodies' free joint).
-EULER_SINGULARITY_COS = 1e-3
+EULER_SINGULARITY_COS = float(_GIMBAL_LOCK_COS)
 
 Matrix = tuple[tuple[Expression, ...], ...]
 

@@ -22,18 +22,16 @@ from ..kinematics.inertia import centre_of_mass_inertia, inertia_matrix, shape_i
 from ..kinematics.rigid_body_energy import generalised_force, motion_of
 from ..kinematics.dalembert import bias_acceleration, bias_forces
 from ..kinematics.rotation import about_axis, zyx
+from ..kinematics.gimbal_lock import EULER_SINGULARITY_COS as _COS
+from ..kinematics.gimbal_lock import SINGULARITY_SUFFIX as SINGULARITY_SUFFIX
 from ..kinematics.tree import Body, Joint, body_frames
 from .deferred import Deferred
 from .mechanical_system import AttitudeStates, MechanicalSystem, StopExpression
 from .internal_symbols import internal_symbol
 
-SINGULARITY_SUFFIX = "_euler_singularity"
 QUATERNION_NORM_SUFFIX = "_quaternion_norm"  # the output |q| of a body's quaternion attitude
-# A free joint's run stops where |cos θ| falls to this, from either side (θ within 0.06° of ±π/2). The
-# motion touches the pole tangentially (θ turns back while φ and ψ jump by π), so cos θ
-# itself rarely changes sign; near the pole E_d (2.85) has det cos θ, the Euler rates
-# grow like 1/cos θ and the mass matrix's condition number like 1/cos² θ (1e6 here).
-EULER_SINGULARITY_COS = se.Rational(1, 1000)
+# Where a free joint's run stops (``kinematics/gimbal_lock.py``), as a symengine number.
+EULER_SINGULARITY_COS = se.Rational(_COS.numerator, _COS.denominator)
 
 
 def euler_singularity_stops(body: str, pitch) -> tuple[StopExpression, StopExpression]:
