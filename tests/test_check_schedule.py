@@ -31,22 +31,41 @@ def test_the_estimate_reads_the_integrator_and_grows_with_the_text_and_the_bodie
     assert estimate("mechc: [unclosed\n") == (None, 0.0)
 
 
-def test_a_run_that_projects_costs_its_projection_kernel_more():
-    """A quaternion attitude (spherical joint, free joint with three coordinates) or constraints with
-    ``constraint_projection: true``: numba compiles the model's projection kernel (loops), 1 s."""
+def test_a_run_that_projects_with_loops_costs_its_projection_kernel_more():
+    """Projection after every step (a quaternion attitude: spherical joint, free joint with three coordinates;
+    constraints with ``constraint_projection: true``) over more than one row: numba compiles the loops, 1 s.
+    One row is written out straight (``unrolled_projection.py``) and costs nothing more."""
     from mechc.regression.schedule import PROJECTION_COST
 
     head = "mechc: 1\nname: m\nsimulate:\n  duration: 1.0\n"
+    free = "{joint: {type: free, coordinates: [x, y, z]}}"
     euler = head + "bodies:\n  b: {joint: {type: free, coordinates: [x, y, z, a, b, c]}}\n"
-    free = head + "bodies:\n  b: {joint: {type: free, coordinates: [x, y, z]}}\n"
-    told = head + "bodies:\n  b: {joint: {type: free, attitude: quaternion, coordinates: [x, y, zz]}}\n"
-    spherical = head + "bodies:\n  b: {joint: {type: spherical}}\n"
-    constrained = "mechc: 1\nconstraints: [{expression: x}]\nsimulate:\n  constraint_projection: true\n"
-    plain = "mechc: 1\nconstraints: [{expression: x}]\nsimulate:\n  constraint_projection: false\n"
+    one = head + f"bodies:\n  b: {free}\n"
+    two = head + f"bodies:\n  b: {free}\n  c: {free}\n"
+    told = head + "bodies:\n  b: {joint: {type: spherical}}\n  c: {joint: {type: free, attitude: quaternion}}\n"
+    constrained = "mechc: 1\nconstraints: [{expression: x}, {expression: y}]\nsimulate:\n  constraint_projection: true\n"
+    single = "mechc: 1\nconstraints: [{expression: x}]\nsimulate:\n  constraint_projection: true\n"
+    plain = "mechc: 1\nconstraints: [{expression: x}, {expression: y}]\nsimulate:\n  constraint_projection: false\n"
     size = lambda text: len("".join(text.split())) * (1 + text.count("joint:"))  # noqa: E731
-    for text, projects in ((euler, False), (free, True), (told, True), (spherical, True), (constrained, True),
-                           (plain, False)):  # fmt: skip
-        assert estimate(text)[1] == size(text) + (PROJECTION_COST if projects else 0.0), text
+    for text, loops in ((euler, False), (one, False), (two, True), (told, True), (constrained, True),
+                        (single, False), (plain, False)):  # fmt: skip
+        assert estimate(text)[1] == size(text) + (PROJECTION_COST if loops else 0.0), text
+
+
+def test_the_estimate_says_loops_for_exactly_the_shipped_models_whose_runs_project_with_loops(compiled_models):
+    """The estimate reads the file; the run decides from the compiled model (``simulate.run``), and the
+    kernel is the loops when it is not a straight-line one."""
+    import yaml
+
+    from mechc.regression.schedule import _projects
+    from mechc.simulate.run import _has_attitudes
+
+    for path in sorted(MODELS.glob("*.yaml")):
+        compiled = compiled_models(path.stem)
+        runs_project = bool(compiled.settings.constraint_projection or _has_attitudes(compiled))
+        loops = compiled.kernels.has("project") and not compiled.kernels.is_straight_line("project")
+        data = yaml.safe_load(path.read_text(encoding="utf-8"))
+        assert _projects(data.get("simulate", {}), data.get("bodies", {}), data) == (runs_project and loops), path.name
 
 
 def test_an_energy_shaping_controller_costs_its_derivation_more():
@@ -56,24 +75,6 @@ def test_an_energy_shaping_controller_costs_its_derivation_more():
     shaped = plain + "controller: {type: ida_pbc}\n"
     assert estimate(shaped)[1] == len("".join(shaped.split())) + CONTROLLER_COST
     assert estimate(plain)[1] == len("".join(plain.split()))
-
-
-def test_the_estimate_says_projection_for_exactly_the_shipped_models_whose_runs_project(compiled_models):
-    """The estimate reads the file; the run decides from the compiled model (``simulate.run``)."""
-    import yaml
-
-    from mechc.regression.schedule import _projects
-    from mechc.simulate.run import _has_attitudes
-
-    found = []
-    for path in sorted(MODELS.glob("*.yaml")):
-        compiled = compiled_models(path.stem)
-        runs_project = bool(compiled.settings.constraint_projection or _has_attitudes(compiled))
-        data = yaml.safe_load(path.read_text(encoding="utf-8"))
-        said = _projects(data.get("simulate", {}), data.get("bodies", {}), data)
-        assert said == (runs_project and compiled.kernels.has("project")), path.name
-        found += [path.stem] if said else []
-    assert found == ["free_rigid_body_quaternion", "heavy_top", "projectile_ned"]
 
 
 def test_drivers_first_the_most_used_first_each_by_its_cheapest_model_then_longest_first():

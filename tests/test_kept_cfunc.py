@@ -42,7 +42,7 @@ def _run(model: Path, cache: Path):
 
 
 def test_project_object_code_is_kept_loaded_without_numba_and_rebuilt_when_damaged(tmp_path):
-    model, cache = MODELS / "pendulum_cartesian.yaml", tmp_path / "cache"
+    model, cache = MODELS / "rolling_disk.yaml", tmp_path / "cache"  # two velocity rows: the loops, a cfunc
     cold, _ = _run(model, cache)
     assert not cold["straight"] and cold["hits"] == 0 and cold["code"] == 0
     entry = Path(cold["file"]).with_suffix(".project.native")

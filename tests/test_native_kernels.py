@@ -203,9 +203,10 @@ def test_constructs_outside_the_subset_are_refused(source, reason):
 
 
 def test_kernels_with_loops_stay_numba_cfuncs(compiled_models):
-    """``project`` (loops, array helpers) is compiled by numba (``numba_reasons``), its object code kept by
-    mechc (``kept_cfunc.py``); ``rhs`` through the IR path."""
-    kernels = compiled_models("pendulum_cartesian").kernels
+    """``project`` of two rows or more (loops, array helpers) is compiled by numba (``numba_reasons``), its
+    object code kept by mechc (``kept_cfunc.py``); ``rhs`` through the IR path. (One row of each kind at
+    most is written out without loops: ``test_unrolled_projection.py``.)"""
+    kernels = compiled_models("rolling_disk").kernels
     assert kernels.is_straight_line("rhs") and kernels.is_straight_line("observe")
     assert not kernels.is_straight_line("project") and "project" in kernels.numba_reasons
     from numba.core.ccallback import CFunc

@@ -12,6 +12,10 @@ nothing special. A model whose layout has invariants defines the kernel
 2. moves v onto the velocity rows g = G v + G_t = 0 (every constraint, eq. 4.4) with the
    minimum-norm step Δv = −Gᵀ (G Gᵀ)⁻¹ g, one linear solve.
 
+With at most one row of each kind (a body's unit quaternion, one constraint) the same computation is
+written out without loops (``unrolled_projection.py``): a straight-line kernel, compiled through LLVM
+in milliseconds instead of by numba in about a second, bit for bit the same.
+
 It returns 6 (singular constraints) when J Jᵀ or G Gᵀ is singular. Its scratch arrays (φ, g, J, G,
 J Jᵀ, G Gᵀ and the solves' right-hand sides) are on the stack (``stack_array.py``, sizes from the
 layout): it allocates nothing, so mechc keeps its object code (``kept_cfunc.py``). ``constraint_residuals`` and
@@ -24,6 +28,7 @@ from __future__ import annotations
 from ..derive import EquationsOfMotion
 from .kernel_writer import KernelWriter, quietly
 from .solve_helpers import KERNEL_DECORATOR
+from .unrolled_projection import fits, unrolled_project
 
 PROJECTION_ITERATIONS = 6
 # Stop Gauss–Newton when every holonomic residual is below this (relative to 1 + |q|).
@@ -112,11 +117,28 @@ def constraint_sources(eom: EquationsOfMotion) -> str:
         f"HOLONOMIC_ROWS = np.array({list(rows.holonomic_rows) if rows is not None else []!r}, dtype=np.int64)",
     ]
     parts = ["\n".join(constants)]
+    h, m = len(layout.position_rows), len(layout.velocity_rows)
+    jitted = {}  # kernel -> (lines, results) of its _jit helper
     for name, arrays, decorator in (("", True, None), ("_jit", False, KERNEL_DECORATOR)):
-        parts.append(_residuals(eom, name, arrays, decorator))
-        parts.append(_jacobian(eom, "constraint_jacobian", layout.velocity_rows, layout.nv, name, arrays, decorator))
-        parts.append(_jacobian(eom, "position_jacobian", layout.position_rows, layout.nq, name, arrays, decorator))
-    parts.append(project_source(len(layout.position_rows), layout.nq, len(layout.velocity_rows), layout.nv))
+        for kernel, kernel_rows, width in (("constraint_residuals", None, 0),
+                                           ("constraint_jacobian", layout.velocity_rows, layout.nv),
+                                           ("position_jacobian", layout.position_rows, layout.nq)):  # fmt: skip
+            if kernel_rows is None:
+                body = _residuals_body(eom, arrays)
+                parts.append(_residuals(name, body, h, arrays, decorator))
+            else:
+                body = _jacobian_body(eom, kernel_rows, width, arrays)
+                parts.append(_jacobian(kernel, width, name, body, arrays, decorator))
+            if not arrays:
+                jitted[kernel] = body
+    if fits(h, m):  # the bodies of the _jit helpers, written where the loops would call them
+        bodies = jitted
+        parts.append(unrolled_project(h=h, nq=layout.nq, m=m, nv=layout.nv, residuals=bodies["constraint_residuals"],
+                                      position_jacobian=bodies["position_jacobian"],
+                                      velocity_jacobian=bodies["constraint_jacobian"],
+                                      iterations=PROJECTION_ITERATIONS, tolerance=PROJECTION_TOLERANCE))  # fmt: skip
+    else:
+        parts.append(project_source(h, layout.nq, m, layout.nv))
     return "\n\n\n".join(parts) + "\n"
 
 
@@ -130,25 +152,33 @@ def project_source(h: int, nq: int, m: int, nv: int) -> str:
     return "from mechc.codegen.lazy_jit import stack_matrix, stack_vector\n\n\n" + text
 
 
-def _residuals(eom: EquationsOfMotion, suffix: str, arrays: bool, decorator: str | None) -> str:
-    """``constraint_residuals(t, x, p, position, velocity)``: φ of the position rows, g of the velocity rows."""
+def _residuals_body(eom: EquationsOfMotion, arrays: bool) -> tuple[list[str], list[str]]:
+    """(lines, results) of φ of the position rows, then g of the velocity rows."""
     layout = eom.layout
-    position, velocity = layout.position_rows, layout.velocity_rows
-    lines, results = KernelWriter(eom, arrays=arrays).body([r.residual for r in position + velocity])
-    body = list(lines)
-    body += [f"    position[{a}] = {value}" for a, value in enumerate(results[: len(position)])]
-    body += [f"    velocity[{k}] = {value}" for k, value in enumerate(results[len(position) :])]
-    return _function(f"constraint_residuals{suffix}(t, x, p, position, velocity)", body, arrays, decorator)
+    return KernelWriter(eom, arrays=arrays).body([r.residual for r in layout.position_rows + layout.velocity_rows])
 
 
-def _jacobian(eom: EquationsOfMotion, kernel: str, rows, width: int, suffix: str, arrays: bool,
-              decorator: str | None) -> str:  # fmt: skip
+def _jacobian_body(eom: EquationsOfMotion, rows, width: int, arrays: bool) -> tuple[list[str], list[str]]:
+    """(lines, results) of the rows' Jacobian, row by row (G = ∂g/∂v, m × nv; ∂φ/∂q, h × nq)."""
+    return KernelWriter(eom, arrays=arrays).body([row.jacobian[i] for row in rows for i in range(width)])
+
+
+def _residuals(suffix: str, body, h: int, arrays: bool, decorator: str | None) -> str:
+    """``constraint_residuals(t, x, p, position, velocity)``: φ of the h position rows, g of the velocity rows."""
+    lines, results = body
+    lines = list(lines) + [f"    position[{a}] = {value}" for a, value in enumerate(results[:h])]
+    lines += [f"    velocity[{k}] = {value}" for k, value in enumerate(results[h:])]
+    return _function(f"constraint_residuals{suffix}(t, x, p, position, velocity)", lines, arrays, decorator)
+
+
+def _jacobian(kernel: str, width: int, suffix: str, body, arrays: bool, decorator: str | None) -> str:
     """``constraint_jacobian(t, x, p, out)``: G = ∂g/∂v of the velocity rows (eqs. 4.4, 4.88), m × nv;
     ``position_jacobian(t, x, p, out)``: ∂φ/∂q of the position rows, h × nq."""
-    entries = [row.jacobian[i] for row in rows for i in range(width)]
-    lines, results = KernelWriter(eom, arrays=arrays).body(entries)
+    lines, results = body
     body = list(lines) + [f"    out[{e // width}, {e % width}] = {value}" for e, value in enumerate(results)]
     return _function(f"{kernel}{suffix}(t, x, p, out)", body, arrays, decorator)
+
+
 def _function(signature: str, body: list[str], arrays: bool, decorator: str | None) -> str:
     if arrays:  # plain numpy, for the checks at the initial state: inf and NaN are reported there
         body = quietly(body)

@@ -2,9 +2,10 @@
 
 On an empty cache most of a ``mechc check`` is numba compiling the integrator drivers, once
 per installation each (dopri5, rk4, implicit midpoint, Störmer-Verlet, discrete gradient:
-1.4-2.8 s of CPU apiece alone, 10.4 of the 17-18 CPU seconds of the 33 shipped models); the
-models' own kernels take 0.03-0.3 s each, 1.1 s for a projection kernel. A driver is compiled by one process at a time (the lock in
-``mechc.simulate.driver_module``): a second process that needs it waits, then loads it. So:
+1.4-2.8 s of CPU apiece alone, 10.4 of the 14-15 CPU seconds of the 33 shipped models); the
+models' own kernels take 0.03-0.3 s each, about 1 s for a projection kernel with loops. A
+driver is compiled by one process at a time (the lock in ``mechc.simulate.driver_module``):
+a second process that needs it waits, then loads it. So:
 
 1. **Drivers first.** For each integrator, the cheapest of its models (by the estimate below)
    comes first: it compiles that driver (or loads it, on a warm cache) and little else. The
@@ -37,9 +38,10 @@ class Job:
     cost: float
 
 
-# What the numba cfunc of a projection kernel costs (loops over the constraint rows: not a straight-line
-# kernel), in the units of ``estimate``: 1.1 s of CPU for each of the three shipped models that compile one,
-# where 5,000 units of straight-line kernels take 0.2-0.3 s (measured, cold, benchmarks/check_timeline.py).
+# What the numba cfunc of a projection kernel costs (loops over two rows or more: with one of each kind
+# it is written out straight, ``codegen/unrolled_projection.py``, and costs like any kernel), in the units
+# of ``estimate``: about 1 s of CPU, where 5,000 units of straight-line kernels take 0.2-0.3 s (measured,
+# cold, benchmarks/check_timeline.py).
 PROJECTION_COST = 20_000.0
 # What deriving an energy-shaping controller costs (``controller:``: sympy solves the matching conditions),
 # likewise: 0.2-0.36 s for each of the three shipped models with one, the rest derive in 0.03-0.1 s.
@@ -53,7 +55,7 @@ def estimate(text: str) -> tuple[str | None, float]:
     grows with its expressions, and each body adds rotations composed down its chain (the
     shipped models' cold kernel compiles rank so, aircraft and spherical pendulum first); plus
     ``PROJECTION_COST`` when its run projects the state onto constraints after every step (a quaternion
-    attitude, or ``constraint_projection: true``), whose kernel numba compiles, and ``CONTROLLER_COST``
+    attitude, or ``constraint_projection: true``) with loops, which numba compiles, and ``CONTROLLER_COST``
     for an energy-shaping controller.
     """
     import yaml
@@ -75,11 +77,17 @@ def estimate(text: str) -> tuple[str | None, float]:
 
 
 def _projects(simulate: dict, bodies: dict, data: dict) -> bool:
-    """Whether a run of the model projects its state after every step (``simulate.run``): it has a quaternion
-    attitude (a `spherical` joint, or a `free` one with three coordinates or `attitude: quaternion`), or
-    constraints and ``constraint_projection: true``."""
-    switched_on = simulate.get("constraint_projection") is True and bool(data.get("constraints"))
-    return switched_on or any(map(_quaternion, bodies.values()))
+    """Whether a run of the model projects its state after every step (``simulate.run``: a quaternion attitude,
+    i.e. a `spherical` joint or a `free` one with three coordinates or `attitude: quaternion`, or constraints
+    and ``constraint_projection: true``) with the loops of the general kernel: more rows than one of each
+    kind (a row per unit quaternion and per holonomic constraint, one per constraint; counted here as one
+    per quaternion and per constraint, which overstates only a nonholonomic constraint beside a quaternion)."""
+    from ..codegen.unrolled_projection import MOST_ROWS
+
+    quaternions = sum(map(_quaternion, bodies.values()))
+    constraints = len(data.get("constraints") or []) if isinstance(data.get("constraints"), list) else 0
+    projects = quaternions > 0 or (simulate.get("constraint_projection") is True and constraints > 0)
+    return projects and quaternions + constraints > MOST_ROWS
 
 
 def _quaternion(body) -> bool:
