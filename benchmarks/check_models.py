@@ -2,6 +2,7 @@
 
     python benchmarks/check_models.py               # warm -j 1, warm -j 2 (best of 3 each), cold -j 2
     python benchmarks/check_models.py --cold-j1     # also cold -j 1 (a few minutes more)
+    python benchmarks/check_models.py --cold-pairs 7   # also 7 cold -j 1 / -j 2 pairs, alternated
     python benchmarks/check_models.py --json out.json
 
 Each figure is the wall time of the whole ``mechc check`` process. **Warm** runs on a cache
@@ -69,6 +70,8 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeat", type=int, default=3)
     parser.add_argument("--cold-j1", action="store_true")
+    parser.add_argument("--cold-pairs", type=int, default=0,
+                        help="alternate N cold -j 1 and -j 2 runs, each on a new empty cache, and print every ratio")
     parser.add_argument("--json", type=Path)
     args = parser.parse_args()
     figures: dict = {}
@@ -79,6 +82,9 @@ def main() -> None:
         figures["per_model_cold"] = _split(report)
         if args.cold_j1:
             figures["cold_j1"] = _run(1, str(Path(scratch) / "cold1"), report)
+        pairs = [(_run(1, str(Path(scratch) / f"pair{k}-1"), report), _run(2, str(Path(scratch) / f"pair{k}-2"), report))
+                 for k in range(args.cold_pairs)]  # fmt: skip
+        figures["cold_pairs"] = pairs
         for jobs in (1, 2):
             runs = [_run(jobs, str(cold), report) for _ in range(args.repeat)]
             figures[f"warm_j{jobs}"] = {"least": min(runs), "median": statistics.median(runs), "runs": runs}
@@ -91,6 +97,13 @@ def main() -> None:
     figures["bound_warm"] = (figures["floor"] + work) / (figures["floor"] + work / 2)
     print(f"cold -j 2: {figures['cold_j2']:.1f} s" + (f", cold -j 1: {figures['cold_j1']:.1f} s, speed-up "
           f"{figures['cold_j1'] / figures['cold_j2']:.2f}x" if args.cold_j1 else ""))  # fmt: skip
+    if pairs:
+        ratios = sorted(one / two for one, two in pairs)
+        print("cold pairs (-j 1 s, -j 2 s, ratio): " + ", ".join(f"{one:.1f} {two:.1f} {one / two:.2f}x" for one, two in pairs))
+        print(f"cold -j 1 median {statistics.median(p[0] for p in pairs):.1f} s, -j 2 median "
+              f"{statistics.median(p[1] for p in pairs):.1f} s; ratio least {ratios[0]:.2f}x, median "
+              f"{statistics.median(ratios):.2f}x, most {ratios[-1]:.2f}x; {sum(r >= 1.7 for r in ratios)} of {len(ratios)} "
+              "at least 1.7x")  # fmt: skip
     for jobs in (1, 2):
         w = figures[f"warm_j{jobs}"]
         print(f"warm -j {jobs}: least {w['least']:.2f} s, median {w['median']:.2f} s")
