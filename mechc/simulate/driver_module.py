@@ -148,7 +148,7 @@ def entry_point(name: str):
         with _LOCK:
             entry = _ENTRIES.get(name)
             if entry is None:
-                kind = "ENTRY"
+                kind = "ENTRY"  # every compiled function of the driver module is a C entry (driver_entry.py)
                 entry = native_driver.load(name, kind)
                 if entry is None:
                     with _compile_lock(name):  # one process compiles; the others wait, then load what it wrote
@@ -224,14 +224,23 @@ _STAND_INS = {
 }
 
 
-@functools.lru_cache(maxsize=None)
-def _stand_in(name: str) -> int:
-    from ..codegen.native_loader import compile_ir
+_STAND_IN_ADDRESSES: dict[str, int] = {}
 
-    pointers, value = _STAND_INS[name]
-    symbol = f"mechc_{name}"
-    arguments = ", ".join(["double %t", *(f"double* %a{k}" for k in range(pointers))])
-    return compile_ir(f'define i64 @"{symbol}"({arguments}) {{\nentry:\n  ret i64 {value}\n}}\n', symbol)
+
+def _stand_in(name: str) -> int:
+    """The address of stand-in ``name``, compiled once per process (under the lock: threads of a sweep
+    ask at once, and one engine cannot define a symbol twice)."""
+    with _LOCK:
+        address = _STAND_IN_ADDRESSES.get(name)
+        if address is None:
+            from ..codegen.native_loader import compile_ir
+
+            pointers, value = _STAND_INS[name]
+            symbol = f"mechc_{name}"
+            arguments = ", ".join(["double %t", *(f"double* %a{k}" for k in range(pointers))])
+            ir = f'define i64 @"{symbol}"({arguments}) {{\nentry:\n  ret i64 {value}\n}}\n'
+            address = _STAND_IN_ADDRESSES[name] = compile_ir(ir, symbol)
+        return address
 
 
 def absent_kernel() -> int:
