@@ -145,3 +145,21 @@ def test_the_stand_ins_for_absent_kernels_compile_in_each_process_without_numba_
                          env={**__import__("os").environ, "MECHC_CACHE_DIR": str(cache)}).stdout  # fmt: skip
     assert "RESULT True 7 True False" in out
     assert not cache.exists() or not [p for p in cache.rglob("*") if p.is_file()]
+
+
+def test_threads_that_ask_for_the_stand_ins_at_once_get_one_of_each():
+    """A sweep's threads start their runs together; the engine defines each stand-in's symbol once."""
+    import subprocess
+    import sys
+
+    code = (
+        "import threading\n"
+        "from mechc.simulate.driver_module import absent_kernel, absent_observe\n"
+        "barrier, found = threading.Barrier(8), []\n"
+        "def ask():\n    barrier.wait()\n    found.append((absent_kernel(), absent_observe()))\n"
+        "threads = [threading.Thread(target=ask) for _ in range(8)]\n"
+        "[t.start() for t in threads]\n[t.join() for t in threads]\n"
+        "print('FOUND', len(found), len(set(found)), all(a and b and a != b for a, b in found))\n"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    assert "FOUND 8 1 True" in out
