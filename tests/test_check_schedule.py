@@ -33,22 +33,24 @@ def test_the_estimate_reads_the_integrator_and_grows_with_the_text_and_the_bodie
 
 def test_a_run_that_projects_with_loops_costs_its_projection_kernel_more():
     """Projection after every step (a quaternion attitude: spherical joint, free joint with three coordinates;
-    constraints with ``constraint_projection: true``) over more than one row: numba compiles the loops, 1 s.
-    One row is written out straight (``unrolled_projection.py``) and costs nothing more."""
+    constraints with ``constraint_projection: true``) over more than three rows: numba compiles the loops,
+    1 s. Three rows of each kind are written out straight (``unrolled_projection.py``): no more cost."""
     from mechc.regression.schedule import PROJECTION_COST
 
     head = "mechc: 1\nname: m\nsimulate:\n  duration: 1.0\n"
     free = "{joint: {type: free, coordinates: [x, y, z]}}"
     euler = head + "bodies:\n  b: {joint: {type: free, coordinates: [x, y, z, a, b, c]}}\n"
-    one = head + f"bodies:\n  b: {free}\n"
-    two = head + f"bodies:\n  b: {free}\n  c: {free}\n"
-    told = head + "bodies:\n  b: {joint: {type: spherical}}\n  c: {joint: {type: free, attitude: quaternion}}\n"
-    constrained = "mechc: 1\nconstraints: [{expression: x}, {expression: y}]\nsimulate:\n  constraint_projection: true\n"
-    single = "mechc: 1\nconstraints: [{expression: x}]\nsimulate:\n  constraint_projection: true\n"
-    plain = "mechc: 1\nconstraints: [{expression: x}, {expression: y}]\nsimulate:\n  constraint_projection: false\n"
+    three = head + "bodies:\n" + "".join(f"  b{k}: {free}\n" for k in range(3))
+    four = head + "bodies:\n" + "".join(f"  b{k}: {free}\n" for k in range(4))
+    told = head + "bodies:\n  b: {joint: {type: spherical}}\n" + "".join(
+        f"  c{k}: {{joint: {{type: free, attitude: quaternion}}}}\n" for k in range(3))
+    rows = lambda n: "constraints: [" + ", ".join("{expression: x}" for _ in range(n)) + "]\n"  # noqa: E731
+    constrained = "mechc: 1\n" + rows(4) + "simulate:\n  constraint_projection: true\n"
+    few = "mechc: 1\n" + rows(3) + "simulate:\n  constraint_projection: true\n"
+    plain = "mechc: 1\n" + rows(4) + "simulate:\n  constraint_projection: false\n"
     size = lambda text: len("".join(text.split())) * (1 + text.count("joint:"))  # noqa: E731
-    for text, loops in ((euler, False), (one, False), (two, True), (told, True), (constrained, True),
-                        (single, False), (plain, False)):  # fmt: skip
+    for text, loops in ((euler, False), (three, False), (four, True), (told, True), (constrained, True),
+                        (few, False), (plain, False)):  # fmt: skip
         assert estimate(text)[1] == size(text) + (PROJECTION_COST if loops else 0.0), text
 
 

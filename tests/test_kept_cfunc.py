@@ -16,7 +16,8 @@ from pathlib import Path
 
 import numpy as np
 
-from .conftest import MODELS, ROOT
+from .conftest import ROOT
+from .constrained_particles import four_rods
 
 PROJECT_SCRIPT = r"""
 import json, sys
@@ -42,7 +43,7 @@ def _run(model: Path, cache: Path):
 
 
 def test_project_object_code_is_kept_loaded_without_numba_and_rebuilt_when_damaged(tmp_path):
-    model, cache = MODELS / "rolling_disk.yaml", tmp_path / "cache"  # two velocity rows: the loops, a cfunc
+    model, cache = four_rods(tmp_path), tmp_path / "cache"  # four rows of each kind: the loops, a cfunc
     cold, _ = _run(model, cache)
     assert not cold["straight"] and cold["hits"] == 0 and cold["code"] == 0
     entry = Path(cold["file"]).with_suffix(".project.native")

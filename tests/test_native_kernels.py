@@ -202,11 +202,15 @@ def test_constructs_outside_the_subset_are_refused(source, reason):
         check(ast.parse(source).body[0])
 
 
-def test_kernels_with_loops_stay_numba_cfuncs(compiled_models):
-    """``project`` of two rows or more (loops, array helpers) is compiled by numba (``numba_reasons``), its
-    object code kept by mechc (``kept_cfunc.py``); ``rhs`` through the IR path. (One row of each kind at
-    most is written out without loops: ``test_unrolled_projection.py``.)"""
-    kernels = compiled_models("rolling_disk").kernels
+def test_kernels_with_loops_stay_numba_cfuncs(tmp_path):
+    """``project`` of four rows or more (loops, array helpers) is compiled by numba (``numba_reasons``), its
+    object code kept by mechc (``kept_cfunc.py``); ``rhs`` through the IR path. (Three rows of each kind at
+    most are written out without loops: ``test_unrolled_projection.py``.)"""
+    from mechc.pipeline import compile_model
+
+    from .constrained_particles import four_rods
+
+    kernels = compile_model(four_rods(tmp_path)).kernels
     assert kernels.is_straight_line("rhs") and kernels.is_straight_line("observe")
     assert not kernels.is_straight_line("project") and "project" in kernels.numba_reasons
     from numba.core.ccallback import CFunc

@@ -12,7 +12,7 @@ nothing special. A model whose layout has invariants defines the kernel
 2. moves v onto the velocity rows g = G v + G_t = 0 (every constraint, eq. 4.4) with the
    minimum-norm step Δv = −Gᵀ (G Gᵀ)⁻¹ g, one linear solve.
 
-With at most one row of each kind (a body's unit quaternion, one constraint) the same computation is
+With at most three rows of each kind (unit quaternions, a few constraints) the same computation is
 written out without loops (``unrolled_projection.py``): a straight-line kernel, compiled through LLVM
 in milliseconds instead of by numba in about a second, bit for bit the same.
 

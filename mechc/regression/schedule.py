@@ -38,8 +38,8 @@ class Job:
     cost: float
 
 
-# What the numba cfunc of a projection kernel costs (loops over two rows or more: with one of each kind
-# it is written out straight, ``codegen/unrolled_projection.py``, and costs like any kernel), in the units
+# What the numba cfunc of a projection kernel costs (loops over four rows or more: with up to three of each
+# kind it is written out straight, ``codegen/unrolled_projection.py``, and costs like any kernel), in the units
 # of ``estimate``: about 1 s of CPU, where 5,000 units of straight-line kernels take 0.2-0.3 s (measured,
 # cold, benchmarks/check_timeline.py).
 PROJECTION_COST = 20_000.0
@@ -79,9 +79,10 @@ def estimate(text: str) -> tuple[str | None, float]:
 def _projects(simulate: dict, bodies: dict, data: dict) -> bool:
     """Whether a run of the model projects its state after every step (``simulate.run``: a quaternion attitude,
     i.e. a `spherical` joint or a `free` one with three coordinates or `attitude: quaternion`, or constraints
-    and ``constraint_projection: true``) with the loops of the general kernel: more rows than one of each
-    kind (a row per unit quaternion and per holonomic constraint, one per constraint; counted here as one
-    per quaternion and per constraint, which overstates only a nonholonomic constraint beside a quaternion)."""
+    and ``constraint_projection: true``) with the loops of the general kernel: more rows of a kind than
+    ``MOST_ROWS`` (a position row per unit quaternion and per holonomic constraint, a velocity row per
+    constraint; counted here as one per quaternion and per constraint, which overstates only nonholonomic
+    constraints beside quaternions)."""
     from ..codegen.unrolled_projection import MOST_ROWS
 
     quaternions = sum(map(_quaternion, bodies.values()))
