@@ -14,6 +14,7 @@ from .conftest import MODELS
 from .constrained_particles import particles as _particles
 from .constrained_particles import rod as _rod
 
+
 def _states(compiled, rng) -> list[np.ndarray]:
     """Off the constraints by 1e-12 to 1 (positions and velocities), far off (twice the state: six
     iterations do not reach round-off), and the zero state (J = 0 for a unit norm or a rod: singular)."""

@@ -132,10 +132,9 @@ def constraint_sources(eom: EquationsOfMotion) -> str:
             if not arrays:
                 jitted[kernel] = body
     if fits(h, m):  # the bodies of the _jit helpers, written where the loops would call them
-        bodies = jitted
-        parts.append(unrolled_project(h=h, nq=layout.nq, m=m, nv=layout.nv, residuals=bodies["constraint_residuals"],
-                                      position_jacobian=bodies["position_jacobian"],
-                                      velocity_jacobian=bodies["constraint_jacobian"],
+        parts.append(unrolled_project(h=h, nq=layout.nq, m=m, nv=layout.nv, residuals=jitted["constraint_residuals"],
+                                      position_jacobian=jitted["position_jacobian"],
+                                      velocity_jacobian=jitted["constraint_jacobian"],
                                       iterations=PROJECTION_ITERATIONS, tolerance=PROJECTION_TOLERANCE))  # fmt: skip
     else:
         parts.append(project_source(h, layout.nq, m, layout.nv))
