@@ -354,7 +354,7 @@ def test_every_source_file_of_mechc_is_in_every_key_of_kept_machine_code(monkeyp
     def keys() -> tuple:
         digest_module.generator_digest.cache_clear()
         object_cache._toolchain.cache_clear()
-        return (digest_module.generator_digest(), native_driver.entry_key("rk4_driver_c", "ENTRY"),
+        return (digest_module.generator_digest(), native_driver.entry_key("rk4_driver_c"),
                 native_driver.module_name(),  # so another mechc's driver files are never met as foreign
                 object_cache.entry_key("m", "rhs"), kept_cfunc.entry_key("m", "project"))  # fmt: skip
 

@@ -148,13 +148,12 @@ def entry_point(name: str):
         with _LOCK:
             entry = _ENTRIES.get(name)
             if entry is None:
-                kind = "ENTRY"  # every compiled function of the driver module is a C entry (driver_entry.py)
-                entry = native_driver.load(name, kind)
+                entry = native_driver.load(name)
                 if entry is None:
                     with _compile_lock(name):  # one process compiles; the others wait, then load what it wrote
-                        entry = native_driver.load(name, kind)
+                        entry = native_driver.load(name)
                         if entry is None:
-                            entry = native_driver.keep(name, kind, _compiled_cfunc(name))
+                            entry = native_driver.keep(name, _compiled_cfunc(name))
                 _ENTRIES[name] = entry
     return entry
 

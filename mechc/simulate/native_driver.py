@@ -41,10 +41,14 @@ def module_name() -> str:
     return f"mechc_drivers_{generator_digest()[:20]}"
 
 
-def entry_key(name: str, kind: str) -> str:
+# The C signature of every entry (``driver_entry.py``): int64 (int64 *words, float64 *numbers).
+ENTRY_C_SIGNATURE = "int64(int64*, float64*)"
+
+
+def entry_key(name: str) -> str:
     from ..codegen.object_cache import machine_code_key
 
-    return machine_code_key("driver entry", name, kind)
+    return machine_code_key("driver entry", name, ENTRY_C_SIGNATURE)
 
 
 def entry_path(name: str) -> Path:
@@ -58,26 +62,24 @@ def is_cached(name: str) -> bool:
     return entry_path(name).is_file()
 
 
-def load(name: str, kind: str) -> EntryPoint | None:
+def load(name: str) -> EntryPoint | None:
     """Entry point ``name`` from its cached object code (no numba), or None when there is none usable."""
     from ..codegen.kept_cfunc import loaded_address
 
-    address = loaded_address(entry_path(name), entry_key(name, kind), "the driver")
-    return EntryPoint(name, address, _function(address, kind), True) if address else None
+    address = loaded_address(entry_path(name), entry_key(name), "the driver")
+    return EntryPoint(name, address, _function(address), True) if address else None
 
 
-def keep(name: str, kind: str, compiled) -> EntryPoint:
+def keep(name: str, compiled) -> EntryPoint:
     """Entry point ``name`` from ``compiled`` (the numba CFunc just compiled or loaded by numba), its object
     code written to the cache for the next processes (``kept_cfunc.write_object_code``: unless it allocates)."""
     from ..codegen.kept_cfunc import write_object_code
 
-    write_object_code(entry_path(name), entry_key(name, kind), compiled, "the compiled driver")
-    return EntryPoint(name, compiled.address, _function(compiled.address, kind), False, keep=compiled)
+    write_object_code(entry_path(name), entry_key(name), compiled, "the compiled driver")
+    return EntryPoint(name, compiled.address, _function(compiled.address), False, keep=compiled)
 
 
-def _function(address: int, kind: str):
+def _function(address: int):
     from ..codegen.native_loader import c_function
 
-    if kind == "ENTRY":
-        return c_function(address, 2, scalar=False)
-    return c_function(address, 4 if kind == "OBSERVE" else 3)
+    return c_function(address, 2, scalar=False)
